@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(unilight VERSION 0.3.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UNILIGHT_BUILD_TESTS "Build the test suite" ON)
+option(UNILIGHT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_program(GLSLC glslc REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+include(cmake/Shaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(src)
+add_subdirectory(apps/unilight)
+if(UNILIGHT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UNILIGHT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,95 @@
+// Scenes: static, non-skinned geometry with materials and textures, flattened to world space.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "unilight/lights.h"
+
+namespace unilight {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec4 tangent;  // xyz: unit tangent, w: bitangent sign (B = w * cross(N, T))
+  glm::vec2 uv;
+};
+
+struct Aabb {
+  glm::vec3 min{1e30f};
+  glm::vec3 max{-1e30f};
+  void extend(glm::vec3 p) { min = glm::min(min, p); max = glm::max(max, p); }
+  void extend(const Aabb& b) { min = glm::min(min, b.min); max = glm::max(max, b.max); }
+  bool valid() const { return min.x <= max.x && min.y <= max.y && min.z <= max.z; }
+  glm::vec3 center() const { return (min + max) * 0.5f; }
+  glm::vec3 extent() const { return max - min; }
+};
+
+// An RGBA8 texture with its full mip chain (level 0 first), generated or decoded on the CPU.
+struct Texture {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  bool srgb = true;  // base colour: sRGB-encoded; normal maps: linear
+  std::vector<std::vector<uint8_t>> mips;
+};
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColorFactor{1.0f};
+  uint32_t baseColorTexture = 0;  // index into Scene::textures
+  uint32_t normalTexture = 1;     // index into Scene::textures
+  float normalScale = 1.0f;
+  float shininess = 32.0f;        // Blinn-Phong exponent, used when specular is on
+  float specularStrength = 0.25f;
+};
+
+// A draw: a range of the index buffer with one material and its world-space bounds. Draws are
+// the chunks that unified-culled gives per-object light lists.
+struct DrawChunk {
+  uint32_t firstIndex = 0;
+  uint32_t indexCount = 0;
+  uint32_t material = 0;
+  Aabb bounds;
+};
+
+struct Camera {
+  glm::vec3 position{0.0f, 2.0f, 10.0f};
+  glm::vec3 target{0.0f};
+  float fovYDegrees = 60.0f;
+  float nearPlane = 0.05f;
+  float farPlane = 0.0f;  // 0: fitted to the scene's bounds
+};
+
+struct Scene {
+  std::string name;
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<DrawChunk> draws;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  Aabb bounds;
+  std::optional<Camera> camera;  // the scene's own camera, if it has one
+  LightSet lights;               // lights that came with the scene (glTF KHR_lights_punctual)
+
+  // Throws Error(InvalidArgument) if indices, materials or textures reference past their arrays,
+  // or a position is not finite.
+  void validate() const;
+};
+
+// Options of the built-in test scene.
+struct BuiltInSceneOptions {
+  uint32_t textureSize = 256;  // texels per side of each procedural texture
+};
+
+// The built-in courtyard: a coarse floor of few, large triangles, brick walls, pillars and arches,
+// with procedural tile, brick and groove normal maps. Deterministic.
+Scene makeCourtyardScene(const BuiltInSceneOptions& options = {});
+
+// A camera that frames the scene's bounds (used when the scene has none).
+Camera frameBounds(const Aabb& bounds);
+
+}  // namespace unilight

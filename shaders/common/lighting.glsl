@@ -1,0 +1,23 @@
+// GLSL side of the shared lighting code: struct layouts, the point-light equation and the
+// descriptor declarations every technique uses. Include after #version and extensions.
+#ifndef UNILIGHT_LIGHTING_GLSL
+#define UNILIGHT_LIGHTING_GLSL
+
+#include "shared_types.h"
+#include "point_light.h"
+
+layout(std140, set = 0, binding = UL_BINDING_FRAME) uniform FrameBlock { FrameUniforms frame; };
+layout(std430, set = 0, binding = UL_BINDING_LIGHTS) readonly buffer LightBlock { GpuPointLight lights[]; };
+layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer MaterialBlock { GpuMaterial materials[]; };
+
+bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
+
+// World-space evaluation of light i at P (the unified loop body).
+void accumulateLightWorld(uint i, vec3 P, vec3 N, vec3 V, float shininess,
+                          inout vec3 diffuse, inout vec3 specularSum) {
+  GpuPointLight l = lights[i];
+  accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
+                       l.positionRange.w, specularEnabled(), shininess, diffuse, specularSum);
+}
+
+#endif

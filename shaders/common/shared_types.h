@@ -1,0 +1,110 @@
+// The one definition of every structure, binding number and workgroup size that C++ and GLSL share.
+// This header compiles as GLSL (included by shaders) and as C++ (included by src/), in the manner of
+// nvpro_core: under C++ the GLSL vector types map to glm, and static_asserts in
+// src/gpu/shared_layout_check.cpp pin sizes and offsets to the std430/std140 rules.
+#ifndef UNILIGHT_SHARED_TYPES_H
+#define UNILIGHT_SHARED_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace unilight::gpu_shared {
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#endif
+
+// ---- Descriptor set 0: bindings shared by every technique -------------------------------------
+#define UL_BINDING_FRAME 0          // uniform FrameUniforms
+#define UL_BINDING_LIGHTS 1         // readonly buffer GpuPointLight[]
+#define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
+#define UL_BINDING_TEXTURES 3       // sampler2D[UL_MAX_TEXTURES]
+#define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: per-chunk / per-tile / per-cluster light lists
+#define UL_BINDING_LIGHT_GRID 5     // buffer uvec2[] (offset, count) per tile or cluster
+#define UL_BINDING_LIST_STATE 6     // buffer ListState: pool allocation counter and overflow report
+#define UL_BINDING_DEPTH 7          // sampler2D: depth (pre-pass or G-buffer)
+#define UL_BINDING_GBUFFER_ALBEDO 8 // sampler2D: G-buffer albedo + shininess
+#define UL_BINDING_GBUFFER_NORMAL 9 // sampler2D: G-buffer world normal + specular strength
+#define UL_BINDING_HDR_OUT 10       // image2D rgba16f: lighting result written by compute
+#define UL_BINDING_COARSE_GRID 11   // buffer uvec2[] (offset, count) per coarse tile
+#define UL_BINDING_TILE_DEPTH 12    // buffer vec4[] per tile: min/max view depth and 2.5D depth mask
+
+// Texture slots in the material table; unused slots hold a 1x1 white texture.
+#define UL_MAX_TEXTURES 256
+
+// ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
+#define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
+#define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
+#define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
+#define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
+
+// ---- Light culling ---------------------------------------------------------------------------
+#define UL_TILE_SIZE 16             // pixels per tile side (tiled, deferred, clustered share it)
+#define UL_COARSE_TILE_FACTOR 8     // a coarse tile is 8x8 tiles (128x128 pixels)
+#define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
+#define UL_CULL_WORKGROUP 64        // lights tested per step by a culling workgroup
+#define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
+
+// Specialization constant ids
+#define UL_SPEC_LIGHTS_PER_PASS 0   // normalmap: K, the lights one pass carries in interpolators
+#define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
+
+#define UL_DEFAULT_LIGHTS_PER_PASS 4
+#define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
+
+// Frame flags (FrameUniforms.flags.x)
+#define UL_FLAG_SPECULAR 1u
+
+// A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
+struct GpuPointLight {
+  vec4 positionRange;   // xyz: world position, w: range
+  vec4 color;           // rgb: colour x intensity, a: unused
+  vec4 attenuation;     // x: A0, y: A1, z: A2 (att = 1 / (A0 + A1 d + A2 d^2)), w: unused
+};
+
+struct GpuMaterial {
+  vec4 baseColorFactor; // linear rgba multiplier of the base-colour texture
+  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: unused
+  uvec4 textures;       // x: base-colour texture slot, y: normal-map texture slot
+};
+
+// Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
+struct FrameUniforms {
+  mat4 clipFromWorld;
+  mat4 viewFromWorld;
+  mat4 clipFromView;
+  mat4 viewFromClip;
+  mat4 worldFromView;
+  vec4 cameraPosition;  // xyz: world position of the eye
+  vec4 viewport;        // x: width, y: height, z: 1/width, w: 1/height
+  vec4 projection;      // x: near, y: far, z: tan(fovY/2) * aspect, w: tan(fovY/2)
+  vec4 shading;         // x: ambient, y: exposure, z: light-count heat-map scale, w: unused
+  vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
+  uvec4 counts;         // x: light count, y: tiles x, z: tiles y, w: cluster slices
+  uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: list pool capacity
+};
+
+// Per-draw push constants (shared by every raster pass).
+struct DrawConstants {
+  uint materialIndex;
+  uint firstLight;      // normalmap: first light of this pass; unified-culled: offset into the chunk lists
+  uint lightCount;      // normalmap: lights in this pass; unified-culled: lights in this chunk's list
+  uint drawFlags;       // bit 0: first additive pass (normalmap adds ambient once)
+};
+
+// Light-list pool state written by culling. Culling never writes past capacity: it counts what it
+// needed in 'requested', sets 'overflow', and the host grows the pool and re-runs the frame.
+struct ListState {
+  uint allocated;       // entries taken from the pool this frame
+  uint requested;       // entries culling wanted, also when over capacity
+  uint overflow;        // 1 when any list was cut short
+  uint maxListLength;   // longest single list this frame
+};
+
+#ifdef __cplusplus
+}  // namespace unilight::gpu_shared
+#endif
+#endif

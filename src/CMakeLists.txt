@@ -1,0 +1,30 @@
+# Layering: core (no Vulkan) <- gpu (thin Vulkan layer) <- techniques <- apps.
+add_library(unilight_core STATIC
+  core/lights.cpp
+  core/scene.cpp
+  core/courtyard.cpp
+  core/mesh_builder.cpp
+  core/procedural_textures.cpp
+  core/png.cpp
+  core/culling_reference.cpp)
+target_include_directories(unilight_core PUBLIC
+  "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/shaders/common")
+target_link_libraries(unilight_core PUBLIC glm::glm fmt::fmt PRIVATE PkgConfig::STB)
+target_compile_definitions(unilight_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+
+# Scene and light file loaders (glTF 2.0, lights JSON): untrusted input, kept apart from the rest.
+add_subdirectory(core/loaders)
+
+add_library(unilight_gpu STATIC
+  gpu/device.cpp
+  gpu/resources.cpp
+  gpu/pipeline.cpp
+  gpu/frame_timer.cpp
+  gpu/shared_layout_check.cpp)
+target_link_libraries(unilight_gpu PUBLIC unilight_core Vulkan::Vulkan)
+
+file(GLOB UNILIGHT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*/*.cpp")
+add_library(unilight STATIC ${UNILIGHT_TECHNIQUE_SOURCES} engine.cpp)
+target_link_libraries(unilight PUBLIC unilight_gpu unilight_loaders PRIVATE unilight_shaders)

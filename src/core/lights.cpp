@@ -1,0 +1,130 @@
+#include "unilight/lights.h"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/random.h"
+#include "unilight/error.h"
+
+namespace unilight {
+namespace {
+
+bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string str3(glm::vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
+
+glm::vec3 hueToRgb(float h) {
+  float r = std::fabs(h * 6.0f - 3.0f) - 1.0f;
+  float g = 2.0f - std::fabs(h * 6.0f - 2.0f);
+  float b = 2.0f - std::fabs(h * 6.0f - 4.0f);
+  return glm::clamp(glm::vec3(r, g, b), 0.0f, 1.0f);
+}
+
+}  // namespace
+
+float effectiveRange(const PointLight& light, float threshold) {
+  if (light.range > 0.0f) return light.range;
+  float brightest = std::max({light.color.r, light.color.g, light.color.b}) * light.intensity;
+  if (brightest <= 0.0f) return 0.0f;
+  // Solve A2 d^2 + A1 d + A0 = brightest / threshold for the smallest d > 0.
+  double k = double(brightest) / double(threshold);
+  double a0 = light.attenuation.x, a1 = light.attenuation.y, a2 = light.attenuation.z;
+  double c = a0 - k;
+  if (c >= 0.0) return 0.0f;  // below the threshold everywhere: the light adds nothing
+  double d;
+  if (a2 > 0.0) {
+    d = (-a1 + std::sqrt(a1 * a1 - 4.0 * a2 * c)) / (2.0 * a2);
+  } else if (a1 > 0.0) {
+    d = -c / a1;
+  } else {
+    return kUnboundedRange;  // constant attenuation never falls off
+  }
+  return float(std::min(d, double(kUnboundedRange)));
+}
+
+void validateLight(const PointLight& l, size_t index) {
+  auto fail = [&](const std::string& what) {
+    throw Error(ErrorKind::InvalidArgument, fmt::format("light {}: {}", index, what));
+  };
+  if (!finite3(l.position)) fail("position " + str3(l.position) + " is not finite");
+  if (!finite3(l.color) || l.color.r < 0 || l.color.g < 0 || l.color.b < 0)
+    fail("colour " + str3(l.color) + " must be finite and >= 0");
+  if (!std::isfinite(l.intensity) || l.intensity < 0)
+    fail(fmt::format("intensity {} must be finite and >= 0", l.intensity));
+  glm::vec3 a = l.attenuation;
+  if (!finite3(a) || a.x < 0 || a.y < 0 || a.z < 0)
+    fail("attenuation " + str3(a) + " must be finite and >= 0");
+  if (a.x == 0 && a.y == 0 && a.z == 0)
+    fail("attenuation A0 = A1 = A2 = 0 divides by zero (att = 1 / (A0 + A1 d + A2 d^2))");
+  if (std::isnan(l.range) || std::isinf(l.range) || l.range < 0)
+    fail(fmt::format("range {} must be finite and > 0 (or 0 to derive it)", l.range));
+  const LightMotion& m = l.motion;
+  for (float v : {m.orbitRadius, m.orbitSpeed, m.orbitPhase, m.bobHeight, m.bobSpeed, m.bobPhase})
+    if (!std::isfinite(v)) fail("motion parameters must be finite");
+}
+
+LightSet::LightSet(std::vector<PointLight> lights) : lights_(std::move(lights)) {}
+
+void LightSet::add(const PointLight& light) { lights_.push_back(light); }
+
+void LightSet::validate() const {
+  if (lights_.size() > kMaxLights)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("{} lights requested; at most {} are supported", lights_.size(), kMaxLights));
+  for (size_t i = 0; i < lights_.size(); ++i) validateLight(lights_[i], i);
+}
+
+glm::vec3 LightSet::positionAt(size_t i, double t) const {
+  const PointLight& l = lights_[i];
+  const LightMotion& m = l.motion;
+  if (m.orbitRadius == 0.0f && m.bobHeight == 0.0f) return l.position;
+  // Angles in double so long runs do not lose precision, then back to float.
+  double orbit = double(m.orbitPhase) + double(m.orbitSpeed) * t;
+  double bob = double(m.bobPhase) + double(m.bobSpeed) * t;
+  return l.position + glm::vec3(float(m.orbitRadius * std::cos(orbit)),
+                                float(m.bobHeight * std::sin(bob)),
+                                float(m.orbitRadius * std::sin(orbit)));
+}
+
+LightSet LightSet::procedural(const ProceduralLightOptions& o, glm::vec3 lo, glm::vec3 hi) {
+  if (o.count > kMaxLights)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("--lights {}: at most {} lights are supported", o.count, kMaxLights));
+  if (!std::isfinite(o.radius) || o.radius < 0)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("light radius {} must be finite and > 0 (0 derives it)", o.radius));
+  if (!std::isfinite(o.intensity) || o.intensity < 0)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("light intensity {} must be finite and >= 0", o.intensity));
+  core::Random rng(o.seed);
+  // Inverse-linear lights sum roughly as count x intensity / distance: scale so the image keeps
+  // about the same exposure from a few lights to many.
+  float intensity = o.intensity > 0.0f ? o.intensity
+                                       : 3.0f / std::sqrt(float(std::max<uint64_t>(o.count, 1)));
+  glm::vec3 extent = hi - lo;
+  std::vector<PointLight> lights;
+  lights.reserve(o.count);
+  for (uint64_t i = 0; i < o.count; ++i) {
+    PointLight l;
+    l.position = lo + glm::vec3(rng.uniform(0.05f, 0.95f), rng.uniform(0.04f, 0.6f),
+                                rng.uniform(0.05f, 0.95f)) * extent;
+    l.color = glm::mix(glm::vec3(1.0f), hueToRgb(rng.uniform()), 0.65f);
+    l.intensity = intensity;
+    l.attenuation = o.attenuation;
+    l.range = o.radius;
+    if (o.animate) {
+      l.motion.orbitRadius = rng.uniform(0.02f, 0.08f) * std::max(extent.x, extent.z);
+      l.motion.orbitSpeed = rng.uniform(0.3f, 1.2f) * (rng.uniform() < 0.5f ? -1.0f : 1.0f);
+      l.motion.orbitPhase = rng.uniform(0.0f, 6.2831853f);
+      l.motion.bobHeight = rng.uniform(0.0f, 0.08f) * extent.y;
+      l.motion.bobSpeed = rng.uniform(0.5f, 2.0f);
+      l.motion.bobPhase = rng.uniform(0.0f, 6.2831853f);
+    }
+    lights.push_back(l);
+  }
+  return LightSet(std::move(lights));
+}
+
+}  // namespace unilight

@@ -1,0 +1,1 @@
+// Replaced by the glTF and light-file loaders.
