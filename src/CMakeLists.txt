@@ -6,7 +6,8 @@ add_library(unilight_core STATIC
   core/mesh_builder.cpp
   core/procedural_textures.cpp
   core/png.cpp
-  core/culling_reference.cpp)
+  core/image_ops.cpp
+)
 target_include_directories(unilight_core PUBLIC
   "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/shaders/common")
 target_link_libraries(unilight_core PUBLIC glm::glm fmt::fmt PRIVATE PkgConfig::STB)
@@ -27,4 +28,5 @@ file(GLOB UNILIGHT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*/*.cpp")
 add_library(unilight STATIC ${UNILIGHT_TECHNIQUE_SOURCES} engine.cpp)
+target_compile_definitions(unilight PRIVATE UNILIGHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(unilight PUBLIC unilight_gpu unilight_loaders PRIVATE unilight_shaders)

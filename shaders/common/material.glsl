@@ -2,14 +2,15 @@
 #ifndef UNILIGHT_MATERIAL_GLSL
 #define UNILIGHT_MATERIAL_GLSL
 
-layout(set = 0, binding = UL_BINDING_TEXTURES) uniform sampler2D materialTextures[UL_MAX_TEXTURES];
+layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
 
 vec4 sampleBaseColor(GpuMaterial m, vec2 uv) {
-  return texture(materialTextures[m.textures.x], uv) * m.baseColorFactor;
+  return texture(baseColorTexture, uv) * m.baseColorFactor;
 }
 
 vec3 sampleTangentNormal(GpuMaterial m, vec2 uv) {
-  return decodeNormalTexel(texture(materialTextures[m.textures.y], uv).rgb, m.params.x);
+  return decodeNormalTexel(texture(normalTexture, uv).rgb, m.params.x);
 }
 
 #endif

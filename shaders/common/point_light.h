@@ -58,3 +58,16 @@ UL_FN vec3 tangentToWorld(vec3 nTangent, vec3 N, vec4 tangent) {
 }
 
 #endif
+
+#ifndef UNILIGHT_OUTPUT_TRANSFORM
+#define UNILIGHT_OUTPUT_TRANSFORM
+// Display encoding of the final colour: exposure, clamp to [0, 1], sRGB transfer function.
+UL_FN float linearToSrgb(float c) {
+  c = clamp(c, 0.0f, 1.0f);
+  return c <= 0.0031308f ? c * 12.92f : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
+}
+UL_FN vec3 encodeDisplay(vec3 linearColor, float exposure) {
+  vec3 c = linearColor * exposure;
+  return vec3(linearToSrgb(c.x), linearToSrgb(c.y), linearToSrgb(c.z));
+}
+#endif

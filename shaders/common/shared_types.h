@@ -21,7 +21,6 @@ using uint = uint32_t;
 #define UL_BINDING_FRAME 0          // uniform FrameUniforms
 #define UL_BINDING_LIGHTS 1         // readonly buffer GpuPointLight[]
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
-#define UL_BINDING_TEXTURES 3       // sampler2D[UL_MAX_TEXTURES]
 #define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: per-chunk / per-tile / per-cluster light lists
 #define UL_BINDING_LIGHT_GRID 5     // buffer uvec2[] (offset, count) per tile or cluster
 #define UL_BINDING_LIST_STATE 6     // buffer ListState: pool allocation counter and overflow report
@@ -31,9 +30,12 @@ using uint = uint32_t;
 #define UL_BINDING_HDR_OUT 10       // image2D rgba16f: lighting result written by compute
 #define UL_BINDING_COARSE_GRID 11   // buffer uvec2[] (offset, count) per coarse tile
 #define UL_BINDING_TILE_DEPTH 12    // buffer vec4[] per tile: min/max view depth and 2.5D depth mask
+#define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view)
 
-// Texture slots in the material table; unused slots hold a 1x1 white texture.
-#define UL_MAX_TEXTURES 256
+// ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
+#define UL_MATERIAL_SET 1
+#define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB
+#define UL_MATERIAL_BINDING_NORMAL 1      // sampler2D, tangent-space normal map
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
@@ -68,7 +70,7 @@ struct GpuPointLight {
 struct GpuMaterial {
   vec4 baseColorFactor; // linear rgba multiplier of the base-colour texture
   vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: unused
-  uvec4 textures;       // x: base-colour texture slot, y: normal-map texture slot
+  uvec4 textures;       // x: base-colour texture index, y: normal-map texture index (scene's)
 };
 
 // Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
@@ -85,6 +87,12 @@ struct FrameUniforms {
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
   uvec4 counts;         // x: light count, y: tiles x, z: tiles y, w: cluster slices
   uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: list pool capacity
+};
+
+// Push constants of the resolve pass (HDR -> display, or the light-count heat map).
+struct ResolveConstants {
+  uvec4 sizeModeScale;  // x: width, y: height, z: 0 lit / 1 heat map, w: heat-map full-scale count
+  vec4 exposure;        // x: exposure
 };
 
 // Per-draw push constants (shared by every raster pass).

@@ -1,5 +1,6 @@
 #include "unilight/lights.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 

@@ -1,0 +1,41 @@
+// unilight: the command-line client of the unilight library (render, bench, devices).
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli_common.h"
+#include "render_command.h"
+
+using namespace unilight;
+
+int main(int argc, char** argv) {
+  CLI::App app{"unilight: per-pixel lighting of a scene by any number of dynamic point lights, on Vulkan"};
+  app.set_version_flag("--version", std::string("unilight ") + versionString());
+  app.require_subcommand(1);
+  cli::RenderOptions render;
+  cli::addRenderCommand(app, render);
+  CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : cli::kExitBadInput;
+  }
+  try {
+    if (devices->parsed()) {
+      for (const DeviceInfo& d : Engine::enumerateDevices())
+        std::cout << fmt::format("{}: {} ({}, {}, Vulkan {}, {} MiB device-local, timestamps: {})\n", d.index,
+                                 d.name, d.type, d.driver, d.apiVersion, d.deviceLocalBytes >> 20,
+                                 d.gpuTimestamps ? "GPU" : "wall clock");
+      return 0;
+    }
+    if (app.got_subcommand("render")) return cli::runRender(render);
+  } catch (const Error& e) {
+    std::cerr << "unilight: error: " << e.what() << "\n";
+    return cli::exitCodeFor(e);
+  } catch (const std::exception& e) {
+    std::cerr << "unilight: error: " << e.what() << "\n";
+    return cli::kExitFailure;
+  }
+  return 0;
+}

@@ -1,1 +1,0 @@
-// Replaced by the glTF and light-file loaders.

@@ -1,0 +1,331 @@
+#include "gpu/device.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "gpu/vk_check.h"
+
+namespace unilight::gpu {
+
+const char* vkResultName(VkResult r) {
+  switch (r) {
+#define UL_CASE(x) case x: return #x;
+    UL_CASE(VK_SUCCESS) UL_CASE(VK_NOT_READY) UL_CASE(VK_TIMEOUT) UL_CASE(VK_INCOMPLETE)
+    UL_CASE(VK_ERROR_OUT_OF_HOST_MEMORY) UL_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+    UL_CASE(VK_ERROR_INITIALIZATION_FAILED) UL_CASE(VK_ERROR_DEVICE_LOST)
+    UL_CASE(VK_ERROR_MEMORY_MAP_FAILED) UL_CASE(VK_ERROR_LAYER_NOT_PRESENT)
+    UL_CASE(VK_ERROR_EXTENSION_NOT_PRESENT) UL_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
+    UL_CASE(VK_ERROR_INCOMPATIBLE_DRIVER) UL_CASE(VK_ERROR_TOO_MANY_OBJECTS)
+    UL_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED) UL_CASE(VK_ERROR_FRAGMENTED_POOL)
+    UL_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
+#undef UL_CASE
+    default: return "VkResult error";
+  }
+}
+
+namespace {
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* device = static_cast<Device*>(user);
+  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+  std::string message = fmt::format("[{}] {}", level, data->pMessage ? data->pMessage : "");
+  // Printed at once as well as kept: a crash after the message must not swallow it.
+  std::fprintf(stderr, "validation: %s\n", message.c_str());
+  device->addValidationMessage(std::move(message));
+  return VK_FALSE;
+}
+
+VkInstance createInstance(bool validation, const void* next) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "unilight";
+  app.pEngineName = "unilight";
+  app.apiVersion = VK_API_VERSION_1_3;
+  std::vector<const char*> layers, extensions;
+  if (validation) {
+    uint32_t n = 0;
+    vkEnumerateInstanceLayerProperties(&n, nullptr);
+    std::vector<VkLayerProperties> props(n);
+    vkEnumerateInstanceLayerProperties(&n, props.data());
+    bool found = std::any_of(props.begin(), props.end(), [](const VkLayerProperties& p) {
+      return std::strcmp(p.layerName, "VK_LAYER_KHRONOS_validation") == 0;
+    });
+    if (!found)
+      throw Error(ErrorKind::Unsupported,
+                  "validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                  "(Debian: vulkan-validationlayers)");
+    layers.push_back("VK_LAYER_KHRONOS_validation");
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ci.pNext = next;
+  ci.pApplicationInfo = &app;
+  ci.enabledLayerCount = uint32_t(layers.size());
+  ci.ppEnabledLayerNames = layers.data();
+  ci.enabledExtensionCount = uint32_t(extensions.size());
+  ci.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult r = vkCreateInstance(&ci, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
+    throw Error(ErrorKind::Unsupported, "no Vulkan 1.3 driver found (Debian: mesa-vulkan-drivers)");
+  vkCheck(r, "vkCreateInstance");
+  return instance;
+}
+
+const char* typeName(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+  vkGetPhysicalDeviceProperties2(pd, &props);
+  VkPhysicalDeviceMemoryProperties mem;
+  vkGetPhysicalDeviceMemoryProperties(pd, &mem);
+  DeviceInfo info;
+  info.index = index;
+  info.name = props.properties.deviceName;
+  info.type = typeName(props.properties.deviceType);
+  info.driver = fmt::format("{} {}", driver.driverName, driver.driverInfo);
+  uint32_t v = props.properties.apiVersion;
+  info.apiVersion = fmt::format("{}.{}.{}", VK_API_VERSION_MAJOR(v), VK_API_VERSION_MINOR(v),
+                                VK_API_VERSION_PATCH(v));
+  // Mesa 22.3's lavapipe timestamps do not cover compute dispatches: time it by the wall clock.
+  info.gpuTimestamps = driver.driverID != VK_DRIVER_ID_MESA_LLVMPIPE &&
+                       props.properties.limits.timestampComputeAndGraphics;
+  for (uint32_t i = 0; i < mem.memoryHeapCount; ++i)
+    if (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      info.deviceLocalBytes = std::max<uint64_t>(info.deviceLocalBytes, mem.memoryHeaps[i].size);
+  return info;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t n = 0;
+  vkEnumeratePhysicalDevices(instance, &n, nullptr);
+  std::vector<VkPhysicalDevice> devices(n);
+  vkEnumeratePhysicalDevices(instance, &n, devices.data());
+  return devices;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+}  // namespace
+
+std::vector<DeviceInfo> Device::enumerate() {
+  VkInstance instance = createInstance(false, nullptr);
+  std::vector<DeviceInfo> out;
+  auto devices = physicalDevices(instance);
+  for (uint32_t i = 0; i < devices.size(); ++i) out.push_back(describe(devices[i], i));
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+Device::Device(const EngineOptions& options) {
+  // Synchronization validation on top of the core checks: a missing barrier is a test failure.
+  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = enables;
+  VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                  VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                              VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+  messengerInfo.pfnUserCallback = onValidationMessage;
+  messengerInfo.pUserData = this;
+  features.pNext = &messengerInfo;
+  instance_ = createInstance(options.validation, options.validation ? &features : nullptr);
+  try {
+    if (options.validation) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+      vkCheck(create(instance_, &messengerInfo, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+    }
+
+    auto devices = physicalDevices(instance_);
+    if (devices.empty()) throw Error(ErrorKind::Unsupported, "no Vulkan device found");
+    int chosen = -1;
+    if (!options.device.empty()) {
+      bool numeric = std::all_of(options.device.begin(), options.device.end(), ::isdigit);
+      for (uint32_t i = 0; i < devices.size() && chosen < 0; ++i) {
+        DeviceInfo d = describe(devices[i], i);
+        if (numeric ? std::to_string(i) == options.device
+                    : lower(d.name).find(lower(options.device)) != std::string::npos)
+          chosen = int(i);
+      }
+      if (chosen < 0)
+        throw Error(ErrorKind::InvalidArgument,
+                    fmt::format("--device {}: no such device ({} found; see 'unilight devices')",
+                                options.device, devices.size()));
+    } else {
+      int bestScore = -1;
+      for (uint32_t i = 0; i < devices.size(); ++i) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(devices[i], &p);
+        int score = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU     ? 4
+                    : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 3
+                    : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU    ? 2
+                                                                             : 1;
+        if (p.apiVersion < VK_API_VERSION_1_3) score = 0;
+        if (score > bestScore) { bestScore = score; chosen = int(i); }
+      }
+    }
+    physical_ = devices[size_t(chosen)];
+    info_ = describe(physical_, uint32_t(chosen));
+
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(physical_, &props2);
+    properties_ = props2.properties;
+    driverId_ = driver.driverID;
+    subgroupSize_ = subgroup.subgroupSize;
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+    if (properties_.apiVersion < VK_API_VERSION_1_3)
+      throw Error(ErrorKind::Unsupported,
+                  fmt::format("device '{}' supports Vulkan {}, unilight needs 1.3", info_.name, info_.apiVersion));
+
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    vkGetPhysicalDeviceFeatures2(physical_, &f2);
+    if (!f13.dynamicRendering || !f13.synchronization2)
+      throw Error(ErrorKind::Unsupported,
+                  fmt::format("device '{}' lacks dynamicRendering or synchronization2", info_.name));
+    if (!f2.features.fragmentStoresAndAtomics)
+      throw Error(ErrorKind::Unsupported, fmt::format("device '{}' lacks fragmentStoresAndAtomics", info_.name));
+
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+    bool found = false;
+    for (uint32_t i = 0; i < familyCount && !found; ++i) {
+      VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+      if ((families[i].queueFlags & need) == need && families[i].timestampValidBits > 0) {
+        queueFamily_ = i;
+        found = true;
+      }
+    }
+    if (!found) throw Error(ErrorKind::Unsupported, "no queue with graphics, compute and timestamps");
+
+    float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qci.queueFamilyIndex = queueFamily_;
+    qci.queueCount = 1;
+    qci.pQueuePriorities = &priority;
+
+    VkPhysicalDeviceVulkan13Features e13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    e13.dynamicRendering = VK_TRUE;
+    e13.synchronization2 = VK_TRUE;
+    e13.maintenance4 = f13.maintenance4;
+    VkPhysicalDeviceVulkan12Features e12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &e13};
+    e12.hostQueryReset = f12.hostQueryReset;
+    VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &e12};
+    e2.features.fragmentStoresAndAtomics = VK_TRUE;
+    e2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
+    e2.features.shaderSampledImageArrayDynamicIndexing = f2.features.shaderSampledImageArrayDynamicIndexing;
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &e2};
+    dci.queueCreateInfoCount = 1;
+    dci.pQueueCreateInfos = &qci;
+    vkCheck(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
+    vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+
+    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pci.queueFamilyIndex = queueFamily_;
+    vkCheck(vkCreateCommandPool(device_, &pci, nullptr, &commandPool_), "vkCreateCommandPool");
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+Device::~Device() { release(); }
+
+void Device::release() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+    device_ = VK_NULL_HANDLE;
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_) {
+    vkDestroyInstance(instance_, nullptr);
+    instance_ = VK_NULL_HANDLE;
+  }
+}
+
+uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
+                            VkMemoryPropertyFlags preferred) const {
+  for (int pass = 0; pass < 2; ++pass) {
+    VkMemoryPropertyFlags want = pass == 0 ? (required | preferred) : required;
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+      if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & want) == want) return i;
+  }
+  throw Error(ErrorKind::Unsupported, "no suitable Vulkan memory type");
+}
+
+uint64_t Device::deviceLocalHeapBytes() const { return info_.deviceLocalBytes; }
+
+VkCommandBuffer Device::beginOneShot() {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = commandPool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  vkCheck(vkAllocateCommandBuffers(device_, &ai, &cmd), "vkAllocateCommandBuffers");
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkBeginCommandBuffer(cmd, &bi);
+  return cmd;
+}
+
+void Device::submitOneShot(VkCommandBuffer cmd) {
+  vkCheck(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  vkCheck(vkCreateFence(device_, &fci, nullptr, &fence), "vkCreateFence");
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VkResult r = vkQueueSubmit(queue_, 1, &si, fence);
+  if (r == VK_SUCCESS) r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
+  vkDestroyFence(device_, fence, nullptr);
+  vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+  vkCheck(r, "one-shot submit");
+}
+
+void Device::waitIdle() { vkCheck(vkDeviceWaitIdle(device_), "vkDeviceWaitIdle"); }
+
+std::vector<std::string> Device::validationMessages() const {
+  std::lock_guard lock(messagesMutex_);
+  return messages_;
+}
+
+void Device::addValidationMessage(std::string message) {
+  std::lock_guard lock(messagesMutex_);
+  messages_.push_back(std::move(message));
+}
+
+}  // namespace unilight::gpu

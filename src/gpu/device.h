@@ -1,0 +1,69 @@
+// The Vulkan device: instance (optionally with the Khronos validation layer), the chosen physical
+// device, one queue that does graphics and compute, and a command pool. Headless: no surface.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "unilight/engine.h"
+
+namespace unilight::gpu {
+
+class Device {
+ public:
+  explicit Device(const EngineOptions& options);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  static std::vector<DeviceInfo> enumerate();
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queueFamily() const { return queueFamily_; }
+  VkCommandPool commandPool() const { return commandPool_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+  const DeviceInfo& info() const { return info_; }
+  bool isLavapipe() const { return driverId_ == VK_DRIVER_ID_MESA_LLVMPIPE; }
+  uint32_t subgroupSize() const { return subgroupSize_; }
+
+  // A memory type index with all 'required' flags among 'typeBits'; throws if none.
+  uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
+                      VkMemoryPropertyFlags preferred = 0) const;
+  uint64_t deviceLocalHeapBytes() const;
+
+  // One-off command buffer: record, submit, wait.
+  VkCommandBuffer beginOneShot();
+  void submitOneShot(VkCommandBuffer cmd);
+
+  void waitIdle();
+  std::vector<std::string> validationMessages() const;
+  void addValidationMessage(std::string message);
+
+ private:
+  void release();
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  VkCommandPool commandPool_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  VkDriverId driverId_{};
+  uint32_t subgroupSize_ = 32;
+  DeviceInfo info_;
+  mutable std::mutex messagesMutex_;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace unilight::gpu

@@ -1,0 +1,108 @@
+// RAII owners of Vulkan buffers, images and samplers. Raw handles stay visible (handle(), view()),
+// as in Granite: the wrappers own lifetimes, they do not hide Vulkan.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+namespace unilight::gpu {
+
+class Device;
+
+enum class MemoryUse {
+  DeviceLocal,  // GPU only
+  Upload,       // host-visible, coherent: staging and per-frame data written by the CPU
+  Readback,     // host-visible, cached when possible: results read by the CPU
+};
+
+class Buffer {
+ public:
+  Buffer() = default;
+  Buffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+         const std::string& name);
+  ~Buffer();
+  Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+  Buffer& operator=(Buffer&& o) noexcept;
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* mapped() const { return mapped_; }
+  explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+  // Host-visible buffers only: invalidate before reading what the GPU wrote.
+  void invalidate() const;
+
+ private:
+  void reset();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+  bool coherent_ = true;
+};
+
+struct ImageDesc {
+  uint32_t width = 1;
+  uint32_t height = 1;
+  uint32_t mipLevels = 1;
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+  VkImageUsageFlags usage = 0;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class Image {
+ public:
+  Image() = default;
+  Image(Device& device, const ImageDesc& desc, const std::string& name);
+  ~Image();
+  Image(Image&& o) noexcept { *this = std::move(o); }
+  Image& operator=(Image&& o) noexcept;
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+
+  VkImage handle() const { return image_; }
+  VkImageView view() const { return view_; }
+  const ImageDesc& desc() const { return desc_; }
+  VkDeviceSize bytes() const { return bytes_; }
+
+ private:
+  void reset();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize bytes_ = 0;
+  ImageDesc desc_;
+};
+
+class Sampler {
+ public:
+  Sampler() = default;
+  Sampler(Device& device, VkFilter filter, VkSamplerAddressMode address, bool mipmaps);
+  ~Sampler();
+  Sampler(Sampler&& o) noexcept { *this = std::move(o); }
+  Sampler& operator=(Sampler&& o) noexcept;
+  Sampler(const Sampler&) = delete;
+  Sampler& operator=(const Sampler&) = delete;
+  VkSampler handle() const { return sampler_; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+};
+
+// Barrier helpers (synchronization2).
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                  VkImageLayout oldLayout, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
+                  uint32_t mipLevels = VK_REMAINING_MIP_LEVELS);
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+}  // namespace unilight::gpu

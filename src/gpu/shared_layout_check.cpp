@@ -1,0 +1,21 @@
+// Pins the C++ view of shaders/common/shared_types.h to the GLSL std140/std430 layouts: a field
+// added in the wrong place fails the build, not a frame.
+#include <cstddef>
+
+#include "shared_types.h"
+
+namespace unilight::gpu_shared {
+
+static_assert(sizeof(GpuPointLight) == 48);
+static_assert(offsetof(GpuPointLight, color) == 16);
+static_assert(offsetof(GpuPointLight, attenuation) == 32);
+static_assert(sizeof(GpuMaterial) == 48);
+static_assert(offsetof(GpuMaterial, textures) == 32);
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 7 * 16);
+static_assert(offsetof(FrameUniforms, cameraPosition) == 320);
+static_assert(offsetof(FrameUniforms, counts) == 320 + 5 * 16);
+static_assert(offsetof(FrameUniforms, flags) == 320 + 6 * 16);
+static_assert(sizeof(DrawConstants) == 16);
+static_assert(sizeof(ListState) == 16);
+
+}  // namespace unilight::gpu_shared

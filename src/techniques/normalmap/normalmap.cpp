@@ -1,0 +1,64 @@
+// normalmap — classic tangent-space normal mapping. The vertex shader takes K lights into
+// tangent space (K: a specialization constant, default 4, the SM3.0-era interpolator budget);
+// N > K lights take ceil(N / K) additive passes over the whole scene. The first pass lays down
+// depth; the others test GREATER_OR_EQUAL (reverse-Z) against it and add their K lights.
+#include <algorithm>
+
+#include "embedded_shaders.h"
+#include "gpu/frame_timer.h"
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+namespace {
+
+class NormalMapTechnique final : public Technique {
+ public:
+  void create(RenderContext& ctx) override {
+    lightsPerPass_ = ctx.options.lightsPerPass;
+    gpu::GraphicsPipelineDesc desc;
+    desc.vertexShader = shaders::normalmap_vert;
+    desc.fragmentShader = shaders::normalmap_frag;
+    desc.specialization = {{UL_SPEC_LIGHTS_PER_PASS, lightsPerPass_}};
+    desc.colorFormats = {ctx.hdrFormat};
+    desc.depthFormat = ctx.depthFormat;
+    const auto sets = ctx.rasterSetLayouts();
+    // The first pass overwrites (nearer fragments replace farther ones) and lays down depth;
+    // blending it would keep the light of surfaces drawn before the nearer ones hid them.
+    firstPass_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    desc.additiveBlend = true;  // RGBA16F target: passes add without 8-bit rounding each time
+    desc.depthWrite = false;
+    desc.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+    laterPasses_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+  }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
+    beginHdrRendering(cmd, ctx, true, true);
+    VkDescriptorSet set = ctx.globalSet->set();
+    bindSceneGeometry(cmd, ctx);
+    const uint32_t passes = std::max(1u, (ctx.lightCount + lightsPerPass_ - 1) / lightsPerPass_);
+    for (uint32_t pass = 0; pass < passes; ++pass) {
+      const gpu::Pipeline& p = pass == 0 ? firstPass_ : laterPasses_;
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0, nullptr);
+      gs::DrawConstants dc{};
+      dc.firstLight = pass * lightsPerPass_;
+      dc.lightCount = std::min(lightsPerPass_, ctx.lightCount - std::min(ctx.lightCount, dc.firstLight));
+      dc.drawFlags = pass == 0 ? 1u : 0u;
+      drawSceneChunks(cmd, ctx, p.layout(), dc);
+    }
+    vkCmdEndRendering(cmd);
+  }
+
+  bool evaluatesAllLights() const override { return true; }
+
+ private:
+  uint32_t lightsPerPass_ = UL_DEFAULT_LIGHTS_PER_PASS;
+  gpu::Pipeline firstPass_, laterPasses_;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> createNormalMapTechnique() { return std::make_unique<NormalMapTechnique>(); }
+
+}  // namespace unilight::techniques

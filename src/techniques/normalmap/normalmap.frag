@@ -1,0 +1,28 @@
+#version 460
+#include "lighting.glsl"
+#include "draw_constants.glsl"
+#include "material.glsl"
+
+layout(constant_id = UL_SPEC_LIGHTS_PER_PASS) const uint K = UL_DEFAULT_LIGHTS_PER_PASS;
+
+layout(location = 0) in vec2 vUv;
+layout(location = 1) in vec3 vViewTangent;
+layout(location = 2) in vec3 vToPTangent[UL_MAX_LIGHTS_PER_PASS];
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  GpuMaterial m = materials[draw.materialIndex];
+  vec3 n = sampleTangentNormal(m, vUv);   // stays in tangent space: the lights came to it
+  vec3 V = normalize(vViewTangent);
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  for (uint k = 0u; k < K; ++k) {
+    if (k >= draw.lightCount) break;
+    GpuPointLight l = lights[draw.firstLight + k];
+    accumulatePointLight(vToPTangent[k], n, V, l.color.rgb, l.attenuation, l.positionRange.w,
+                         specularEnabled(), m.params.y, diffuse, specularSum);
+  }
+  // The first pass also carries the ambient term; later passes add only their lights.
+  float ambient = (draw.drawFlags & 1u) != 0u ? frame.shading.x : 0.0;
+  vec3 albedo = sampleBaseColor(m, vUv).rgb;
+  outColor = vec4(composeSurface(albedo, ambient, diffuse, specularSum, m.params.z), 1.0);
+}

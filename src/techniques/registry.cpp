@@ -1,0 +1,85 @@
+// name -> factory for every technique; the CLI, the bench and the tests all read this list.
+#include <algorithm>
+
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+
+std::unique_ptr<Technique> createVertexTechnique();
+std::unique_ptr<Technique> createNormalMapTechnique();
+std::unique_ptr<Technique> createUnifiedTechnique();
+
+const std::vector<TechniqueInfo>& registry() {
+  static const std::vector<TechniqueInfo> kTechniques = {
+      {"vertex", "per-vertex lighting: the vertex shader loops over all lights", false,
+       createVertexTechnique},
+      {"normalmap", "tangent-space normal mapping, K lights a pass in interpolators, ceil(N/K) additive passes",
+       false, createNormalMapTechnique},
+      {"unified", "the article's unified per-pixel loop over every light in one pass (brute force)",
+       false, createUnifiedTechnique},
+  };
+  return kTechniques;
+}
+
+const TechniqueInfo* findTechnique(const std::string& name) {
+  const auto& r = registry();
+  auto it = std::find_if(r.begin(), r.end(), [&](const TechniqueInfo& t) { return t.name == name; });
+  return it == r.end() ? nullptr : &*it;
+}
+
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
+  VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
+  VkBuffer vb = ctx.vertices->handle();
+  VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  vkCmdBindIndexBuffer(cmd, ctx.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
+                     gs::DrawConstants base) {
+  uint32_t boundMaterial = UINT32_MAX;
+  for (const DrawChunk& d : ctx.scene->draws) {
+    if (d.material != boundMaterial) {
+      VkDescriptorSet set = (*ctx.materialSets)[d.material].set();
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, UL_MATERIAL_SET, 1, &set, 0, nullptr);
+      boundMaterial = d.material;
+    }
+    gs::DrawConstants pc = base;
+    pc.materialIndex = d.material;
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(pc), &pc);
+    vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, 0, 0);
+  }
+}
+
+void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
+                       bool clearDepth, bool withColor) {
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = ctx.hdr->view();
+  color.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+  color.loadOp = clearColor ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = ctx.depth->view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+  depth.loadOp = clearDepth ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: far is 0
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, ctx.extent()};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = withColor ? 1 : 0;
+  ri.pColorAttachments = &color;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &ri);
+  setViewportAndScissor(cmd, ctx.extent());
+}
+
+}  // namespace unilight::techniques

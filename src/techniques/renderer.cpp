@@ -1,0 +1,461 @@
+#include "techniques/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "embedded_shaders.h"
+#include "gpu/vk_check.h"
+#include "techniques/heatmap_legend.h"
+
+namespace unilight::techniques {
+namespace {
+
+constexpr VkShaderStageFlags kAllStages = VK_SHADER_STAGE_VERTEX_BIT |
+                                          VK_SHADER_STAGE_FRAGMENT_BIT |
+                                          VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+
+// Brute-force frames beyond this many light evaluations would run for tens of seconds: refused
+// rather than risking a device loss. (lavapipe: ~0.36 G/s; an H100's fragment path: ~28 G/s.)
+constexpr double kMaxBruteForceEvaluationsCpu = 4e9;
+constexpr double kMaxBruteForceEvaluationsGpu = 4e11;
+
+bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void validateCamera(const Camera& c) {
+  auto fail = [](const std::string& what) { throw Error(ErrorKind::InvalidArgument, "camera: " + what); };
+  if (!finite3(c.position) || !finite3(c.target)) fail("position and target must be finite");
+  if (glm::length(c.target - c.position) < 1e-6f) fail("position and target coincide");
+  if (!(c.fovYDegrees > 0.5f && c.fovYDegrees < 179.0f))
+    fail(fmt::format("field of view {} degrees is outside (0.5, 179)", c.fovYDegrees));
+  if (!(c.nearPlane > 0.0f) || !std::isfinite(c.nearPlane))
+    fail(fmt::format("near plane {} must be > 0", c.nearPlane));
+  if (c.farPlane != 0.0f && !(c.farPlane > c.nearPlane && std::isfinite(c.farPlane)))
+    fail(fmt::format("far plane {} must be beyond the near plane", c.farPlane));
+}
+
+}  // namespace
+
+TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
+                                     const RendererOptions& options)
+    : device_(device), scene_(scene), options_(options) {
+  const TechniqueInfo* info = findTechnique(options.technique);
+  if (!info) {
+    std::string known;
+    for (const auto& t : registry()) known += (known.empty() ? "" : ", ") + t.name;
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("unknown technique '{}' (known: {})", options.technique, known));
+  }
+  const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
+  if (options.width == 0 || options.height == 0 || options.width > maxDim || options.height > maxDim)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("size {}x{} is outside 1x1 .. {}x{}", options.width, options.height,
+                            maxDim, maxDim));
+  if (options.lightsPerPass < 1 || options.lightsPerPass > UL_MAX_LIGHTS_PER_PASS)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("lights per pass {} is outside 1..{}", options.lightsPerPass,
+                            UL_MAX_LIGHTS_PER_PASS));
+  if (!(options.lightThreshold > 0.0f && options.lightThreshold < 1.0f))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("light threshold {} is outside (0, 1)", options.lightThreshold));
+  if (!(options.exposure > 0.0f) || !std::isfinite(options.exposure) ||
+      !std::isfinite(options.ambient) || options.ambient < 0.0f)
+    throw Error(ErrorKind::InvalidArgument, "exposure must be > 0 and ambient >= 0, both finite");
+  if (options.view == ViewMode::LightCount && !info->culled)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("the light-count view is for culled techniques; '{}' evaluates every "
+                            "light everywhere",
+                            options.technique));
+  scene_.validate();
+  technique_ = info->create();
+  recorder_ = std::make_unique<gpu::FrameRecorder>(device, device.info().gpuTimestamps);
+  uploadScene();
+  createTargets();
+  ensureLightCapacity(std::max<uint64_t>(options.maxLights, 1024));
+
+  ctx_.device = &device_;
+  ctx_.scene = &scene_;
+  ctx_.options = options_;
+  ctx_.vertices = &vertices_;
+  ctx_.indices = &indices_;
+  ctx_.hdr = &hdr_;
+  ctx_.depth = &depth_;
+  ctx_.globalSet = &globalSet_;
+  ctx_.materialSets = &materialSets_;
+  ctx_.lightCountBuffer = &lightCount_;
+  technique_->create(ctx_);
+}
+
+TechniqueRenderer::~TechniqueRenderer() {
+  try {
+    device_.waitIdle();
+  } catch (...) {
+  }
+}
+
+void TechniqueRenderer::uploadScene() {
+  auto upload = [&](gpu::Buffer& dst, const void* data, size_t bytes, VkBufferUsageFlags usage,
+                    const char* name) {
+    dst = gpu::Buffer(device_, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                      gpu::MemoryUse::DeviceLocal, name);
+    gpu::Buffer staging(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
+                        std::string(name) + " staging");
+    std::memcpy(staging.mapped(), data, bytes);
+    VkCommandBuffer cmd = device_.beginOneShot();
+    VkBufferCopy region{0, 0, bytes};
+    vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
+    device_.submitOneShot(cmd);
+  };
+  upload(vertices_, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex),
+         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "vertices");
+  upload(indices_, scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t),
+         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "indices");
+
+  std::vector<gs::GpuMaterial> materials;
+  for (const Material& m : scene_.materials)
+    materials.push_back({m.baseColorFactor,
+                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, 0.0f),
+                         glm::uvec4(m.baseColorTexture, m.normalTexture, 0, 0)});
+  upload(materials_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
+         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
+
+  for (size_t i = 0; i < scene_.textures.size(); ++i) {
+    const Texture& t = scene_.textures[i];
+    gpu::ImageDesc desc;
+    desc.width = t.width;
+    desc.height = t.height;
+    desc.mipLevels = uint32_t(t.mips.size());
+    desc.format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    gpu::Image image(device_, desc, fmt::format("texture {} ({}x{})", i, t.width, t.height));
+    size_t total = 0;
+    for (const auto& m : t.mips) total += m.size();
+    gpu::Buffer staging(device_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
+                        "texture staging");
+    std::vector<VkBufferImageCopy> regions;
+    size_t offset = 0;
+    for (uint32_t level = 0; level < t.mips.size(); ++level) {
+      std::memcpy(static_cast<uint8_t*>(staging.mapped()) + offset, t.mips[level].data(),
+                  t.mips[level].size());
+      VkBufferImageCopy r{};
+      r.bufferOffset = offset;
+      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+      r.imageExtent = {std::max(1u, t.width >> level), std::max(1u, t.height >> level), 1};
+      regions.push_back(r);
+      offset += t.mips[level].size();
+    }
+    VkCommandBuffer cmd = device_.beginOneShot();
+    gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(),
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
+                           regions.data());
+    gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    device_.submitOneShot(cmd);
+    textures_.push_back(std::move(image));
+  }
+  materialSampler_ = gpu::Sampler(device_, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT, true);
+  pointSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+  frameUniforms_ = gpu::Buffer(device_, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                               gpu::MemoryUse::Upload, "frame uniforms");
+}
+
+void TechniqueRenderer::createTargets() {
+  const uint32_t w = options_.width, h = options_.height;
+  gpu::ImageDesc hdr{w, h, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  hdr_ = gpu::Image(device_, hdr, "HDR target");
+  gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT};
+  depth_ = gpu::Image(device_, depth, "depth buffer");
+  gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
+                         VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+  display_ = gpu::Image(device_, display, "display image");
+  lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
+                            "light-count buffer");
+  readback_ = gpu::Buffer(device_, size_t(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          gpu::MemoryUse::Readback, "readback");
+  dummy_ = gpu::Buffer(device_, 256, kStorage, gpu::MemoryUse::DeviceLocal, "placeholder");
+
+  VkCommandBuffer cmd = device_.beginOneShot();
+  // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
+  // over one frame; pass boundaries carry the barriers.
+  for (gpu::Image* img : {&hdr_, &display_})
+    gpu::imageBarrier(cmd, img->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+  gpu::imageBarrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                    VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+  vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
+  vkCmdFillBuffer(cmd, dummy_.handle(), 0, VK_WHOLE_SIZE, 0);
+  device_.submitOneShot(cmd);
+
+  const gpu::DescriptorBinding global[] = {
+      {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIST_STATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
+      {UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
+      {UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
+      {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kAllStages},
+      {UL_BINDING_COARSE_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+  };
+  globalSet_ = gpu::DescriptorSet(device_, global);
+  constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  globalSet_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUniforms_.handle());
+  globalSet_.writeBuffer(UL_BINDING_MATERIALS, kBuf, materials_.handle());
+  const gpu::DescriptorBinding material[] = {
+      {UL_MATERIAL_BINDING_BASE_COLOR, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_NORMAL, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+  };
+  for (const Material& m : scene_.materials) {
+    gpu::DescriptorSet& set = materialSets_.emplace_back(device_, material);
+    set.writeImage(UL_MATERIAL_BINDING_BASE_COLOR, kTex, textures_[m.baseColorTexture].view(),
+                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    set.writeImage(UL_MATERIAL_BINDING_NORMAL, kTex, textures_[m.normalTexture].view(),
+                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  }
+  for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
+                     UL_BINDING_COARSE_GRID, UL_BINDING_TILE_DEPTH})
+    globalSet_.writeBuffer(b, kBuf, dummy_.handle());
+  globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
+  globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+  for (uint32_t b : {UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL})
+    globalSet_.writeImage(b, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+  globalSet_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, hdr_.view(),
+                        VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+
+  const gpu::DescriptorBinding resolve[] = {
+      {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_COUNT, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+  };
+  resolveSet_ = gpu::DescriptorSet(device_, resolve);
+  resolveSet_.writeImage(UL_RESOLVE_BINDING_HDR, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+  resolveSet_.writeImage(UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, display_.view(),
+                         VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+  resolveSet_.writeBuffer(UL_RESOLVE_BINDING_COUNT, kBuf, lightCount_.handle());
+  VkDescriptorSetLayout layouts[] = {resolveSet_.layout()};
+  resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants));
+}
+
+void TechniqueRenderer::ensureLightCapacity(size_t count) {
+  if (count <= lightCapacity_ && lights_) return;
+  size_t capacity = std::max<size_t>(1024, std::bit_ceil(count));
+  if (lights_) device_.waitIdle();
+  size_t bytes = capacity * sizeof(gs::GpuPointLight);
+  lights_ = gpu::Buffer(device_, bytes, kStorage, gpu::MemoryUse::DeviceLocal, "lights");
+  lightsStaging_ = gpu::Buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                               gpu::MemoryUse::Upload, "lights staging");
+  lightCapacity_ = capacity;
+  if (globalSet_.set())
+    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_.handle());
+}
+
+void TechniqueRenderer::packLights(const LightSet& lights, double t) {
+  auto* out = static_cast<gs::GpuPointLight*>(lightsStaging_.mapped());
+  const float threshold = options_.lightThreshold;
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const PointLight& l = lights[i];
+    out[i].positionRange = glm::vec4(lights.positionAt(i, t), effectiveRange(l, threshold));
+    out[i].color = glm::vec4(l.color * l.intensity, 0.0f);
+    out[i].attenuation = glm::vec4(l.attenuation, 0.0f);
+  }
+  ctx_.frameLights = out;
+  ctx_.lightCount = uint32_t(lights.size());
+}
+
+void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
+  const float aspect = float(options_.width) / float(options_.height);
+  float farPlane = camera.farPlane;
+  if (farPlane == 0.0f) {
+    // Fit the far plane to the scene: the farthest corner of its bounds, with a margin.
+    const Aabb& b = scene_.bounds;
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+      farPlane = std::max(farPlane, glm::length(c - camera.position) * 1.05f);
+    }
+    farPlane = std::max(farPlane, camera.nearPlane * 2.0f);
+  }
+  const float nearPlane = camera.nearPlane;
+  const float tanHalf = std::tan(glm::radians(camera.fovYDegrees) * 0.5f);
+  glm::mat4 viewFromWorld = glm::lookAt(camera.position, camera.target, glm::vec3(0, 1, 0));
+  if (std::fabs(glm::dot(glm::normalize(camera.target - camera.position), glm::vec3(0, 1, 0))) > 0.999f)
+    viewFromWorld = glm::lookAt(camera.position, camera.target, glm::vec3(0, 0, -1));
+  // Reverse-Z (near -> 1, far -> 0) for even depth precision; y flipped for Vulkan's clip space.
+  glm::mat4 clipFromView = glm::perspectiveRH_ZO(glm::radians(camera.fovYDegrees), aspect, farPlane, nearPlane);
+  clipFromView[1][1] *= -1.0f;
+  gs::FrameUniforms& f = ctx_.frame;
+  f.clipFromWorld = clipFromView * viewFromWorld;
+  f.viewFromWorld = viewFromWorld;
+  f.clipFromView = clipFromView;
+  f.viewFromClip = glm::inverse(clipFromView);
+  f.worldFromView = glm::inverse(viewFromWorld);
+  f.cameraPosition = glm::vec4(camera.position, 1.0f);
+  f.viewport = glm::vec4(float(options_.width), float(options_.height), 1.0f / float(options_.width),
+                         1.0f / float(options_.height));
+  f.projection = glm::vec4(nearPlane, farPlane, tanHalf * aspect, tanHalf);
+  f.shading = glm::vec4(options_.ambient, options_.exposure, 0.0f, 0.0f);
+  const float logDepth = std::log(farPlane / nearPlane);
+  f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
+                             float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
+  const uint32_t tilesX = (options_.width + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
+  const uint32_t tilesY = (options_.height + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
+  f.counts = glm::uvec4(ctx_.lightCount, tilesX, tilesY, UL_CLUSTER_SLICES);
+  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u,
+                       (tilesX + UL_COARSE_TILE_FACTOR - 1) / UL_COARSE_TILE_FACTOR,
+                       (tilesY + UL_COARSE_TILE_FACTOR - 1) / UL_COARSE_TILE_FACTOR, 0u);
+}
+
+void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
+  if (ctx_.lightCount > 0) {
+    VkBufferCopy region{0, 0, ctx_.lightCount * sizeof(gs::GpuPointLight)};
+    vkCmdCopyBuffer(cmd, lightsStaging_.handle(), lights_.handle(), 1, &region);
+  }
+  if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
+}
+
+void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
+  gs::ResolveConstants pc{};
+  pc.sizeModeScale = glm::uvec4(options_.width, options_.height,
+                                options_.view == ViewMode::LightCount ? 1u : 0u,
+                                heatmapFullScale(ctx_.lightCount));
+  pc.exposure = glm::vec4(options_.exposure, 0, 0, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.handle());
+  VkDescriptorSet set = resolveSet_.set();
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdPushConstants(cmd, resolvePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+  vkCmdDispatch(cmd, (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
+                (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1);
+}
+
+FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {
+  validateCamera(camera);
+  if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, "frame time must be finite");
+  lights.validate();
+  if (technique_->evaluatesAllLights()) {
+    double points = options_.technique == "vertex" ? double(scene_.vertices.size())
+                                                   : double(options_.width) * options_.height;
+    double work = points * double(lights.size());
+    double limit = device_.isLavapipe() ? kMaxBruteForceEvaluationsCpu : kMaxBruteForceEvaluationsGpu;
+    if (work > limit)
+      throw Error(ErrorKind::InvalidArgument,
+                  fmt::format("'{}' with {} lights at {}x{} is {:.3g} light evaluations a frame, over "
+                              "the {:.0e} this device runs safely in one frame; use a culled "
+                              "technique (tiled, clustered, deferred) or fewer lights",
+                              options_.technique, lights.size(), options_.width, options_.height,
+                              work, limit));
+  }
+  FrameStats stats;
+  auto cpu0 = std::chrono::steady_clock::now();
+  ensureLightCapacity(lights.size());
+  packLights(lights, t);
+  updateFrameUniforms(camera);
+  technique_->prepare(ctx_);
+  std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
+  stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu0).count();
+
+  // A culled technique whose light lists overflowed grows them and runs the frame again.
+  for (int attempt = 0;; ++attempt) {
+    recorder_->beginFrame();
+    recordUpload(recorder_->beginPass("upload"));
+    technique_->record(ctx_, *recorder_);
+    recordResolve(recorder_->beginPass("resolve"));
+    stats.passes = recorder_->submitAndWait();
+    if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
+    std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
+  }
+  stats.clock = recorder_->clock();
+  stats.frameMs = 0.0;
+  for (const PassTiming& p : stats.passes) stats.frameMs += p.ms;
+  haveFrame_ = true;
+  return stats;
+}
+
+Image TechniqueRenderer::readback() {
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "readback before any frame was rendered");
+  VkCommandBuffer cmd = device_.beginOneShot();
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {options_.width, options_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, display_.handle(), VK_IMAGE_LAYOUT_GENERAL, readback_.handle(), 1, &region);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  device_.submitOneShot(cmd);
+  readback_.invalidate();
+  Image image;
+  image.width = options_.width;
+  image.height = options_.height;
+  image.rgba.resize(size_t(image.width) * image.height * 4);
+  std::memcpy(image.rgba.data(), readback_.mapped(), image.rgba.size());
+  if (options_.view == ViewMode::LightCount) drawHeatmapLegend(image, heatmapFullScale(ctx_.lightCount));
+  return image;
+}
+
+LightCountStats TechniqueRenderer::lightCountStats() {
+  if (options_.view != ViewMode::LightCount)
+    throw Error(ErrorKind::InvalidArgument, "light-count statistics need the light-count view");
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
+  size_t pixels = size_t(options_.width) * options_.height;
+  gpu::Buffer host(device_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
+                   "light-count readback");
+  VkCommandBuffer cmd = device_.beginOneShot();
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferCopy region{0, 0, pixels * 4};
+  vkCmdCopyBuffer(cmd, lightCount_.handle(), host.handle(), 1, &region);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  device_.submitOneShot(cmd);
+  host.invalidate();
+  const uint32_t* counts = static_cast<const uint32_t*>(host.mapped());
+  LightCountStats s;
+  for (size_t i = 0; i < pixels; ++i) {
+    s.total += counts[i];
+    s.max = std::max(s.max, counts[i]);
+  }
+  s.mean = double(s.total) / double(pixels);
+  return s;
+}
+
+std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() const {
+  uint64_t textureBytes = 0;
+  for (const gpu::Image& t : textures_) textureBytes += t.bytes();
+  std::vector<std::pair<std::string, uint64_t>> out = {
+      {"scene geometry", vertices_.size() + indices_.size()},
+      {"textures", textureBytes},
+      {"lights (device + staging)", lights_.size() + lightsStaging_.size()},
+      {"targets (HDR, depth, display, readback)",
+       hdr_.bytes() + depth_.bytes() + display_.bytes() + readback_.size() + lightCount_.size()},
+  };
+  for (auto& e : technique_->memoryUsage()) out.push_back(e);
+  return out;
+}
+
+}  // namespace unilight::techniques

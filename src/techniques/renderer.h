@@ -1,0 +1,53 @@
+// The Renderer implementation shared by every technique: scene upload, the per-frame light
+// upload, frame uniforms, targets, the resolve pass, timing and readback.
+#pragma once
+
+#include <memory>
+
+#include "gpu/frame_timer.h"
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+
+class TechniqueRenderer : public Renderer {
+ public:
+  TechniqueRenderer(gpu::Device& device, const Scene& scene, const RendererOptions& options);
+  ~TechniqueRenderer() override;
+
+  FrameStats renderFrame(const Camera& camera, const LightSet& lights, double timeSeconds) override;
+  Image readback() override;
+  LightCountStats lightCountStats() override;
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
+  const std::string& technique() const override { return options_.technique; }
+
+ private:
+  void uploadScene();
+  void createTargets();
+  void ensureLightCapacity(size_t count);
+  void updateFrameUniforms(const Camera& camera);
+  void packLights(const LightSet& lights, double timeSeconds);
+  void recordUpload(VkCommandBuffer cmd);
+  void recordResolve(VkCommandBuffer cmd);
+
+  gpu::Device& device_;
+  const Scene scene_;
+  RendererOptions options_;
+  std::unique_ptr<Technique> technique_;
+  RenderContext ctx_;
+
+  gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
+  std::vector<gpu::Image> textures_;
+  gpu::Sampler materialSampler_, pointSampler_;
+  gpu::Buffer lights_, lightsStaging_;
+  size_t lightCapacity_ = 0;
+  std::vector<gs::GpuPointLight> packedLights_;
+  gpu::Image hdr_, depth_, display_;
+  gpu::Buffer lightCount_, readback_, dummy_;
+  gpu::DescriptorSet globalSet_, resolveSet_;
+  std::vector<gpu::DescriptorSet> materialSets_;
+  gpu::Pipeline resolvePipeline_;
+  std::unique_ptr<gpu::FrameRecorder> recorder_;
+  bool haveFrame_ = false;
+};
+
+}  // namespace unilight::techniques

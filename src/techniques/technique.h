@@ -1,0 +1,100 @@
+// The one interface every lighting technique implements, and the context it records into.
+// A technique reads top to bottom as the story of one frame: what it uploads, what it culls,
+// what it draws. The renderer (renderer.cpp) owns what all techniques share: the scene on the
+// GPU, the lights buffer and its per-frame upload, the HDR target, the depth buffer, the resolve
+// pass and the timing.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/device.h"
+#include "gpu/frame_timer.h"
+#include "gpu/pipeline.h"
+#include "gpu/resources.h"
+#include "shared_types.h"
+#include "unilight/engine.h"
+
+namespace unilight::techniques {
+
+namespace gs = unilight::gpu_shared;
+
+// Shared GPU state, filled by the renderer before the technique records.
+struct RenderContext {
+  gpu::Device* device = nullptr;
+  const Scene* scene = nullptr;
+  RendererOptions options;
+
+  // Scene
+  gpu::Buffer* vertices = nullptr;
+  gpu::Buffer* indices = nullptr;
+
+  // Targets: lit result (RGBA16F, colour attachment + storage + sampled) and reverse-Z depth.
+  gpu::Image* hdr = nullptr;
+  gpu::Image* depth = nullptr;
+  VkFormat hdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+
+  // Descriptor set 0 (every binding of shared_types.h); techniques write bindings 4+ they use.
+  gpu::DescriptorSet* globalSet = nullptr;
+  // Descriptor set 1, one per material: its base-colour and normal textures.
+  const std::vector<gpu::DescriptorSet>* materialSets = nullptr;
+  // The set layouts of a raster pipeline: {global, material}.
+  std::vector<VkDescriptorSetLayout> rasterSetLayouts() const {
+    return {globalSet->layout(), (*materialSets)[0].layout()};
+  }
+  gpu::Buffer* lightCountBuffer = nullptr;  // uint per pixel, light-count view
+
+  // This frame
+  gs::FrameUniforms frame{};
+  const gs::GpuPointLight* frameLights = nullptr;  // animated lights, as uploaded
+  uint32_t lightCount = 0;
+  uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }
+  VkExtent2D extent() const { return {options.width, options.height}; }
+};
+
+// What the renderer asks of a technique.
+class Technique {
+ public:
+  virtual ~Technique() = default;
+
+  // Creates pipelines and per-resolution resources; called once.
+  virtual void create(RenderContext& ctx) = 0;
+  // Host work before the GPU frame (per-object culling on the CPU, list uploads). Timed as CPU.
+  virtual void prepare(RenderContext&) {}
+  // Records the technique's passes (after the renderer's upload pass).
+  virtual void record(RenderContext& ctx, gpu::FrameRecorder& recorder) = 0;
+  // After the frame completed: returns true if the frame must run again (light lists grew).
+  virtual bool finishFrame(RenderContext&, FrameStats&) { return false; }
+  // Device memory this technique holds, by use.
+  virtual std::vector<std::pair<std::string, uint64_t>> memoryUsage() const { return {}; }
+  // Brute-force techniques evaluate every light at every pixel (or vertex): the renderer refuses
+  // frames whose work would run for tens of seconds and risk a device loss.
+  virtual bool evaluatesAllLights() const { return false; }
+};
+
+struct TechniqueInfo {
+  std::string name;
+  std::string description;
+  bool culled;
+  std::unique_ptr<Technique> (*create)();
+};
+
+// name -> factory, shared by the CLI, the bench and the tests.
+const std::vector<TechniqueInfo>& registry();
+const TechniqueInfo* findTechnique(const std::string& name);
+
+// Helpers shared by the raster techniques.
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
+void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx);
+// Draws every chunk of the scene: its material's set bound and its index in the push constants.
+void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
+                     gs::DrawConstants base);
+// Begins dynamic rendering into the HDR target (cleared or loaded) with the depth buffer.
+void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
+                       bool clearDepth, bool withColor = true);
+
+}  // namespace unilight::techniques

@@ -1,0 +1,18 @@
+#version 460
+// unified: one pass for any number of lights. The normal map's normal is taken to world space
+// here and the shader loops over every light in the lights buffer.
+#include "lighting.glsl"
+#include "draw_constants.glsl"
+#include "surface_varyings.glsl"
+#include "surface_fragment.glsl"
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  SurfacePoint s = surfacePoint();
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  uint count = frame.counts.x;
+  for (uint i = 0u; i < count; ++i)
+    accumulateLightWorld(i, s.P, s.N, s.V, s.shininess, diffuse, specularSum);
+  outColor = vec4(composeSurface(s.albedo, frame.shading.x, diffuse, specularSum, s.specularStrength), 1.0);
+}

@@ -1,0 +1,23 @@
+#version 460
+// vertex: the classic per-vertex loop. Every light is evaluated at the vertex with the vertex
+// normal; the fragment shader only interpolates. Coarse triangles miss lights near their middle.
+#include "lighting.glsl"
+#include "scene_vertex.glsl"
+
+layout(location = 0) out vec3 vDiffuse;
+layout(location = 1) out vec3 vSpecular;
+layout(location = 2) out vec2 vUv;
+
+void main() {
+  GpuMaterial m = materials[draw.materialIndex];
+  vec3 N = normalize(inNormal);
+  vec3 V = normalize(frame.cameraPosition.xyz - inPosition);
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  uint count = frame.counts.x;
+  for (uint i = 0u; i < count; ++i)
+    accumulateLightWorld(i, inPosition, N, V, m.params.y, diffuse, specularSum);
+  vDiffuse = diffuse;
+  vSpecular = specularSum * m.params.z;
+  vUv = inUv;
+  gl_Position = clipPosition(frame.clipFromWorld, inPosition);
+}
