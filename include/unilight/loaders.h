@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "unilight/error.h"
 #include "unilight/lights.h"
 #include "unilight/scene.h"
 

@@ -68,21 +68,27 @@ class Warnings {
 
 // ---- 2. tinygltf with guarded file access ------------------------------------------------------
 
-// The state behind tinygltf's filesystem callbacks.
+// The state behind tinygltf's filesystem callbacks. tinygltf looks a URI up as
+// "<folder>/<uri>" and then as "./<uri>"; only the first can be the scene's file, and when it
+// resolves outside the folder (a symlink) that is an error, not a missing file.
 struct GuardedFs {
   SceneFolder folder;
   uint64_t maxFileBytes = 0;
-  std::string refused;  // the first path refused because it resolves outside the folder
+  std::string refused;  // the first path in the folder refused because it resolves outside it
 };
+
+bool guardedPath(GuardedFs& guard, const std::string& path) {
+  const std::string prefix = guard.folder.root().string() + "/";
+  if (guard.folder.empty() || path.rfind(prefix, 0) != 0) return false;  // "./<uri>": never ours
+  if (guard.folder.contains(path)) return true;
+  if (guard.refused.empty()) guard.refused = path;
+  return false;
+}
 
 bool guardedFileExists(const std::string& path, void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  if (!guard->folder.contains(path)) {
-    if (guard->refused.empty()) guard->refused = path;
-    return false;
-  }
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  return guardedPath(*guard, path) && fs::is_regular_file(path, ec);
 }
 
 std::string identityExpandFilePath(const std::string& path, void*) { return path; }
@@ -90,8 +96,7 @@ std::string identityExpandFilePath(const std::string& path, void*) { return path
 bool guardedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                           void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  if (!guard->folder.contains(path)) {
-    if (guard->refused.empty()) guard->refused = path;
+  if (!guardedPath(*guard, path)) {
     if (err) *err = "outside the scene folder";
     return false;
   }
@@ -429,7 +434,7 @@ void checkGeometryBudget(const tinygltf::Model& model, const std::vector<NodeIns
     indices += plans[size_t(mesh)].outputIndices;
     uint64_t bytes = vertices * sizeof(Vertex) + indices * sizeof(uint32_t);
     if (bytes > options.maxGeometryBytes)
-      failFile(fileName, fmt::format("the flattened scene needs more than {} bytes of vertices and "
+      failFile(fileName, fmt::format("the flattened scene needs at least {} bytes of vertices and "
                                      "indices (at node {}), over the limit of {} bytes",
                                      bytes, instance.node, options.maxGeometryBytes));
     if (vertices > kMaxAccessorCount || indices > kMaxAccessorCount)
