@@ -1,1 +1,38 @@
+# GoogleTest suite. GPU tests run on whatever Vulkan device is first (Mesa lavapipe in CI) with the
+# Khronos validation layer on; any validation message fails the test. CLI tests run the built
+# binary with --validation.
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Lavapipe with validation is slow: keep each test well under this.
+set(UNILIGHT_TEST_TIMEOUT 180 CACHE STRING "Per-test timeout in seconds")
+
+# unilight_add_test(NAME source... [CLI]): one executable per file, each test case its own ctest test.
+function(unilight_add_test name)
+  cmake_parse_arguments(ARG "CLI" "" "" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE unilight GTest::gtest_main)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  if(ARG_CLI)
+    target_compile_definitions(${name} PRIVATE UNILIGHT_CLI_PATH="$<TARGET_FILE:unilight_cli>")
+    add_dependencies(${name} unilight_cli)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES TIMEOUT ${UNILIGHT_TEST_TIMEOUT})
+endfunction()
+
+unilight_add_test(test_lights test_lights.cpp)
+unilight_add_test(test_analytic test_analytic.cpp)
+unilight_add_test(test_multipass test_multipass.cpp)
+unilight_add_test(test_article_claim test_article_claim.cpp)
+unilight_add_test(test_courtyard test_courtyard.cpp)
+unilight_add_test(test_bad_input test_bad_input.cpp CLI)
+unilight_add_test(test_png_output test_png_output.cpp CLI)
+target_link_libraries(test_png_output PRIVATE PkgConfig::STB)
+unilight_add_test(test_determinism test_determinism.cpp CLI)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/loaders/CMakeLists.txt)
+  add_subdirectory(loaders)
+endif()

@@ -1,0 +1,156 @@
+// Shared by the GPU tests: an Engine with the Khronos validation layer on (any message fails the
+// test), the camera matrices renderer.cpp builds (to project world points to pixels and back), and
+// pixel access. Everything runs on Mesa lavapipe, so images stay small.
+#pragma once
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "unilight/unilight.h"
+
+namespace unilight::test {
+
+// One Engine per test, validation on. TearDown fails the test on any validation message, so a
+// test must destroy its renderers before it returns (locals do).
+class GpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override { engine_ = std::make_unique<Engine>(EngineOptions{.validation = true}); }
+  void TearDown() override {
+    if (!engine_) return;
+    const std::vector<std::string> messages = engine_->validationMessages();
+    EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: "
+                                  << (messages.empty() ? "" : messages.front());
+    engine_.reset();
+  }
+  Engine& engine() { return *engine_; }
+
+  // Renders frames 0..frames-1 at t = f / 60 s and returns the last frame's pixels.
+  Image render(const Scene& scene, const RendererOptions& options, const Camera& camera,
+               const LightSet& lights, int frames = 1, double t0 = 0.0) {
+    auto renderer = engine().createRenderer(scene, options);
+    for (int f = 0; f < frames; ++f) renderer->renderFrame(camera, lights, t0 + double(f) / 60.0);
+    return renderer->readback();
+  }
+
+ private:
+  std::unique_ptr<Engine> engine_;
+};
+
+// The matrices of one frame, built exactly as TechniqueRenderer::updateFrameUniforms does.
+struct CameraMatrices {
+  glm::mat4 clipFromWorld;
+  glm::mat4 worldFromClip;
+  uint32_t width = 0, height = 0;
+};
+
+inline CameraMatrices cameraMatrices(const Camera& camera, const Aabb& sceneBounds, uint32_t width,
+                                     uint32_t height) {
+  const float aspect = float(width) / float(height);
+  float farPlane = camera.farPlane;
+  if (farPlane == 0.0f) {
+    const Aabb& b = sceneBounds;
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 c((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+      farPlane = std::max(farPlane, glm::length(c - camera.position) * 1.05f);
+    }
+    farPlane = std::max(farPlane, camera.nearPlane * 2.0f);
+  }
+  glm::mat4 viewFromWorld = glm::lookAt(camera.position, camera.target, glm::vec3(0, 1, 0));
+  if (std::fabs(glm::dot(glm::normalize(camera.target - camera.position), glm::vec3(0, 1, 0))) > 0.999f)
+    viewFromWorld = glm::lookAt(camera.position, camera.target, glm::vec3(0, 0, -1));
+  glm::mat4 clipFromView =
+      glm::perspectiveRH_ZO(glm::radians(camera.fovYDegrees), aspect, farPlane, camera.nearPlane);
+  clipFromView[1][1] *= -1.0f;
+  CameraMatrices m;
+  m.clipFromWorld = clipFromView * viewFromWorld;
+  m.worldFromClip = glm::inverse(m.clipFromWorld);
+  m.width = width;
+  m.height = height;
+  return m;
+}
+
+// Continuous framebuffer coordinates of a world point (pixel (i, j) covers [i, i+1) x [j, j+1),
+// its centre is (i + 0.5, j + 0.5)); nullopt behind the camera.
+inline std::optional<glm::dvec2> projectToPixel(const CameraMatrices& m, glm::vec3 world) {
+  glm::dvec4 clip = glm::dmat4(m.clipFromWorld) * glm::dvec4(glm::dvec3(world), 1.0);
+  if (clip.w <= 0.0) return std::nullopt;
+  glm::dvec2 ndc(clip.x / clip.w, clip.y / clip.w);
+  return glm::dvec2((ndc.x + 1.0) * 0.5 * m.width, (ndc.y + 1.0) * 0.5 * m.height);
+}
+
+// The world point where the ray through framebuffer position (px, py) meets the plane y = planeY;
+// nullopt if the ray runs parallel to it or meets it behind the camera.
+inline std::optional<glm::dvec3> unprojectToPlaneY(const CameraMatrices& m, double px, double py,
+                                                   double planeY = 0.0) {
+  const glm::dmat4 worldFromClip(m.worldFromClip);
+  const double ndcX = px / m.width * 2.0 - 1.0, ndcY = py / m.height * 2.0 - 1.0;
+  auto at = [&](double depth) {
+    glm::dvec4 w = worldFromClip * glm::dvec4(ndcX, ndcY, depth, 1.0);
+    return glm::dvec3(w) / w.w;
+  };
+  const glm::dvec3 nearPoint = at(1.0), farPoint = at(0.5);  // reverse-Z: 1 is the near plane
+  const glm::dvec3 dir = farPoint - nearPoint;
+  if (std::fabs(dir.y) < 1e-12) return std::nullopt;
+  const double s = (planeY - nearPoint.y) / dir.y;
+  if (s < 0.0) return std::nullopt;
+  return nearPoint + dir * s;
+}
+
+inline glm::u8vec4 pixelAt(const Image& image, uint32_t x, uint32_t y) {
+  const size_t i = (size_t(y) * image.width + x) * 4;
+  return {image.rgba[i], image.rgba[i + 1], image.rgba[i + 2], image.rgba[i + 3]};
+}
+
+// Mean of (r + g + b) / 3 over the window [x0, x1) x [y0, y1), clipped to the image.
+inline double meanBrightness(const Image& image, int x0, int y0, int x1, int y1) {
+  double sum = 0.0;
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min<int>(image.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min<int>(image.width, x1); ++x) {
+      glm::u8vec4 p = pixelAt(image, uint32_t(x), uint32_t(y));
+      sum += (double(p.r) + p.g + p.b) / 3.0;
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
+// Largest per-channel (rgb) difference between two images of the same size.
+inline int maxChannelDifference(const Image& a, const Image& b, uint32_t* worstX = nullptr,
+                                uint32_t* worstY = nullptr) {
+  int worst = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int d = std::abs(int(a.rgba[(size_t(y) * a.width + x) * 4 + c]) -
+                         int(b.rgba[(size_t(y) * a.width + x) * 4 + c]));
+        if (d > worst) {
+          worst = d;
+          if (worstX) *worstX = x;
+          if (worstY) *worstY = y;
+        }
+      }
+  return worst;
+}
+
+// A technique name as a GoogleTest parameter name ("unified-culled" -> "unified_culled").
+inline std::string testName(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+inline std::string str(glm::u8vec3 v) {
+  return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+}
+
+}  // namespace unilight::test
