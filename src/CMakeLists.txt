@@ -7,6 +7,7 @@ add_library(unilight_core STATIC
   core/procedural_textures.cpp
   core/png.cpp
   core/image_ops.cpp
+  core/culling_reference.cpp
 )
 target_include_directories(unilight_core PUBLIC
   "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/shaders/common")

@@ -57,6 +57,8 @@ struct Summary {
 };
 Summary summarize(std::vector<double> values);
 
+int runCompare(const std::string& a, const std::string& b, int tolerance, const std::string& diffPath);
+
 // Prints validation messages; returns true if there were any.
 bool reportValidation(const Engine& engine);
 

@@ -15,6 +15,14 @@ int main(int argc, char** argv) {
   cli::RenderOptions render;
   cli::addRenderCommand(app, render);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
+  CLI::App* compare = app.add_subcommand("compare", "compare two PNGs channel by channel");
+  std::string compareA, compareB, compareDiff;
+  int compareTolerance = 2;
+  compare->add_option("a", compareA, "first PNG")->required();
+  compare->add_option("b", compareB, "second PNG")->required();
+  compare->add_option("--tolerance", compareTolerance, "largest allowed difference per channel (of 255)")
+      ->default_str("2");
+  compare->add_option("--diff", compareDiff, "write |a - b| x 16 as a PNG");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +38,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
+    if (compare->parsed()) return cli::runCompare(compareA, compareB, compareTolerance, compareDiff);
   } catch (const Error& e) {
     std::cerr << "unilight: error: " << e.what() << "\n";
     return cli::exitCodeFor(e);

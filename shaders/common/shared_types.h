@@ -21,16 +21,17 @@ using uint = uint32_t;
 #define UL_BINDING_FRAME 0          // uniform FrameUniforms
 #define UL_BINDING_LIGHTS 1         // readonly buffer GpuPointLight[]
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
-#define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: per-chunk / per-tile / per-cluster light lists
-#define UL_BINDING_LIGHT_GRID 5     // buffer uvec2[] (offset, count) per tile or cluster
-#define UL_BINDING_LIST_STATE 6     // buffer ListState: pool allocation counter and overflow report
+#define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or per tile/cluster at capacity stride)
+#define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list
+#define UL_BINDING_LIST_STATE 6     // buffer ListState: longest lists and the overflow report
 #define UL_BINDING_DEPTH 7          // sampler2D: depth (pre-pass or G-buffer)
 #define UL_BINDING_GBUFFER_ALBEDO 8 // sampler2D: G-buffer albedo + shininess
 #define UL_BINDING_GBUFFER_NORMAL 9 // sampler2D: G-buffer world normal + specular strength
 #define UL_BINDING_HDR_OUT 10       // image2D rgba16f: lighting result written by compute
-#define UL_BINDING_COARSE_GRID 11   // buffer uvec2[] (offset, count) per coarse tile
-#define UL_BINDING_TILE_DEPTH 12    // buffer vec4[] per tile: min/max view depth and 2.5D depth mask
+#define UL_BINDING_COARSE_LISTS 11  // buffer uint[]: coarse-tile counts, then coarse lists
+#define UL_BINDING_TILE_DEPTH 12    // buffer TileDepth[] per tile (+ coarse tiles after them)
 #define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view)
+#define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
@@ -44,15 +45,20 @@ using uint = uint32_t;
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
 
 // ---- Light culling ---------------------------------------------------------------------------
-#define UL_TILE_SIZE 16             // pixels per tile side (tiled, deferred, clustered share it)
-#define UL_COARSE_TILE_FACTOR 8     // a coarse tile is 8x8 tiles (128x128 pixels)
+// Two levels: lights are first culled per coarse tile (128 px, whole light set), then per tile
+// or cluster (only the coarse tile's list): the cost follows lights near the view, not N x tiles.
+#define UL_TILE_SIZE 16             // pixels per tile side: tiled and deferred
+#define UL_CLUSTER_TILE_SIZE 32     // pixels per cluster side: clustered
+#define UL_COARSE_TILE_SIZE 128     // pixels per coarse tile side
 #define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
 #define UL_CULL_WORKGROUP 64        // lights tested per step by a culling workgroup
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
+#define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 
 // Specialization constant ids
 #define UL_SPEC_LIGHTS_PER_PASS 0   // normalmap: K, the lights one pass carries in interpolators
 #define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
+#define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -86,7 +92,18 @@ struct FrameUniforms {
   vec4 shading;         // x: ambient, y: exposure, z: light-count heat-map scale, w: unused
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
   uvec4 counts;         // x: light count, y: tiles x, z: tiles y, w: cluster slices
-  uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: list pool capacity
+  uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: unused
+  // Culled techniques: the light-list grid and capacities (set by the technique each frame).
+  uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
+  uvec4 cullCapacity;   // x: coarse list capacity, y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
+};
+
+// Per-tile view-space depth bounds from the depth buffer (tiled and deferred).
+struct TileDepth {
+  uint minDepthBits;    // floatBitsToUint(min view depth): positive floats order like uints
+  uint maxDepthBits;
+  uint depthMask;       // 2.5D: bit i set if a pixel lies in bin i of [min, max]
+  uint pad;
 };
 
 // Push constants of the resolve pass (HDR -> display, or the light-count heat map).
@@ -103,13 +120,13 @@ struct DrawConstants {
   uint drawFlags;       // bit 0: first additive pass (normalmap adds ambient once)
 };
 
-// Light-list pool state written by culling. Culling never writes past capacity: it counts what it
-// needed in 'requested', sets 'overflow', and the host grows the pool and re-runs the frame.
+// Written by culling. Culling never writes past a list's capacity: it records the longest list
+// it wanted, and the host grows the capacity to fit and runs the frame again.
 struct ListState {
-  uint allocated;       // entries taken from the pool this frame
-  uint requested;       // entries culling wanted, also when over capacity
+  uint maxCoarseLength; // longest coarse-tile list wanted this frame
+  uint maxListLength;   // longest tile/cluster list wanted this frame
+  uint entries;         // tile/cluster list entries written
   uint overflow;        // 1 when any list was cut short
-  uint maxListLength;   // longest single list this frame
 };
 
 #ifdef __cplusplus

@@ -8,6 +8,10 @@ namespace unilight::techniques {
 std::unique_ptr<Technique> createVertexTechnique();
 std::unique_ptr<Technique> createNormalMapTechnique();
 std::unique_ptr<Technique> createUnifiedTechnique();
+std::unique_ptr<Technique> createUnifiedCulledTechnique();
+std::unique_ptr<Technique> createTiledTechnique();
+std::unique_ptr<Technique> createClusteredTechnique();
+std::unique_ptr<Technique> createDeferredTechnique();
 
 const std::vector<TechniqueInfo>& registry() {
   static const std::vector<TechniqueInfo> kTechniques = {
@@ -17,6 +21,15 @@ const std::vector<TechniqueInfo>& registry() {
        false, createNormalMapTechnique},
       {"unified", "the article's unified per-pixel loop over every light in one pass (brute force)",
        false, createUnifiedTechnique},
+      {"unified-culled", "the unified loop over per-object light lists culled on the CPU against each draw's bounds",
+       true, createUnifiedCulledTechnique},
+      {"tiled", "Forward+: depth pre-pass, lights culled per 16x16 tile (depth bounds, 2.5D mask) in compute",
+       true, createTiledTechnique},
+      {"clustered", "lights culled per 32x32 tile x 24 exponential depth slices in compute; no depth pre-pass",
+       true, createClusteredTechnique},
+      {"deferred", "G-buffer raster, then tiled culling and all lighting in compute (the fast path where "
+                   "fragment units are scarce)",
+       true, createDeferredTechnique},
   };
   return kTechniques;
 }
@@ -42,9 +55,10 @@ void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
 }
 
 void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
-                     gs::DrawConstants base) {
+                     gs::DrawConstants base, std::span<const glm::uvec2> perDrawLights) {
   uint32_t boundMaterial = UINT32_MAX;
-  for (const DrawChunk& d : ctx.scene->draws) {
+  for (size_t i = 0; i < ctx.scene->draws.size(); ++i) {
+    const DrawChunk& d = ctx.scene->draws[i];
     if (d.material != boundMaterial) {
       VkDescriptorSet set = (*ctx.materialSets)[d.material].set();
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, UL_MATERIAL_SET, 1, &set, 0, nullptr);
@@ -52,6 +66,10 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
     }
     gs::DrawConstants pc = base;
     pc.materialIndex = d.material;
+    if (!perDrawLights.empty()) {
+      pc.firstLight = perDrawLights[i].x;
+      pc.lightCount = perDrawLights[i].y;
+    }
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(pc), &pc);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, 0, 0);
@@ -60,12 +78,23 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
 
 void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
                        bool clearDepth, bool withColor) {
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = ctx.hdr->view();
-  color.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
-  color.loadOp = clearColor ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+  VkImageView hdr = ctx.hdr->view();
+  beginRendering(cmd, ctx, withColor ? std::span<const VkImageView>(&hdr, 1) : std::span<const VkImageView>(),
+                 clearColor, clearDepth);
+}
+
+void beginRendering(VkCommandBuffer cmd, const RenderContext& ctx, std::span<const VkImageView> colors,
+                    bool clear, bool clearDepth) {
+  std::vector<VkRenderingAttachmentInfo> colorInfos;
+  for (VkImageView view : colors) {
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = view;
+    color.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+    color.loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+    colorInfos.push_back(color);
+  }
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = ctx.depth->view();
   depth.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
@@ -75,11 +104,29 @@ void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clear
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, ctx.extent()};
   ri.layerCount = 1;
-  ri.colorAttachmentCount = withColor ? 1 : 0;
-  ri.pColorAttachments = &color;
+  ri.colorAttachmentCount = uint32_t(colorInfos.size());
+  ri.pColorAttachments = colorInfos.data();
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
   setViewportAndScissor(cmd, ctx.extent());
+}
+
+gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                std::span<const uint32_t> fragmentShader,
+                                std::vector<gpu::SpecializationValue> specialization,
+                                std::vector<VkFormat> colorFormats, bool depthWrite,
+                                VkCompareOp depthCompare, bool additiveBlend) {
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertexShader = vertexShader;
+  desc.fragmentShader = fragmentShader;
+  desc.specialization = std::move(specialization);
+  desc.colorFormats = std::move(colorFormats);
+  desc.depthFormat = ctx.depthFormat;
+  desc.depthWrite = depthWrite;
+  desc.depthCompare = depthCompare;
+  desc.additiveBlend = additiveBlend;
+  const auto sets = ctx.rasterSetLayouts();
+  return gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
 }
 
 }  // namespace unilight::techniques

@@ -219,9 +219,10 @@ void TechniqueRenderer::createTargets() {
       {UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
       {UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
       {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kAllStages},
-      {UL_BINDING_COARSE_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_COARSE_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
   };
   globalSet_ = gpu::DescriptorSet(device_, global);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -240,11 +241,11 @@ void TechniqueRenderer::createTargets() {
                    materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
   for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
-                     UL_BINDING_COARSE_GRID, UL_BINDING_TILE_DEPTH})
+                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH})
     globalSet_.writeBuffer(b, kBuf, dummy_.handle());
   globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
   globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  for (uint32_t b : {UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL})
+  for (uint32_t b : {UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL, UL_BINDING_GBUFFER_POSITION})
     globalSet_.writeImage(b, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
   globalSet_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, hdr_.view(),
                         VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
@@ -327,8 +328,8 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   const uint32_t tilesY = (options_.height + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
   f.counts = glm::uvec4(ctx_.lightCount, tilesX, tilesY, UL_CLUSTER_SLICES);
   f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u,
-                       (tilesX + UL_COARSE_TILE_FACTOR - 1) / UL_COARSE_TILE_FACTOR,
-                       (tilesY + UL_COARSE_TILE_FACTOR - 1) / UL_COARSE_TILE_FACTOR, 0u);
+                       (options_.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE,
+                       (options_.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE, 0u);
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,8 +92,18 @@ const TechniqueInfo* findTechnique(const std::string& name);
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx);
 // Draws every chunk of the scene: its material's set bound and its index in the push constants.
+// perDrawLights, if given, holds each draw's (first light, light count) for the push constants.
 void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
-                     gs::DrawConstants base);
+                     gs::DrawConstants base, std::span<const glm::uvec2> perDrawLights = {});
+// Begins dynamic rendering into the given colour targets (GENERAL layout) and the depth buffer.
+void beginRendering(VkCommandBuffer cmd, const RenderContext& ctx, std::span<const VkImageView> colors,
+                    bool clear, bool clearDepth);
+// A graphics pipeline of the scene's vertex layout with the raster set layouts.
+gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                std::span<const uint32_t> fragmentShader,
+                                std::vector<gpu::SpecializationValue> specialization,
+                                std::vector<VkFormat> colorFormats, bool depthWrite,
+                                VkCompareOp depthCompare, bool additiveBlend = false);
 // Begins dynamic rendering into the HDR target (cleared or loaded) with the depth buffer.
 void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
                        bool clearDepth, bool withColor = true);

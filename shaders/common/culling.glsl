@@ -1,0 +1,91 @@
+// Light culling geometry shared by the culling passes and the shading passes that read the
+// lists: view-space depth from reverse-Z, tile rays, and the conservative sphere tests.
+#ifndef UNILIGHT_CULLING_GLSL
+#define UNILIGHT_CULLING_GLSL
+
+layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) buffer ListBlock { uint lightLists[]; };
+layout(std430, set = 0, binding = UL_BINDING_LIGHT_GRID) buffer GridBlock { uint lightListCounts[]; };
+layout(std430, set = 0, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
+layout(std430, set = 0, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
+// Fine tiles' TileDepth (4 uints each), then coarse minimum, then coarse maximum depth bits.
+layout(std430, set = 0, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };
+
+// View-space depth (positive, metres) of a pixel centre with reverse-Z depth value d.
+float viewDepthFromDepth(vec2 pixelCentre, float d) {
+  vec2 ndc = pixelCentre * frame.viewport.zw * 2.0 - 1.0;
+  vec4 v = frame.viewFromClip * vec4(ndc, d, 1.0);
+  return -v.z / v.w;
+}
+
+// View-space position of a pixel centre with reverse-Z depth d.
+vec3 viewPositionFromDepth(vec2 pixelCentre, float d) {
+  vec2 ndc = pixelCentre * frame.viewport.zw * 2.0 - 1.0;
+  vec4 v = frame.viewFromClip * vec4(ndc, d, 1.0);
+  return v.xyz / v.w;
+}
+
+// The view-space ray through a pixel position, scaled to view depth 1.
+vec3 viewRayAt(vec2 pixel) {
+  vec2 ndc = pixel * frame.viewport.zw * 2.0 - 1.0;
+  vec4 v = frame.viewFromClip * vec4(ndc, 0.5, 1.0);
+  vec3 p = v.xyz / v.w;
+  return p / -p.z;
+}
+
+// A light's sphere, grown a little so rounding between the culling and shading passes (depth
+// reconstruction vs interpolated positions) can never drop a light that touches a pixel.
+vec4 cullingSphere(GpuPointLight l) {
+  vec3 c = (frame.viewFromWorld * vec4(l.positionRange.xyz, 1.0)).xyz;
+  float r = l.positionRange.w;
+  r = r * 1.001 + 1e-4 * abs(c.z) + 1e-5;
+  return vec4(c, r);
+}
+
+// Sphere vs the sub-frustum of screen rectangle [p0, p1] (pixels) between view depths z0..z1,
+// tested against the sub-frustum's view-space bounding box: conservative (never misses).
+bool sphereTouchesTileBox(vec4 s, vec2 p0, vec2 p1, float z0, float z1) {
+  vec3 r00 = viewRayAt(p0), r11 = viewRayAt(p1);
+  vec3 r01 = viewRayAt(vec2(p0.x, p1.y)), r10 = viewRayAt(vec2(p1.x, p0.y));
+  vec3 lo = min(min(r00, r11), min(r01, r10));
+  vec3 hi = max(max(r00, r11), max(r01, r10));
+  vec3 boxMin = min(lo * z0, lo * z1), boxMax = max(hi * z0, hi * z1);
+  boxMin.z = -z1;
+  boxMax.z = -z0;
+  vec3 q = clamp(s.xyz, boxMin, boxMax) - s.xyz;
+  return dot(q, q) < s.w * s.w;
+}
+
+// Sphere vs the four side planes through the eye and the edges of [p0, p1], and the depth range.
+bool sphereTouchesFrustum(vec4 s, vec2 p0, vec2 p1, float z0, float z1) {
+  float z = -s.z;
+  if (z + s.w < z0 || z - s.w > z1) return false;
+  vec3 a = viewRayAt(p0), b = viewRayAt(vec2(p1.x, p0.y)), c = viewRayAt(p1), d = viewRayAt(vec2(p0.x, p1.y));
+  vec3 centre = (a + b + c + d) * 0.25;
+  vec3 edges[5] = vec3[5](a, b, c, d, a);
+  for (int i = 0; i < 4; ++i) {
+    vec3 n = normalize(cross(edges[i], edges[i + 1]));
+    if (dot(n, centre) < 0.0) n = -n;  // point the plane's normal into the frustum
+    if (dot(n, s.xyz) < -s.w) return false;
+  }
+  return true;
+}
+
+// Depth slice bounds of clustered shading: exponential between near and far.
+float sliceNear(uint slice) { return frame.clusterDepth.y * exp(float(slice) * frame.clusterDepth.x); }
+uint sliceOfDepth(float z) {
+  float s = log(max(z, frame.clusterDepth.y) / frame.clusterDepth.y) * frame.clusterDepth.z;
+  return min(uint(max(s, 0.0)), uint(UL_CLUSTER_SLICES - 1));
+}
+
+// 2.5D culling: the depth bins of [z0, z1] within a tile's [zMin, zMax].
+uint depthBinOf(float z, float zMin, float zMax) {
+  float t = (z - zMin) / max(zMax - zMin, 1e-6);
+  return uint(clamp(int(floor(t * float(UL_DEPTH_MASK_BINS))), 0, UL_DEPTH_MASK_BINS - 1));
+}
+uint depthMaskOfRange(float z0, float z1, float zMin, float zMax) {
+  uint b0 = depthBinOf(z0, zMin, zMax), b1 = depthBinOf(z1, zMin, zMax);
+  uint width = b1 - b0 + 1u;
+  return width >= 32u ? 0xFFFFFFFFu : (((1u << width) - 1u) << b0);
+}
+
+#endif

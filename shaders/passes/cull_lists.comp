@@ -1,0 +1,62 @@
+#version 460
+// Fine culling: one workgroup per tile (tiled, deferred: 16 px, bounded by the tile's depth and
+// its 2.5D depth mask) or per cluster (clustered: 32 px x exponential depth slice). It tests only
+// its coarse tile's list against the tile's view-space box and writes the passing lights in order.
+#include "lighting.glsl"
+#include "culling.glsl"
+#include "ordered_append.glsl"
+
+layout(local_size_x = UL_CULL_WORKGROUP) in;
+layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
+
+void main() {
+  uvec3 id = gl_WorkGroupID;  // x, y: tile, z: depth slice
+  uint cluster = (id.z * frame.cullGrid.y + id.y) * frame.cullGrid.x + id.x;
+  uint tileSize = frame.cullGrid.w;
+  vec2 p0 = vec2(id.xy * tileSize);
+  vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
+  float z0, z1;
+  uint tileMask = 0xFFFFFFFFu;
+  if (kCullMode == 0u) {
+    uint tile = id.y * frame.cullGrid.x + id.x;
+    z0 = uintBitsToFloat(tileDepthData[tile * 4u + 0u]);
+    z1 = uintBitsToFloat(tileDepthData[tile * 4u + 1u]);
+    tileMask = tileDepthData[tile * 4u + 2u];
+  } else {
+    z0 = sliceNear(id.z);
+    z1 = id.z + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(id.z + 1u);
+    if (id.z == 0u) z0 = 0.0;
+  }
+  uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uvec2 coarseXY = id.xy * tileSize / uint(UL_COARSE_TILE_SIZE);
+  uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
+  uint coarseCount = coarseData[coarse];
+  uint coarseBase = coarseTiles + coarse * frame.cullCapacity.x;
+
+  if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
+  barrier();
+  uint capacity = frame.cullCapacity.y;
+  uint listBase = cluster * capacity;
+  bool empty = z0 > z1;
+  for (uint first = 0u; first < coarseCount && !empty; first += gl_NumSubgroups * gl_SubgroupSize) {
+    uint k = first + stepLane();
+    uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
+    bool passes = false;
+    if (k < coarseCount) {
+      vec4 s = cullingSphere(lights[i]);
+      passes = sphereTouchesTileBox(s, p0, p1, z0, z1);
+      if (passes && kCullMode == 0u)
+        passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
+    }
+    uint slot = orderedAppend(passes);
+    if (passes && slot < capacity) lightLists[listBase + slot] = i;
+  }
+  barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    uint n = min(sListLength, capacity);
+    lightListCounts[cluster] = n;
+    atomicMax(listState.maxListLength, sListLength);
+    atomicAdd(listState.entries, n);
+    if (sListLength > capacity) atomicMax(listState.overflow, 1u);
+  }
+}

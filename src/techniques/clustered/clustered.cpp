@@ -1,0 +1,46 @@
+// clustered — screen tiles of 32x32 pixels x 24 exponential depth slices. Compute assigns lights
+// to clusters (coarse tiles first, then each cluster's view-space box) with no depth pre-pass;
+// the forward pass finds its pixel's cluster from its view depth and loops over that list.
+// Shares its fragment shader with tiled (src/techniques/tiled/culled_forward.frag, mode 1).
+#include "embedded_shaders.h"
+#include "techniques/light_culler.h"
+
+namespace unilight::techniques {
+namespace {
+
+class ClusteredTechnique final : public Technique {
+ public:
+  void create(RenderContext& ctx) override {
+    culler_.create(ctx, CullMode::Clusters);
+    forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
+                                 {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
+                                 {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+  }
+
+  void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    culler_.record(recorder.beginPass("cull"), ctx);
+    VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
+    VkDescriptorSet set = ctx.globalSet->set();
+    beginHdrRendering(cmd, ctx, true, true);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.layout(), 0, 1, &set, 0, nullptr);
+    bindSceneGeometry(cmd, ctx);
+    drawSceneChunks(cmd, ctx, forward_.layout(), {});
+    vkCmdEndRendering(cmd);
+  }
+
+  bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override { return culler_.memoryUsage(); }
+
+ private:
+  LightCuller culler_;
+  gpu::Pipeline forward_;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> createClusteredTechnique() { return std::make_unique<ClusteredTechnique>(); }
+
+}  // namespace unilight::techniques

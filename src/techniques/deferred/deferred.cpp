@@ -1,0 +1,85 @@
+// deferred — raster writes a G-buffer (albedo + shininess, world normal + specular strength,
+// world position, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled does); a
+// compute pass then does all the per-pixel lighting, one workgroup per tile with the tile's
+// lights staged in shared memory. On GPUs whose fragment units are a small slice of the chip
+// (the H100's are on 2 of 66 TPCs) this keeps the light loop on every SM.
+#include "embedded_shaders.h"
+#include "techniques/light_culler.h"
+
+namespace unilight::techniques {
+namespace {
+
+class DeferredTechnique final : public Technique {
+ public:
+  void create(RenderContext& ctx) override {
+    gpu::Device& device = *ctx.device;
+    gpu::ImageDesc desc{ctx.options.width, ctx.options.height, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+    albedo_ = gpu::Image(device, desc, "G-buffer albedo");
+    normal_ = gpu::Image(device, desc, "G-buffer normal");
+    gpu::ImageDesc positionDesc = desc;
+    positionDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    position_ = gpu::Image(device, positionDesc, "G-buffer position");
+    VkCommandBuffer cmd = device.beginOneShot();
+    for (gpu::Image* img : {&albedo_, &normal_, &position_})
+      gpu::imageBarrier(cmd, img->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                        VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                        VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    device.submitOneShot(cmd);
+    sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                              albedo_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                              normal_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                              position_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+
+    culler_.create(ctx, CullMode::TilesWithDepth);
+    gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
+                                 {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
+    VkDescriptorSetLayout sets[] = {ctx.globalSet->layout()};
+    lighting_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, sets, 0,
+                              {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+  }
+
+  void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    VkDescriptorSet set = ctx.globalSet->set();
+    VkCommandBuffer cmd = recorder.beginPass("raster");  // G-buffer
+    VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view()};
+    beginRendering(cmd, ctx, targets, true, true);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbuffer_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbuffer_.layout(), 0, 1, &set, 0, nullptr);
+    bindSceneGeometry(cmd, ctx);
+    drawSceneChunks(cmd, ctx, gbuffer_.layout(), {});
+    vkCmdEndRendering(cmd);
+
+    culler_.record(recorder.beginPass("cull"), ctx);
+
+    cmd = recorder.beginPass("lighting");
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
+  }
+
+  bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
+    auto m = culler_.memoryUsage();
+    m.push_back({"G-buffer", albedo_.bytes() + normal_.bytes() + position_.bytes()});
+    return m;
+  }
+
+ private:
+  LightCuller culler_;
+  gpu::Image albedo_, normal_, position_;
+  gpu::Sampler sampler_;
+  gpu::Pipeline gbuffer_, lighting_;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> createDeferredTechnique() { return std::make_unique<DeferredTechnique>(); }
+
+}  // namespace unilight::techniques

@@ -1,0 +1,58 @@
+#version 460
+// deferred, lighting half: all per-pixel lighting in compute, one 16x16 workgroup per tile. The
+// tile's list is staged through shared memory UL_SHADE_BATCH lights at a time, so each light is
+// read from memory once per tile and evaluated by all 256 pixels from on-chip storage.
+#include "lighting.glsl"
+#include "culling.glsl"
+#include "light_lists.glsl"
+
+layout(local_size_x = UL_TILE_SIZE, local_size_y = UL_TILE_SIZE) in;
+layout(set = 0, binding = UL_BINDING_DEPTH) uniform sampler2D depthImage;
+layout(set = 0, binding = UL_BINDING_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
+layout(set = 0, binding = UL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
+layout(set = 0, binding = UL_BINDING_GBUFFER_POSITION) uniform sampler2D gbufferPosition;
+layout(set = 0, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
+
+shared GpuPointLight sLights[UL_SHADE_BATCH];
+
+void main() {
+  uvec2 pixel = gl_GlobalInvocationID.xy;
+  bool inside = pixel.x < uint(frame.viewport.x) && pixel.y < uint(frame.viewport.y);
+  float d = inside ? texelFetch(depthImage, ivec2(pixel), 0).r : 0.0;
+  bool covered = d > 0.0;
+  vec3 P = vec3(0.0), N = vec3(0.0, 0.0, 1.0), V = vec3(0.0, 0.0, 1.0), albedo = vec3(0.0);
+  float shininess = 1.0, specularStrength = 0.0;
+  if (covered) {
+    P = texelFetch(gbufferPosition, ivec2(pixel), 0).xyz;
+    vec4 a = texelFetch(gbufferAlbedo, ivec2(pixel), 0);
+    vec4 n = texelFetch(gbufferNormal, ivec2(pixel), 0);
+    albedo = a.rgb;
+    shininess = a.a;
+    N = normalize(n.xyz);
+    specularStrength = n.w;
+    V = normalize(frame.cameraPosition.xyz - P);
+  }
+  uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
+  uint count = lightListCounts[list];
+  uint base = list * frame.cullCapacity.y;
+  bool spec = specularEnabled();
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
+    uint k = first + gl_LocalInvocationIndex;
+    if (k < count) sLights[gl_LocalInvocationIndex] = lights[lightLists[base + k]];
+    barrier();
+    uint batch = min(uint(UL_SHADE_BATCH), count - first);
+    if (covered) {
+      for (uint j = 0u; j < batch; ++j) {
+        GpuPointLight l = sLights[j];
+        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
+                             l.positionRange.w, spec, shininess, diffuse, specularSum);
+      }
+    }
+    barrier();
+  }
+  if (!inside) return;
+  recordLightCount(pixel, covered ? count : 0u);
+  vec3 c = covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);
+  imageStore(hdrOut, ivec2(pixel), vec4(c, 1.0));
+}

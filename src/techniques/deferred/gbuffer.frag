@@ -1,0 +1,20 @@
+#version 460
+// deferred, raster half: the G-buffer. The fragment shader only samples the material and takes
+// the normal map's normal to world space; no light is touched here.
+#include "lighting.glsl"
+#include "draw_constants.glsl"
+#include "surface_varyings.glsl"
+#include "surface_fragment.glsl"
+
+layout(location = 0) out vec4 outAlbedo;  // rgb: albedo, a: shininess
+layout(location = 1) out vec4 outNormal;  // xyz: world normal, w: specular strength
+// The interpolated world position, kept exactly: a position rebuilt from depth differs in the
+// last bits, which moves a pixel across a light's range cut-off now and then.
+layout(location = 2) out vec4 outPosition;
+
+void main() {
+  SurfacePoint s = surfacePoint();
+  outAlbedo = vec4(s.albedo, s.shininess);
+  outNormal = vec4(s.N, s.specularStrength);
+  outPosition = vec4(s.P, 1.0);
+}

@@ -1,0 +1,28 @@
+#version 460
+// Forward shading over culled lists (tiled: the pixel's 16x16 tile; clustered: its 32x32 tile x
+// depth slice). The loop is the unified loop, over the pixel's list instead of every light.
+#include "lighting.glsl"
+#include "culling.glsl"
+#include "light_lists.glsl"
+#include "draw_constants.glsl"
+#include "surface_varyings.glsl"
+#include "surface_fragment.glsl"
+
+layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
+// Occluded fragments must not run: the light-count view writes from here.
+layout(early_fragment_tests) in;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  SurfacePoint s = surfacePoint();
+  uvec2 pixel = uvec2(gl_FragCoord.xy);
+  float viewDepth = -(frame.viewFromWorld * vec4(s.P, 1.0)).z;
+  uint list = listIndexOf(pixel, viewDepth, kCullMode == 1u);
+  uint count = lightListCounts[list];
+  uint base = list * frame.cullCapacity.y;
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  for (uint k = 0u; k < count; ++k)
+    accumulateLightWorld(lightLists[base + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
+  recordLightCount(pixel, count);
+  outColor = vec4(composeSurface(s.albedo, frame.shading.x, diffuse, specularSum, s.specularStrength), 1.0);
+}

@@ -1,0 +1,83 @@
+// unified-culled — the classic optimization of the single-pass loop: per-object light lists on
+// the CPU. Each draw chunk keeps only the lights whose range sphere touches its bounding box;
+// the lists are uploaded every frame and the fragment shader loops over its draw's list.
+#include <cstring>
+
+#include "core/culling_reference.h"
+#include "embedded_shaders.h"
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+class UnifiedCulledTechnique final : public Technique {
+ public:
+  void create(RenderContext& ctx) override {
+    pipeline_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
+                                  {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}}, {ctx.hdrFormat}, true,
+                                  VK_COMPARE_OP_GREATER);
+  }
+
+  // Host work: test every light against every chunk's box, in light order.
+  void prepare(RenderContext& ctx) override {
+    const auto& draws = ctx.scene->draws;
+    drawLights_.resize(draws.size());
+    lists_.clear();
+    for (size_t d = 0; d < draws.size(); ++d) {
+      uint32_t first = uint32_t(lists_.size());
+      core::appendLightsTouchingBox(draws[d].bounds, ctx.frameLights, ctx.lightCount, lists_);
+      drawLights_[d] = glm::uvec2(first, uint32_t(lists_.size()) - first);
+    }
+    if (lists_.empty()) lists_.push_back(0);
+    size_t bytes = lists_.size() * sizeof(uint32_t);
+    if (!staging_ || staging_.size() < bytes) {
+      size_t capacity = std::max<size_t>(bytes * 3 / 2, 4096);
+      if (staging_) ctx.device->waitIdle();
+      staging_ = gpu::Buffer(*ctx.device, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
+                             "per-chunk light lists staging");
+      lists_gpu_ = gpu::Buffer(*ctx.device, capacity, kStorage, gpu::MemoryUse::DeviceLocal, "per-chunk light lists");
+      ctx.globalSet->writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists_gpu_.handle());
+    }
+    std::memcpy(staging_.mapped(), lists_.data(), bytes);
+    uploadBytes_ = bytes;
+  }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    VkCommandBuffer cmd = recorder.beginPass("cull");  // the CPU's lists, uploaded
+    VkBufferCopy region{0, 0, uploadBytes_};
+    vkCmdCopyBuffer(cmd, staging_.handle(), lists_gpu_.handle(), 1, &region);
+
+    cmd = recorder.beginPass("raster+lighting");
+    VkDescriptorSet set = ctx.globalSet->set();
+    beginHdrRendering(cmd, ctx, true, true);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
+    bindSceneGeometry(cmd, ctx);
+    drawSceneChunks(cmd, ctx, pipeline_.layout(), {}, drawLights_);
+    vkCmdEndRendering(cmd);
+  }
+
+  bool finishFrame(RenderContext&, FrameStats& stats) override {
+    stats.listEntries = lists_.size();
+    return false;
+  }
+
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
+    return {{"per-chunk light lists (device + staging)", lists_gpu_.size() + staging_.size()}};
+  }
+
+ private:
+  gpu::Pipeline pipeline_;
+  std::vector<uint32_t> lists_;
+  std::vector<glm::uvec2> drawLights_;
+  gpu::Buffer staging_, lists_gpu_;
+  size_t uploadBytes_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> createUnifiedCulledTechnique() { return std::make_unique<UnifiedCulledTechnique>(); }
+
+}  // namespace unilight::techniques

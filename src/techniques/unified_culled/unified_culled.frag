@@ -1,0 +1,26 @@
+#version 460
+// unified-culled: the unified loop over this draw's own light list, which the CPU built from the
+// lights whose range sphere touches the draw's bounding box.
+#include "lighting.glsl"
+#include "draw_constants.glsl"
+#include "surface_varyings.glsl"
+#include "surface_fragment.glsl"
+
+layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) readonly buffer ListBlock { uint chunkLightLists[]; };
+layout(constant_id = UL_SPEC_COUNT_LIGHTS) const uint kCountLights = 0u;
+layout(std430, set = 0, binding = UL_BINDING_LIGHT_COUNT) buffer CountBlock { uint lightCounts[]; };
+// Occluded fragments must not run: the light-count view writes from here.
+layout(early_fragment_tests) in;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  SurfacePoint s = surfacePoint();
+  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  for (uint k = 0u; k < draw.lightCount; ++k)
+    accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
+  if (kCountLights != 0u) {
+    uvec2 pixel = uvec2(gl_FragCoord.xy);
+    lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
+  }
+  outColor = vec4(composeSurface(s.albedo, frame.shading.x, diffuse, specularSum, s.specularStrength), 1.0);
+}
