@@ -722,11 +722,12 @@ LightSet punctualLights(const tinygltf::Model& model, const std::vector<NodeInst
     auto it = extensions.find("KHR_lights_punctual");
     if (it == extensions.end() || !it->second.IsObject()) continue;
     const tinygltf::Value& value = it->second.Get("light");
-    if (!value.IsNumber()) failFile(fileName, fmt::format("node {}: KHR_lights_punctual has no light index", instance.node));
-    int index = value.GetNumberAsInt();
-    if (index < 0 || size_t(index) >= model.lights.size())
-      failFile(fileName, fmt::format("node {}: light {} does not exist ({} lights)", instance.node,
-                                     index, model.lights.size()));
+    // tinygltf keeps integers as int; a real must be converted here, range-checked first.
+    double number = value.IsNumber() ? value.GetNumberAsDouble() : -1.0;
+    if (!(number >= 0.0 && number < double(model.lights.size())) || number != std::floor(number))
+      failFile(fileName, fmt::format("node {}: KHR_lights_punctual light index is not one of the {} "
+                                     "lights", instance.node, model.lights.size()));
+    auto index = int(number);
     const tinygltf::Light& source = model.lights[size_t(index)];
     if (source.type == "spot") { ++spot; continue; }
     if (source.type == "directional") { ++directional; continue; }
