@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#if __has_include("unilight/loaders.h") && !defined(UNILIGHT_NO_LOADERS)
+#if __has_include("unilight/loaders.h")
 #include "unilight/loaders.h"
 #define UNILIGHT_HAVE_LOADERS 1
 #endif

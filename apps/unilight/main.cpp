@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli_common.h"
+#include "bench_command.h"
 #include "render_command.h"
 
 using namespace unilight;
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::RenderOptions render;
   cli::addRenderCommand(app, render);
+  cli::BenchOptions bench;
+  cli::addBenchCommand(app, bench);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
   CLI::App* compare = app.add_subcommand("compare", "compare two PNGs channel by channel");
   std::string compareA, compareB, compareDiff;
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
+    if (app.got_subcommand("bench")) return cli::runBench(bench);
     if (compare->parsed()) return cli::runCompare(compareA, compareB, compareTolerance, compareDiff);
   } catch (const Error& e) {
     std::cerr << "unilight: error: " << e.what() << "\n";
