@@ -15,10 +15,11 @@ constexpr uint32_t kWidth = 128, kHeight = 96;
 constexpr float kQuadSize = 4.0f;
 constexpr uint32_t kTessellation = 12;  // 13 x 13 vertices: >= 100 of them inside the image
 
-Camera analyticCamera() {
+// Looking down at the quad, obliquely; straightDown takes renderer.cpp's other 'up' branch.
+Camera analyticCamera(bool straightDown = false) {
   Camera c;
-  c.position = {0.0f, 3.5f, 2.0f};
-  c.target = {0.0f, 0.0f, 0.0f};
+  c.position = straightDown ? glm::vec3(0.2f, 4.0f, 0.1f) : glm::vec3(0.0f, 3.5f, 2.0f);
+  c.target = straightDown ? glm::vec3(0.2f, 0.0f, 0.1f) : glm::vec3(0.0f);
   c.fovYDegrees = 60.0f;
   c.nearPlane = 0.1f;
   return c;
@@ -62,9 +63,10 @@ struct Mismatch {
 struct AnalyticCase {
   std::string technique;
   bool specular;
+  bool straightDown = false;
 };
 void PrintTo(const AnalyticCase& c, std::ostream* os) {
-  *os << c.technique << (c.specular ? " with specular" : " diffuse");
+  *os << c.technique << (c.specular ? " with specular" : " diffuse") << (c.straightDown ? ", straight down" : "");
 }
 
 class AnalyticTest : public GpuTest, public ::testing::WithParamInterface<AnalyticCase> {};
@@ -73,7 +75,7 @@ class AnalyticTest : public GpuTest, public ::testing::WithParamInterface<Analyt
 TEST_P(AnalyticTest, PerPixelTechniqueMatchesEquation) {
   const AnalyticCase& tc = GetParam();
   const Scene scene = core::makeFlatQuadScene(kQuadSize, kTessellation);
-  const Camera camera = analyticCamera();
+  const Camera camera = analyticCamera(tc.straightDown);
   const LightSet lights = oneStaticLight();
   RendererOptions ro{.technique = tc.technique, .width = kWidth, .height = kHeight,
                      .specular = tc.specular, .ambient = 0.0f, .exposure = 1.0f};
@@ -105,9 +107,11 @@ TEST_P(AnalyticTest, PerPixelTechniqueMatchesEquation) {
 
 INSTANTIATE_TEST_SUITE_P(Techniques, AnalyticTest,
                          ::testing::Values(AnalyticCase{"unified", false}, AnalyticCase{"normalmap", false},
-                                           AnalyticCase{"unified", true}),
+                                           AnalyticCase{"unified", true}, AnalyticCase{"unified", false, true},
+                                           AnalyticCase{"normalmap", false, true}, AnalyticCase{"unified", true, true}),
                          [](const auto& info) {
-                           return info.param.technique + (info.param.specular ? "_specular" : "_diffuse");
+                           return info.param.technique + (info.param.specular ? "_specular" : "_diffuse") +
+                                  (info.param.straightDown ? "_straightDown" : "");
                          });
 
 // vertex: the equation is evaluated at the vertices (vertex normal, no normal map) and the

@@ -15,8 +15,13 @@ constexpr uint32_t kWidth = 96, kHeight = 64;
 struct MultipassCase {
   uint32_t lights;
   uint32_t lightsPerPass;
+  float ambient = 0.0f;   // normalmap adds it in the first pass only
+  bool specular = false;
 };
-void PrintTo(const MultipassCase& c, std::ostream* os) { *os << "N = " << c.lights << ", K = " << c.lightsPerPass; }
+void PrintTo(const MultipassCase& c, std::ostream* os) {
+  *os << "N = " << c.lights << ", K = " << c.lightsPerPass << ", ambient " << c.ambient
+      << (c.specular ? ", specular" : "");
+}
 
 class MultipassTest : public GpuTest, public ::testing::WithParamInterface<MultipassCase> {};
 
@@ -33,7 +38,8 @@ TEST_P(MultipassTest, NormalmapPassesMatchUnified) {
   camera.target = {0.0f, 0.0f, -1.0f};
   const double t = 0.75;  // animated lights: both techniques see the same positions
 
-  RendererOptions ro{.technique = "unified", .width = kWidth, .height = kHeight};
+  RendererOptions ro{.technique = "unified", .width = kWidth, .height = kHeight, .specular = tc.specular,
+                     .ambient = tc.ambient};
   ro.lightsPerPass = tc.lightsPerPass;
   const Image unified = render(scene, ro, camera, lights, 1, t);
   ro.technique = "normalmap";
@@ -46,15 +52,19 @@ TEST_P(MultipassTest, NormalmapPassesMatchUnified) {
       tc.lights, tc.lightsPerPass, (tc.lights + tc.lightsPerPass - 1) / tc.lightsPerPass, worst, wx,
       wy, str(glm::u8vec3(pixelAt(unified, wx, wy))), str(glm::u8vec3(pixelAt(normalmap, wx, wy))));
   // Not vacuous: the quad is lit over a good part of the image.
-  EXPECT_GT(meanBrightness(unified, 0, 0, kWidth, kHeight), 10.0);
+  if (tc.lights > 0 || tc.ambient > 0.0f) EXPECT_GT(meanBrightness(unified, 0, 0, kWidth, kHeight), 10.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(PassCounts, MultipassTest,
                          ::testing::Values(MultipassCase{1, 4}, MultipassCase{4, 4}, MultipassCase{5, 4},
                                            MultipassCase{37, 4}, MultipassCase{3, 3},
-                                           MultipassCase{4, 3}, MultipassCase{37, 3}),
+                                           MultipassCase{4, 3}, MultipassCase{37, 3},
+                                           // Ambient must be added once, not once per pass.
+                                           MultipassCase{0, 4, 0.1f}, MultipassCase{9, 4, 0.1f, true}),
                          [](const auto& info) {
-                           return fmt::format("N{}_K{}", info.param.lights, info.param.lightsPerPass);
+                           return fmt::format("N{}_K{}{}{}", info.param.lights, info.param.lightsPerPass,
+                                              info.param.ambient > 0.0f ? "_ambient" : "",
+                                              info.param.specular ? "_specular" : "");
                          });
 
 }  // namespace

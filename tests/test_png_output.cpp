@@ -119,6 +119,26 @@ TEST(WritePng, EmptyImageThrowsInvalidArgument) {
   EXPECT_TRUE(listDirectory(dir.path()).empty());
 }
 
+// The temporary file must be created fresh (unique name, O_EXCL), never opened through whatever
+// already sits at a predictable name: here a symlink at "<path>.tmp-<pid>", the name writePng
+// uses today, planted as another writer (a second thread, or another user in a shared directory)
+// could. Writing through it would overwrite the file it points to; two threads of one process
+// writing one path would share the same temporary file and could rename a mix of both images.
+TEST(WritePng, DoesNotWriteThroughAnEntryAtItsTemporaryName) {
+  ScratchDir dir;
+  const fs::path path = dir / "image.png";
+  const fs::path victim = dir / "victim.txt";
+  writeFile(victim, "precious");
+  const fs::path planted = dir / ("image.png.tmp-" + std::to_string(::getpid()));
+  fs::create_symlink(victim, planted);
+  try {
+    writePng(gradientImage(8, 8), path.string());
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io) << e.what();  // refusing is fine; clobbering is not
+  }
+  EXPECT_EQ(readFile(victim), "precious") << "writePng wrote the PNG through " << planted;
+}
+
 // ---- CLI -----------------------------------------------------------------------------------------
 
 TEST(CliOutput, SuccessfulRunLeavesOnlyTheImage) {
