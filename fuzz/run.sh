@@ -21,8 +21,8 @@ mkdir -p "$build/corpus" "$build/artifacts"
 rm -f "$build/artifacts/"*
 log="$build/fuzz.log"
 set +e
-"$build/fuzz_gltf_loader" "$build/corpus" "$here/corpus" \
-  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+nice "$build/fuzz_gltf_loader" "$build/corpus" "$here/corpus" \
+  -dict="$here/gltf.dict" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$build/artifacts/" > "$log" 2>&1
 status=$?
 set -e

@@ -16,4 +16,4 @@ target_link_libraries(unilight_loader_tests PRIVATE
   unilight_loaders GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB glm::glm)
 target_compile_definitions(unilight_loader_tests PRIVATE UNILIGHT_ASSETS_DIR="${UNILIGHT_ASSETS_DIR}")
 include(GoogleTest)
-gtest_discover_tests(unilight_loader_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unilight_loader_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

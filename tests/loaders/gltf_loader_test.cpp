@@ -316,5 +316,33 @@ TEST(GltfLoader, NegativeLightIntensityIsAnError) {
   }
 }
 
+TEST(GltfLoader, LightIntensityBeyondFloatIsAnError) {
+  TempDir dir;
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 1e300}}};
+  b.addRootNode(-1, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  std::string path = b.writeGltf(dir);
+  try {
+    loadGltfScene(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidFile);
+    EXPECT_NE(std::string(e.what()).find("intensity inf must be finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GltfLoader, ExtremeAnisotropicScaleKeepsUnitNormals) {
+  // The inverse-transpose of diag(1e20, 1e20, 1e-20) has a 1e20 entry: computed in double, the
+  // normals still come out unit length.
+  TempDir dir;
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["nodes"][0]["scale"] = {1e15, 1e15, 1e-20};
+  Scene scene = loadGltfScene(b.writeGltf(dir));
+  for (const Vertex& v : scene.vertices) {
+    expectNear(v.normal, {0, 0, 1});
+    EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-6f);
+  }
+}
+
 }  // namespace
 }  // namespace unilight

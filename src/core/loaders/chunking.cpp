@@ -21,8 +21,9 @@ void appendChunks(std::span<const Vertex> vertices, std::span<const uint32_t> tr
   maxTriangles = std::max(maxTriangles, 1u);
   std::vector<glm::vec3> centroids(triangleCount);
   for (size_t t = 0; t < triangleCount; ++t)
-    centroids[t] = (vertices[triangles[3 * t]].position + vertices[triangles[3 * t + 1]].position +
-                    vertices[triangles[3 * t + 2]].position) / 3.0f;
+    // Divided first: the sum of three positions near float's limit would overflow.
+    centroids[t] = vertices[triangles[3 * t]].position / 3.0f + vertices[triangles[3 * t + 1]].position / 3.0f +
+                   vertices[triangles[3 * t + 2]].position / 3.0f;
   std::vector<uint32_t> order(triangleCount);
   std::iota(order.begin(), order.end(), 0u);
 

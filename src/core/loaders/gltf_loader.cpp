@@ -519,15 +519,19 @@ struct MaterialSlots {
 void appendInstance(const PrimitiveData& data, const glm::dmat4& worldFromObject,
                     const std::string& where, const GltfLoadOptions& options, const std::string& fileName,
                     Scene& scene, std::vector<uint32_t>& materialTriangles) {
-  const glm::mat4 position(worldFromObject);
+  // In double precision, then narrowed: a file's transform may overflow float on the way.
   const glm::dmat3 linear(worldFromObject);
   const double det = glm::determinant(linear);
-  const glm::mat3 tangentMatrix(linear);
-  const glm::mat3 normalMatrix(glm::transpose(glm::inverse(linear)));
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
   // A mirroring transform turns counter-clockwise triangles clockwise and flips the bitangent.
   const bool mirrored = det < 0.0;
   const bool flat = data.normals.empty();
   const bool fileTangents = !data.tangents.empty() && !options.ignoreFileTangents;
+  // A unit float vector from a double one, or zero when it has no direction (repaired later).
+  auto unit = [](const glm::dvec3& v) {
+    double length = glm::length(v);
+    return length > 0.0 && std::isfinite(length) ? glm::vec3(v / length) : glm::vec3(0.0f);
+  };
 
   // The instance's vertices: as in the file, or one per triangle corner for flat shading.
   std::vector<uint32_t> source;  // file vertex of each output vertex
@@ -551,18 +555,18 @@ void appendInstance(const PrimitiveData& data, const glm::dmat4& worldFromObject
   std::vector<glm::vec3> positions(count), normals(count);
   std::vector<glm::vec2> uvs;
   for (size_t i = 0; i < count; ++i) {
-    positions[i] = glm::vec3(position * glm::vec4(data.positions[source[i]], 1.0f));
-    if (!std::isfinite(positions[i].x) || !std::isfinite(positions[i].y) || !std::isfinite(positions[i].z))
+    positions[i] = narrowToFloat(glm::dvec3(worldFromObject * glm::dvec4(glm::dvec3(data.positions[source[i]]), 1.0)));
+    if (!isFinite(positions[i]))
       failFile(fileName, fmt::format("{}: vertex {} is not finite after the node transform", where, source[i]));
   }
   if (flat) {
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      glm::vec3 p0 = positions[triangles[t]], p1 = positions[triangles[t + 1]], p2 = positions[triangles[t + 2]];
-      glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+      glm::dvec3 p0(positions[triangles[t]]), p1(positions[triangles[t + 1]]), p2(positions[triangles[t + 2]]);
+      glm::vec3 n = unit(glm::cross(p1 - p0, p2 - p0));
       for (int k = 0; k < 3; ++k) normals[triangles[t + size_t(k)]] = n;
     }
   } else {
-    for (size_t i = 0; i < count; ++i) normals[i] = normalMatrix * data.normals[source[i]];
+    for (size_t i = 0; i < count; ++i) normals[i] = unit(normalMatrix * glm::dvec3(data.normals[source[i]]));
   }
   repairNormals(positions, triangles, normals);  // normalizes; rebuilds zero-length ones
   if (!data.uvs.empty()) {
@@ -573,13 +577,12 @@ void appendInstance(const PrimitiveData& data, const glm::dmat4& worldFromObject
   if (fileTangents) {
     for (size_t i = 0; i < count; ++i) {
       glm::vec4 t = data.tangents[source[i]];
-      glm::vec3 n = normals[i];
-      glm::vec3 xyz = tangentMatrix * glm::vec3(t);
-      xyz -= n * glm::dot(n, xyz);  // re-orthonormalize against the transformed normal
-      float length = glm::length(xyz);
-      xyz = length > 1e-12f ? xyz / length : anyPerpendicular(n);
+      glm::dvec3 n(normals[i]);
+      glm::dvec3 xyz = linear * glm::dvec3(t);
+      glm::vec3 tangent = unit(xyz - n * glm::dot(n, xyz));  // re-orthonormalized against the normal
+      if (tangent == glm::vec3(0.0f)) tangent = anyPerpendicular(normals[i]);
       float w = (t.w < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
-      tangents[i] = glm::vec4(xyz, w);
+      tangents[i] = glm::vec4(tangent, w);
     }
   } else {
     computeTangents(positions, normals, uvs, triangles, tangents);
@@ -653,9 +656,9 @@ Material convertMaterial(const tinygltf::Model& model, int index, TextureCache& 
   const tinygltf::NormalTextureInfo& normal = source.normalTexture;
   if (normal.index >= 0) {
     material.normalTexture = textures.get(normal.index, TextureKind::Normal, where + " normalTexture");
-    if (!std::isfinite(normal.scale))
+    if (!std::isfinite(narrowToFloat(normal.scale)))
       failFile(fileName, fmt::format("{}: normalTexture.scale is not finite", where));
-    material.normalScale = float(normal.scale);
+    material.normalScale = narrowToFloat(normal.scale);
     if (normal.texCoord != 0)
       warnings.add(fmt::format("{}: normalTexture uses TEXCOORD_{}; TEXCOORD_0 is used", where, normal.texCoord));
   }
@@ -696,14 +699,18 @@ std::optional<Camera> firstPerspectiveCamera(const tinygltf::Model& model, const
     }
     forward /= length;
     Camera camera;
-    camera.position = glm::vec3(position);
-    camera.fovYDegrees = float(glm::degrees(p.yfov));
-    camera.nearPlane = float(p.znear);
-    camera.farPlane = float(p.zfar);  // 0: infinite in glTF, fitted to the scene here
+    camera.position = narrowToFloat(position);
+    if (!isFinite(camera.position) || !std::isfinite(camera.nearPlane) || !std::isfinite(camera.farPlane)) {
+      warnings.add(fmt::format("node {}: camera {} is not finite in single precision; skipped", instance.node, index));
+      continue;
+    }
+    camera.fovYDegrees = narrowToFloat(glm::degrees(p.yfov));
+    camera.nearPlane = narrowToFloat(p.znear);
+    camera.farPlane = narrowToFloat(p.zfar);  // 0: infinite in glTF, fitted to the scene here
     // The target only fixes the direction; put it where the view ray passes the scene's centre.
     double distance = glm::dot(glm::dvec3(bounds.center()) - position, forward);
     if (!(distance > p.znear)) distance = std::max<double>(glm::length(bounds.extent()), 1.0);
-    camera.target = glm::vec3(position + forward * distance);
+    camera.target = narrowToFloat(position + forward * distance);
     return camera;
   }
   return std::nullopt;
@@ -736,15 +743,15 @@ LightSet punctualLights(const tinygltf::Model& model, const std::vector<NodeInst
     if (lights.size() >= kMaxLights)
       failFile(fileName, fmt::format("more than {} point lights", kMaxLights));
     PointLight light;
-    light.position = glm::vec3(instance.worldFromNode[3]);
+    light.position = narrowToFloat(glm::dvec3(instance.worldFromNode[3]));
     if (!source.color.empty()) {
       if (source.color.size() != 3 || !allFinite(source.color))
         failFile(fileName, fmt::format("light {}: color must be 3 finite numbers", index));
-      light.color = glm::vec3(float(source.color[0]), float(source.color[1]), float(source.color[2]));
+      light.color = narrowToFloat(glm::dvec3(source.color[0], source.color[1], source.color[2]));
     }
-    light.intensity = float(source.intensity);
+    light.intensity = narrowToFloat(source.intensity);
     light.attenuation = glm::vec3(0.0f, 0.0f, 1.0f);
-    light.range = float(source.range);  // tinygltf: 0 when absent (infinite) -> derived
+    light.range = narrowToFloat(source.range);  // tinygltf: 0 when absent (infinite) -> derived
     try {
       validateLight(light, lights.size());
     } catch (const Error& e) {

@@ -45,7 +45,7 @@ void rejectUnknownKeys(const Json& object, std::initializer_list<const char*> kn
 float number(const Json& value, const std::string& path, const std::string& where) {
   if (!value.is_number())
     failFile(path, fmt::format("{}: expected a number, got {}", where, typeOf(value)));
-  return value.get<float>();
+  return loaders::narrowToFloat(value.get<double>());
 }
 
 glm::vec3 vector3(const Json& value, const std::string& path, const std::string& where) {

@@ -71,7 +71,7 @@ void repairNormals(std::span<const glm::vec3> positions, std::span<const uint32_
   std::vector<size_t> broken;
   for (size_t v = 0; v < normals.size(); ++v) {
     float length = glm::length(normals[v]);
-    if (length > 1e-12f) normals[v] /= length;
+    if (length > 1e-12f && std::isfinite(length)) normals[v] /= length;
     else broken.push_back(v);
   }
   if (broken.empty()) return;
