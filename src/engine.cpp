@@ -41,6 +41,13 @@ bool techniqueIsCulled(const std::string& name) {
   return t && t->culled;
 }
 
+std::string recommendedTechnique(const DeviceInfo&) {
+  // Measured (docs/benchmarks.md): deferred is the fastest culled technique on lavapipe at 2,000
+  // lights and on the H100, where only compute reaches every SM; brute force wins only for a
+  // handful of lights, where every technique is far under a millisecond.
+  return "deferred";
+}
+
 const char* versionString() { return UNILIGHT_VERSION; }
 
 }  // namespace unilight

@@ -117,6 +117,9 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
       ->default_str(o.referenceLightsText);
   cmd->add_option("--coverage", o.referenceCoverageText, "lights touching a surface point (fixed: at the reference count)")
       ->default_str(o.referenceCoverageText);
+  cmd->add_option("--max-brute-force-lights", o.maxBruteForceText,
+                  "skip vertex, normalmap and unified above this many lights (they evaluate every light everywhere)")
+      ->default_str(o.maxBruteForceText);
   cmd->add_flag("--quick", o.quick, "a small sweep for lavapipe: 256x144, 1..10000 lights, 20 frames");
   addSceneOptions(*cmd, o.scene);
 }
@@ -133,6 +136,7 @@ int runBench(BenchOptions o) {
   if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
   const double coverage = parseFloat("--coverage", o.referenceCoverageText);
   if (!(coverage > 0)) throw Error(ErrorKind::InvalidArgument, "--coverage must be > 0");
+  const uint64_t maxBruteForce = parseCount("--max-brute-force-lights", o.maxBruteForceText, kMaxLights);
   const uint64_t referenceLights = std::max<uint64_t>(1, parseCount("--reference-lights", o.referenceLightsText, kMaxLights));
   std::vector<std::string> techniques = o.techniques == "all" ? techniqueNames() : splitList(o.techniques);
   auto known = techniqueNames();
@@ -205,6 +209,8 @@ int runBench(BenchOptions o) {
           SceneOptions so = o.scene;
           so.radiusText = fmt::format("{}", p.radius);
           try {
+            if (!techniqueIsCulled(tech) && n > maxBruteForce)
+              throw Error(ErrorKind::InvalidArgument, fmt::format("skipped: brute force above {} lights", maxBruteForce));
             if (tooSlow[key]) throw Error(ErrorKind::InvalidArgument, "skipped: the previous count took over 2 s a frame");
             LightSet lights = makeLights(so, loaded.scene, n);
             RendererOptions ro;

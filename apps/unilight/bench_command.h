@@ -17,6 +17,7 @@ struct BenchOptions {
   std::string outDir = "out/bench";
   std::string referenceLightsText = "100000";
   std::string referenceCoverageText = "64";
+  std::string maxBruteForceText = "10000";
   bool quick = false;
 };
 

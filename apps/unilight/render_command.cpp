@@ -84,7 +84,10 @@ int runRender(const RenderOptions& o) {
   std::vector<Image> images;
   std::vector<std::string> labels;
   for (std::string name : techniques) {
-    if (name == "auto") name = "unified";  // replaced by the measured pick once culled techniques exist
+    if (name == "auto") {
+      name = recommendedTechnique(dev);
+      std::cout << fmt::format("--technique auto: {} (fastest measured on this kind of device)\n", name);
+    }
     ro.technique = name;
     auto renderer = engine.createRenderer(loaded.scene, ro);
     std::vector<double> frameMs;

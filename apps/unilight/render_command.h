@@ -8,7 +8,7 @@ namespace unilight::cli {
 
 struct RenderOptions {
   SceneOptions scene;
-  std::string technique = "unified";
+  std::string technique = "auto";
   std::string sizeText = "1280x720";
   std::string framesText = "10";
   std::string out = "out/unilight.png";

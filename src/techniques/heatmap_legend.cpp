@@ -18,7 +18,7 @@ void putPixel(Image& img, int x, int y, glm::u8vec3 c) { core::fillRect(img, x, 
 }  // namespace
 
 uint32_t heatmapFullScale(uint32_t lightCount) {
-  return std::bit_ceil(std::clamp(lightCount, 1u, 1024u));
+  return std::bit_ceil(std::clamp(lightCount, 1u, 256u));
 }
 
 void drawHeatmapLegend(Image& img, uint32_t fullScale) {

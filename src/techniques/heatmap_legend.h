@@ -8,7 +8,7 @@
 namespace unilight::techniques {
 
 // The count shown as the top of the scale: the light count rounded up to a power of two,
-// at most 1024 (counts above it show white).
+// at most 256 (counts above it show white).
 uint32_t heatmapFullScale(uint32_t lightCount);
 
 // Draws the bar (0 .. fullScale) with labels along the bottom edge of the image.
