@@ -6,6 +6,7 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
+#include "expect_error.h"
 #include "test_files.h"
 #include "unilight/loaders.h"
 
@@ -300,35 +301,25 @@ TEST(GltfLoader, PunctualPointLightsSpotAndDirectionalSkipped) {
   EXPECT_NE(warnings[0].find("skipped 1 spot and 1 directional"), std::string::npos) << warnings[0];
 }
 
+// A scene whose only light has the given intensity.
+std::string writeLightWithIntensity(const TempDir& dir, double intensity) {
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", intensity}}};
+  b.addRootNode(-1, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  return b.writeGltf(dir);
+}
+
 TEST(GltfLoader, NegativeLightIntensityIsAnError) {
   TempDir dir;
-  GltfBuilder b = GltfBuilder::triangle();
-  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", -1}}};
-  b.addRootNode(-1, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
-  std::string path = b.writeGltf(dir);
-  try {
-    loadGltfScene(path);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::InvalidFile);
-    EXPECT_NE(std::string(e.what()).find(path + ": node 1 (KHR_lights_punctual light 0): light 0: intensity"),
-              std::string::npos) << e.what();
-  }
+  std::string path = writeLightWithIntensity(dir, -1.0);
+  EXPECT_UNILIGHT_ERROR(loadGltfScene(path), ErrorKind::InvalidFile,
+                        {path + ": node 1 (KHR_lights_punctual light 0): light 0: intensity -1"});
 }
 
 TEST(GltfLoader, LightIntensityBeyondFloatIsAnError) {
   TempDir dir;
-  GltfBuilder b = GltfBuilder::triangle();
-  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 1e300}}};
-  b.addRootNode(-1, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
-  std::string path = b.writeGltf(dir);
-  try {
-    loadGltfScene(path);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::InvalidFile);
-    EXPECT_NE(std::string(e.what()).find("intensity inf must be finite"), std::string::npos) << e.what();
-  }
+  std::string path = writeLightWithIntensity(dir, 1e300);
+  EXPECT_UNILIGHT_ERROR(loadGltfScene(path), ErrorKind::InvalidFile, {path, "intensity inf must be finite"});
 }
 
 TEST(GltfLoader, ExtremeAnisotropicScaleKeepsUnitNormals) {

@@ -166,48 +166,40 @@ TEST(GltfMalformed, CountOfTwoToThe31InASmallBuffer) {
   EXPECT_UNILIGHT_ERROR(loadGltfScene(path), kInvalid, {path, "accessor 0", "needs bytes"});
 }
 
-TEST(GltfMalformed, CountOfTwoToThe31WithoutABufferIsRefusedBeforeAllocating) {
-  // A sparse accessor without a buffer view is legal (zeros plus substitutions): its count
-  // costs the file nothing, so only the geometry limit stands between it and a 100 GB allocation.
-  TempDir dir;
+// The triangle with its attributes turned into sparse accessors of 2^31 elements without a
+// buffer view (legal: zeros plus one substituted value) and drawn as one non-indexed strip of
+// 2^31 - 2 triangles. The counts cost the file nothing; only the loader's limits stand between
+// them and a 100 GB allocation.
+GltfBuilder hugeSparseStrip(bool withNormals) {
   GltfBuilder b = GltfBuilder::triangle();
   const uint32_t sparseIndex[] = {0};
-  int indexAccessor = b.addIndices(sparseIndex);
-  int indexView = b.json["accessors"][size_t(indexAccessor)]["bufferView"];
-  for (size_t attribute : {0, 1}) {  // POSITION, NORMAL
-    Json& accessor = b.json["accessors"][attribute];
-    int valueView = accessor["bufferView"];
-    accessor.erase("bufferView");
-    accessor["count"] = uint64_t(1) << 31;
+  int indexView = b.json["accessors"][size_t(b.addIndices(sparseIndex))]["bufferView"];
+  Json attributes = {{"POSITION", 0}};
+  if (withNormals) attributes["NORMAL"] = 1;
+  for (const auto& [name, accessorIndex] : attributes.items()) {
+    Json& accessor = b.json["accessors"][accessorIndex.get<size_t>()];
     accessor["sparse"] = {{"count", 1},
                           {"indices", {{"bufferView", indexView}, {"componentType", 5125}}},
-                          {"values", {{"bufferView", valueView}}}};
+                          {"values", {{"bufferView", accessor["bufferView"]}}}};
+    accessor.erase("bufferView");
+    accessor["count"] = uint64_t(1) << 31;
   }
   Json& primitive = b.json["meshes"][0]["primitives"][0];
-  primitive["attributes"] = {{"POSITION", 0}, {"NORMAL", 1}};
+  primitive["attributes"] = attributes;
   primitive.erase("indices");
-  primitive["mode"] = 5;  // a strip: 2^31 - 2 triangles from 2^31 vertices
-  std::string path = b.writeGltf(dir);
+  primitive["mode"] = 5;
+  return b;
+}
+
+TEST(GltfMalformed, CountOfTwoToThe31WithoutABufferIsRefusedBeforeAllocating) {
+  TempDir dir;
+  std::string path = hugeSparseStrip(/*withNormals=*/true).writeGltf(dir);
   EXPECT_UNILIGHT_ERROR(loadGltfScene(path), kInvalid, {path, "bytes of vertices and indices", "limit"});
 }
 
 TEST(GltfMalformed, FlatShadedMeshOverFourBillionVertices) {
-  TempDir dir;
-  GltfBuilder b = GltfBuilder::triangle();
-  const uint32_t sparseIndex[] = {0};
-  int indexAccessor = b.addIndices(sparseIndex);
-  Json& position = b.json["accessors"][0];
-  position["sparse"] = {{"count", 1},
-                        {"indices", {{"bufferView", b.json["accessors"][size_t(indexAccessor)]["bufferView"]},
-                                     {"componentType", 5125}}},
-                        {"values", {{"bufferView", position["bufferView"]}}}};
-  position.erase("bufferView");
-  position["count"] = uint64_t(1) << 31;
-  Json& primitive = b.json["meshes"][0]["primitives"][0];
-  primitive["attributes"] = {{"POSITION", 0}};  // no normals: 3 vertices per strip triangle
-  primitive.erase("indices");
-  primitive["mode"] = 5;
-  std::string path = b.writeGltf(dir);
+  TempDir dir;  // without normals: 3 vertices per triangle, 3 * (2^31 - 2) in all
+  std::string path = hugeSparseStrip(/*withNormals=*/false).writeGltf(dir);
   EXPECT_UNILIGHT_ERROR(loadGltfScene(path), kInvalid, {path, "mesh 0 has more than 4294967295 vertices"});
 }
 

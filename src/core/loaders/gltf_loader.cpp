@@ -50,7 +50,10 @@ class Warnings {
  public:
   Warnings(std::vector<std::string>* out, const std::string& fileName) : out_(out), fileName_(fileName) {}
   ~Warnings() {
-    if (out_ && dropped_ > 0) warnFile(out_, fileName_, fmt::format("... and {} more warnings", dropped_));
+    try {
+      if (out_ && dropped_ > 0) warnFile(out_, fileName_, fmt::format("... and {} more warnings", dropped_));
+    } catch (...) {  // may run while an Error unwinds; a lost summary line is better than terminate
+    }
   }
   void add(const std::string& what) {
     if (!out_) return;
@@ -124,10 +127,16 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
+// tinygltf's message on one line, and short: it may quote a URI from the file, of any length.
 std::string oneLine(std::string text) {
+  constexpr size_t kMaxChars = 400;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   std::string out;
   for (char c : text) {
+    if (out.size() >= kMaxChars) {
+      out += "...";
+      break;
+    }
     if (c == '\n') out += "; ";
     else out += c;
   }
