@@ -33,6 +33,7 @@ unilight_add_test(test_bad_input test_bad_input.cpp CLI)
 unilight_add_test(test_png_output test_png_output.cpp CLI)
 target_link_libraries(test_png_output PRIVATE PkgConfig::STB)
 unilight_add_test(test_determinism test_determinism.cpp CLI)
+unilight_add_test(test_culled test_culled.cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/loaders/CMakeLists.txt)
   add_subdirectory(loaders)
