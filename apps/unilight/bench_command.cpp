@@ -120,7 +120,7 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   cmd->add_option("--max-brute-force-lights", o.maxBruteForceText,
                   "skip vertex, normalmap and unified above this many lights (they evaluate every light everywhere)")
       ->default_str(o.maxBruteForceText);
-  cmd->add_flag("--quick", o.quick, "a small sweep for lavapipe: 256x144, 1..10000 lights, 20 frames");
+  cmd->add_flag("--quick", o.quick, "a small sweep for lavapipe: 256x144, 1..10000 lights, 10 frames, brute force to 1000 lights");
   addSceneOptions(*cmd, o.scene);
 }
 
@@ -128,8 +128,9 @@ int runBench(BenchOptions o) {
   if (o.quick) {
     o.lightCounts = "1,100,1000,10000";
     o.sizes = "256x144";
-    o.framesText = "20";
-    o.warmupText = "2";
+    o.framesText = "10";
+    o.warmupText = "1";
+    o.maxBruteForceText = "1000";
   }
   const uint64_t frames = parseCount("--frames", o.framesText, 100000);
   const uint64_t warmup = parseCount("--warmup", o.warmupText, 1000);
