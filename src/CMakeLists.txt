@@ -11,7 +11,7 @@ add_library(unilight_core STATIC
 )
 target_include_directories(unilight_core PUBLIC
   "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/shaders/common")
-target_link_libraries(unilight_core PUBLIC glm::glm fmt::fmt PRIVATE PkgConfig::STB)
+target_link_libraries(unilight_core PUBLIC glm::glm fmt::fmt Threads::Threads PRIVATE PkgConfig::STB)
 target_compile_definitions(unilight_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 # Scene and light file loaders (glTF 2.0, lights JSON): untrusted input, kept apart from the rest.

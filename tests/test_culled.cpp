@@ -36,7 +36,10 @@ class CulledTest : public GpuTest {
     for (const auto& t : culledTechniques()) {
       options.technique = t;
       Image img = render(scene, options, cam, lights, 2);
-      EXPECT_LE(maxChannelDifference(reference, img), 2) << t << " differs from unified";
+      // visibility samples textures with analytic quad gradients instead of the rasterizer's
+      // derivatives: a mip level can differ by a hair, stated tolerance 3/255 (README).
+      const int tolerance = t == "visibility" ? 3 : 2;
+      EXPECT_LE(maxChannelDifference(reference, img), tolerance) << t << " differs from unified";
     }
   }
 };

@@ -191,6 +191,41 @@ int runBench(BenchOptions o) {
   }
 
   std::vector<Point> points;
+  // Written after every point, so a sweep cut short still leaves its results.
+  auto writeOutputs = [&]() {
+    std::filesystem::create_directories(o.outDir);
+    nlohmann::json j;
+    j["device"] = {{"name", dev.name}, {"type", dev.type}, {"driver", dev.driver}, {"vulkan", dev.apiVersion},
+                   {"clock", dev.gpuTimestamps ? "GPU timestamps" : "wall clock around fences"}};
+    j["scene"] = loaded.scene.name;
+    j["frames"] = frames;
+    j["warmup"] = warmup;
+    j["fixedRadius"] = fixedRadius;
+    j["coverage"] = coverage;
+    j["computeEvaluationsPerSecond"] = evalRate;
+    std::ofstream csv(o.outDir + "/bench.csv");
+    csv << "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
+           "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,status\n";
+    auto pass = [](const Point& p, const char* n) { auto it = p.passMedian.find(n); return it == p.passMedian.end() ? 0.0 : it->second; };
+    for (const Point& p : points) {
+      nlohmann::json pj = {{"mode", p.mode}, {"technique", p.technique}, {"width", p.width}, {"height", p.height},
+                           {"lights", p.lights}, {"radius", p.radius}, {"status", p.status}, {"frames", p.frames},
+                           {"medianMs", p.frame.median}, {"minMs", p.frame.min}, {"maxMs", p.frame.max},
+                           {"passesMedianMs", p.passMedian}, {"cpuMs", p.cpuMs},
+                           {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
+                           {"idealLightingMs", p.idealLightingMs}};
+      j["points"].push_back(pj);
+      csv << fmt::format("{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},\"{}\"\n",
+                         p.mode, p.technique, p.width, p.height, p.lights, p.radius, p.frames, p.frame.median, p.frame.min,
+                         p.frame.max, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), pass(p, "raster+lighting"),
+                         pass(p, "lighting"), pass(p, "resolve"), p.cpuMs, p.meanLightsPerPixel, p.maxLightsPerPixel,
+                         p.idealLightingMs, p.status);
+    }
+    std::ofstream(o.outDir + "/bench.json") << j.dump(2) << "\n";
+    for (const auto& [w, h] : sizes)
+      for (const auto& mode : modes)
+        std::ofstream(fmt::format("{}/chart-{}-{}x{}.svg", o.outDir, mode, w, h)) << svgChart(points, mode, w, h, dev.name);
+  };
   const size_t total = techniques.size() * counts.size() * sizes.size() * modes.size();
   size_t done = 0;
   std::map<std::string, bool> tooSlow;  // technique/size/mode whose last point ran past the budget
@@ -254,45 +289,14 @@ int runBench(BenchOptions o) {
             p.status = e.what();
           }
           points.push_back(p);
+          writeOutputs();
           ++done;
         }
       }
     }
   }
   progress(total, total, "done");
-
-  std::filesystem::create_directories(o.outDir);
-  nlohmann::json j;
-  j["device"] = {{"name", dev.name}, {"type", dev.type}, {"driver", dev.driver}, {"vulkan", dev.apiVersion},
-                 {"clock", dev.gpuTimestamps ? "GPU timestamps" : "wall clock around fences"}};
-  j["scene"] = loaded.scene.name;
-  j["frames"] = frames;
-  j["warmup"] = warmup;
-  j["fixedRadius"] = fixedRadius;
-  j["coverage"] = coverage;
-  j["computeEvaluationsPerSecond"] = evalRate;
-  std::ofstream csv(o.outDir + "/bench.csv");
-  csv << "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
-         "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,status\n";
   auto pass = [](const Point& p, const char* n) { auto it = p.passMedian.find(n); return it == p.passMedian.end() ? 0.0 : it->second; };
-  for (const Point& p : points) {
-    nlohmann::json pj = {{"mode", p.mode}, {"technique", p.technique}, {"width", p.width}, {"height", p.height},
-                         {"lights", p.lights}, {"radius", p.radius}, {"status", p.status}, {"frames", p.frames},
-                         {"medianMs", p.frame.median}, {"minMs", p.frame.min}, {"maxMs", p.frame.max},
-                         {"passesMedianMs", p.passMedian}, {"cpuMs", p.cpuMs},
-                         {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
-                         {"idealLightingMs", p.idealLightingMs}};
-    j["points"].push_back(pj);
-    csv << fmt::format("{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},\"{}\"\n",
-                       p.mode, p.technique, p.width, p.height, p.lights, p.radius, p.frames, p.frame.median, p.frame.min,
-                       p.frame.max, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), pass(p, "raster+lighting"),
-                       pass(p, "lighting"), pass(p, "resolve"), p.cpuMs, p.meanLightsPerPixel, p.maxLightsPerPixel,
-                       p.idealLightingMs, p.status);
-  }
-  std::ofstream(o.outDir + "/bench.json") << j.dump(2) << "\n";
-  for (const auto& [w, h] : sizes)
-    for (const auto& mode : modes)
-      std::ofstream(fmt::format("{}/chart-{}-{}x{}.svg", o.outDir, mode, w, h)) << svgChart(points, mode, w, h, dev.name);
 
   // The table, last, so it is what a terminal shows.
   std::cout << fmt::format("device: {} ({}); clock: {}; scene: {}; {} frames after {} warm-up\n", dev.name, dev.driver,

@@ -38,6 +38,17 @@ using uint = uint32_t;
 #define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB
 #define UL_MATERIAL_BINDING_NORMAL 1      // sampler2D, tangent-space normal map
 
+// ---- Descriptor set 1 of the visibility technique's shading pass ------------------------------
+#define UL_VIS_SET 1
+#define UL_VIS_BINDING_VERTICES 0   // buffer float[]: the scene's Vertex array, 12 floats each
+#define UL_VIS_BINDING_INDICES 1    // buffer uint[]: the index buffer
+#define UL_VIS_BINDING_TRIANGLE_MATERIALS 2  // buffer uint[]: material of each triangle
+#define UL_VIS_BINDING_VISIBILITY 3 // usampler2D r32ui: triangle index + 1 per pixel (0: nothing)
+#define UL_VIS_BINDING_TEXTURES 4   // sampler2D[UL_VIS_MAX_TEXTURES]: every scene texture
+#define UL_VIS_MAX_TEXTURES 24      // within lavapipe's 32 samplers per stage, with set 0's
+#define UL_VIS_MAX_MATERIALS 256    // materials a tile can name (bit mask in shared memory)
+#define UL_VERTEX_FLOATS 12         // sizeof(Vertex) / 4
+
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
 #define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
@@ -118,6 +129,7 @@ struct DrawConstants {
   uint firstLight;      // normalmap: first light of this pass; unified-culled: offset into the chunk lists
   uint lightCount;      // normalmap: lights in this pass; unified-culled: lights in this chunk's list
   uint drawFlags;       // bit 0: first additive pass (normalmap adds ambient once)
+  uint firstTriangle;   // visibility: index of the draw's first triangle in the index buffer
 };
 
 // Written by culling. Culling never writes past a list's capacity: it records the longest list

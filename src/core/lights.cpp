@@ -1,11 +1,13 @@
 #include "unilight/lights.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "core/parallel.h"
 #include "core/random.h"
 #include "unilight/error.h"
 
@@ -74,7 +76,20 @@ void LightSet::validate() const {
   if (lights_.size() > kMaxLights)
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("{} lights requested; at most {} are supported", lights_.size(), kMaxLights));
-  for (size_t i = 0; i < lights_.size(); ++i) validateLight(lights_[i], i);
+  // Throws for the first bad light in index order, whichever thread finds it first.
+  std::atomic<size_t> firstBad{lights_.size()};
+  core::parallelFor(lights_.size(), 65536, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end && i < firstBad.load(); ++i) {
+      try {
+        validateLight(lights_[i], i);
+      } catch (const Error&) {
+        size_t cur = firstBad.load();
+        while (i < cur && !firstBad.compare_exchange_weak(cur, i)) {}
+        return;
+      }
+    }
+  });
+  if (firstBad.load() < lights_.size()) validateLight(lights_[firstBad.load()], firstBad.load());
 }
 
 glm::vec3 LightSet::positionAt(size_t i, double t) const {

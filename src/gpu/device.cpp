@@ -237,6 +237,7 @@ Device::Device(const EngineOptions& options) {
     e12.hostQueryReset = f12.hostQueryReset;
     VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &e12};
     e2.features.fragmentStoresAndAtomics = VK_TRUE;
+    e2.features.geometryShader = f2.features.geometryShader;  // gl_PrimitiveID in fragment shaders (visibility)
     e2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
     e2.features.shaderSampledImageArrayDynamicIndexing = f2.features.shaderSampledImageArrayDynamicIndexing;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &e2};

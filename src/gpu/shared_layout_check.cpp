@@ -3,8 +3,10 @@
 #include <cstddef>
 
 #include "shared_types.h"
+#include "unilight/scene.h"
 
 namespace unilight::gpu_shared {
+using unilight::Vertex;
 
 static_assert(sizeof(GpuPointLight) == 48);
 static_assert(offsetof(GpuPointLight, color) == 16);
@@ -17,7 +19,8 @@ static_assert(sizeof(TileDepth) == 16);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 320);
 static_assert(offsetof(FrameUniforms, counts) == 320 + 5 * 16);
 static_assert(offsetof(FrameUniforms, flags) == 320 + 6 * 16);
-static_assert(sizeof(DrawConstants) == 16);
+static_assert(sizeof(DrawConstants) == 20);
+static_assert(sizeof(Vertex) == UL_VERTEX_FLOATS * 4);
 static_assert(sizeof(ListState) == 16);
 
 }  // namespace unilight::gpu_shared

@@ -12,6 +12,7 @@ std::unique_ptr<Technique> createUnifiedCulledTechnique();
 std::unique_ptr<Technique> createTiledTechnique();
 std::unique_ptr<Technique> createClusteredTechnique();
 std::unique_ptr<Technique> createDeferredTechnique();
+std::unique_ptr<Technique> createVisibilityTechnique();
 
 const std::vector<TechniqueInfo>& registry() {
   static const std::vector<TechniqueInfo> kTechniques = {
@@ -30,6 +31,9 @@ const std::vector<TechniqueInfo>& registry() {
       {"deferred", "G-buffer raster, then tiled culling and all lighting in compute (the fast path where "
                    "fragment units are scarce)",
        true, createDeferredTechnique},
+      {"visibility", "visibility buffer (triangle ids only in raster), then tiled culling and all attribute "
+                     "fetch, texturing and lighting in compute",
+       true, createVisibilityTechnique},
   };
   return kTechniques;
 }
@@ -66,6 +70,7 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
     }
     gs::DrawConstants pc = base;
     pc.materialIndex = d.material;
+    pc.firstTriangle = d.firstIndex / 3;
     if (!perDrawLights.empty()) {
       pc.firstLight = perDrawLights[i].x;
       pc.lightCount = perDrawLights[i].y;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/parallel.h"
 #include "embedded_shaders.h"
 #include "gpu/vk_check.h"
 #include "techniques/heatmap_legend.h"
@@ -85,6 +86,8 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.options = options_;
   ctx_.vertices = &vertices_;
   ctx_.indices = &indices_;
+  ctx_.textures = &textures_;
+  ctx_.materialSampler = materialSampler_.handle();
   ctx_.hdr = &hdr_;
   ctx_.depth = &depth_;
   ctx_.globalSet = &globalSet_;
@@ -280,12 +283,14 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
   auto* out = static_cast<gs::GpuPointLight*>(lightsStaging_.mapped());
   const float threshold = options_.lightThreshold;
-  for (size_t i = 0; i < lights.size(); ++i) {
-    const PointLight& l = lights[i];
-    out[i].positionRange = glm::vec4(lights.positionAt(i, t), effectiveRange(l, threshold));
-    out[i].color = glm::vec4(l.color * l.intensity, 0.0f);
-    out[i].attenuation = glm::vec4(l.attenuation, 0.0f);
-  }
+  core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const PointLight& l = lights[i];
+      out[i].positionRange = glm::vec4(lights.positionAt(i, t), effectiveRange(l, threshold));
+      out[i].color = glm::vec4(l.color * l.intensity, 0.0f);
+      out[i].attenuation = glm::vec4(l.attenuation, 0.0f);
+    }
+  });
   ctx_.frameLights = out;
   ctx_.lightCount = uint32_t(lights.size());
 }

@@ -32,6 +32,8 @@ struct RenderContext {
   // Scene
   gpu::Buffer* vertices = nullptr;
   gpu::Buffer* indices = nullptr;
+  const std::vector<gpu::Image>* textures = nullptr;  // the scene's textures, in its order
+  VkSampler materialSampler = VK_NULL_HANDLE;
 
   // Targets: lit result (RGBA16F, colour attachment + storage + sampled) and reverse-Z depth.
   gpu::Image* hdr = nullptr;

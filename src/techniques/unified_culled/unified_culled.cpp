@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/culling_reference.h"
+#include "core/parallel.h"
 #include "embedded_shaders.h"
 #include "techniques/technique.h"
 
@@ -24,11 +25,17 @@ class UnifiedCulledTechnique final : public Technique {
   void prepare(RenderContext& ctx) override {
     const auto& draws = ctx.scene->draws;
     drawLights_.resize(draws.size());
+    perDraw_.resize(draws.size());
+    core::parallelFor(draws.size(), 1, [&](size_t begin, size_t end) {
+      for (size_t d = begin; d < end; ++d) {
+        perDraw_[d].clear();
+        core::appendLightsTouchingBox(draws[d].bounds, ctx.frameLights, ctx.lightCount, perDraw_[d]);
+      }
+    });
     lists_.clear();
     for (size_t d = 0; d < draws.size(); ++d) {
-      uint32_t first = uint32_t(lists_.size());
-      core::appendLightsTouchingBox(draws[d].bounds, ctx.frameLights, ctx.lightCount, lists_);
-      drawLights_[d] = glm::uvec2(first, uint32_t(lists_.size()) - first);
+      drawLights_[d] = glm::uvec2(uint32_t(lists_.size()), uint32_t(perDraw_[d].size()));
+      lists_.insert(lists_.end(), perDraw_[d].begin(), perDraw_[d].end());
     }
     if (lists_.empty()) lists_.push_back(0);
     size_t bytes = lists_.size() * sizeof(uint32_t);
@@ -71,6 +78,7 @@ class UnifiedCulledTechnique final : public Technique {
  private:
   gpu::Pipeline pipeline_;
   std::vector<uint32_t> lists_;
+  std::vector<std::vector<uint32_t>> perDraw_;
   std::vector<glm::uvec2> drawLights_;
   gpu::Buffer staging_, lists_gpu_;
   size_t uploadBytes_ = 0;

@@ -1,0 +1,122 @@
+// visibility — a visibility buffer: raster writes only the triangle index of each pixel (and
+// depth), the cheapest fragment work there is; compute then bounds tile depths and culls lights
+// as tiled does, and one compute pass rebuilds each pixel's surface (vertices, barycentrics from
+// the pixel ray, texture gradients from its quad), samples the material and lights it. On GPUs
+// whose graphics units are a small slice of the chip (the H100's: 2 of 66 TPCs) this leaves the
+// fragment stage almost nothing to do.
+#include <algorithm>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "embedded_shaders.h"
+#include "techniques/light_culler.h"
+
+namespace unilight::techniques {
+namespace {
+
+constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+class VisibilityTechnique final : public Technique {
+ public:
+  void create(RenderContext& ctx) override {
+    gpu::Device& device = *ctx.device;
+    const Scene& scene = *ctx.scene;
+    if (scene.textures.size() > UL_VIS_MAX_TEXTURES || scene.materials.size() > UL_VIS_MAX_MATERIALS)
+      throw Error(ErrorKind::Unsupported,
+                  fmt::format("visibility shades in one compute pass with at most {} textures and {} materials; "
+                              "this scene has {} and {} (use deferred)",
+                              UL_VIS_MAX_TEXTURES, UL_VIS_MAX_MATERIALS, scene.textures.size(), scene.materials.size()));
+    gpu::ImageDesc desc{ctx.options.width, ctx.options.height, 1, VK_FORMAT_R32_UINT,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+    visibility_ = gpu::Image(device, desc, "visibility buffer");
+
+    std::vector<uint32_t> triangleMaterials(scene.indices.size() / 3, 0);
+    for (const DrawChunk& d : scene.draws)
+      std::fill_n(triangleMaterials.begin() + d.firstIndex / 3, d.indexCount / 3, d.material);
+    triangleMaterials_ = gpu::Buffer(device, triangleMaterials.size() * 4, kStorageDst, gpu::MemoryUse::DeviceLocal,
+                                     "triangle materials");
+    gpu::Buffer staging(device, triangleMaterials.size() * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                        gpu::MemoryUse::Upload, "triangle materials staging");
+    std::memcpy(staging.mapped(), triangleMaterials.data(), triangleMaterials.size() * 4);
+    VkCommandBuffer cmd = device.beginOneShot();
+    VkBufferCopy region{0, 0, triangleMaterials.size() * 4};
+    vkCmdCopyBuffer(cmd, staging.handle(), triangleMaterials_.handle(), 1, &region);
+    gpu::imageBarrier(cmd, visibility_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    device.submitOneShot(cmd);
+    pointSampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+
+    const gpu::DescriptorBinding bindings[] = {
+        {UL_VIS_BINDING_VERTICES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+        {UL_VIS_BINDING_INDICES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+        {UL_VIS_BINDING_TRIANGLE_MATERIALS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+        {UL_VIS_BINDING_VISIBILITY, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+        {UL_VIS_BINDING_TEXTURES, kTex, UL_VIS_MAX_TEXTURES, VK_SHADER_STAGE_COMPUTE_BIT},
+    };
+    shadeSet_ = gpu::DescriptorSet(device, bindings);
+    shadeSet_.writeBuffer(UL_VIS_BINDING_VERTICES, kBuf, ctx.vertices->handle());
+    shadeSet_.writeBuffer(UL_VIS_BINDING_INDICES, kBuf, ctx.indices->handle());
+    shadeSet_.writeBuffer(UL_VIS_BINDING_TRIANGLE_MATERIALS, kBuf, triangleMaterials_.handle());
+    shadeSet_.writeImage(UL_VIS_BINDING_VISIBILITY, kTex, visibility_.view(), pointSampler_.handle(),
+                         VK_IMAGE_LAYOUT_GENERAL);
+    for (uint32_t i = 0; i < UL_VIS_MAX_TEXTURES; ++i) {
+      const gpu::Image& t = (*ctx.textures)[i < ctx.textures->size() ? i : 0];
+      shadeSet_.writeImage(UL_VIS_BINDING_TEXTURES, kTex, t.view(), ctx.materialSampler,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+    }
+
+    culler_.create(ctx, CullMode::TilesWithDepth);
+    raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
+                                {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
+    VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), shadeSet_.layout()};
+    shade_ = gpu::Pipeline(device, shaders::visibility_shade_comp, sets, 0,
+                           {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+  }
+
+  void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    VkDescriptorSet set = ctx.globalSet->set();
+    VkCommandBuffer cmd = recorder.beginPass("raster");  // triangle ids + depth
+    VkImageView target = visibility_.view();
+    beginRendering(cmd, ctx, std::span<const VkImageView>(&target, 1), true, true);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, raster_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, raster_.layout(), 0, 1, &set, 0, nullptr);
+    bindSceneGeometry(cmd, ctx);
+    drawSceneChunks(cmd, ctx, raster_.layout(), {});
+    vkCmdEndRendering(cmd);
+
+    culler_.record(recorder.beginPass("cull"), ctx);
+
+    cmd = recorder.beginPass("lighting");
+    VkDescriptorSet sets[] = {set, shadeSet_.set()};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), 0, 2, sets, 0, nullptr);
+    vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
+  }
+
+  bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
+    auto m = culler_.memoryUsage();
+    m.push_back({"visibility buffer + triangle materials", visibility_.bytes() + triangleMaterials_.size()});
+    return m;
+  }
+
+ private:
+  static constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  LightCuller culler_;
+  gpu::Image visibility_;
+  gpu::Buffer triangleMaterials_;
+  gpu::Sampler pointSampler_;
+  gpu::DescriptorSet shadeSet_;
+  gpu::Pipeline raster_, shade_;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(); }
+
+}  // namespace unilight::techniques
