@@ -7,6 +7,7 @@ layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) buffer ListBlock { u
 layout(std430, set = 0, binding = UL_BINDING_LIGHT_GRID) buffer GridBlock { uint lightListCounts[]; };
 layout(std430, set = 0, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
 layout(std430, set = 0, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
+layout(std430, set = 0, binding = UL_BINDING_VIEW_SPHERES) buffer SphereBlock { vec4 viewSpheres[]; };
 // Fine tiles' TileDepth (4 uints each), then coarse minimum, then coarse maximum depth bits.
 layout(std430, set = 0, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };
 
@@ -41,32 +42,46 @@ vec4 cullingSphere(GpuPointLight l) {
   return vec4(c, r);
 }
 
-// Sphere vs the sub-frustum of screen rectangle [p0, p1] (pixels) between view depths z0..z1,
-// tested against the sub-frustum's view-space bounding box: conservative (never misses).
-bool sphereTouchesTileBox(vec4 s, vec2 p0, vec2 p1, float z0, float z1) {
+// The view-space bounding box of the sub-frustum of screen rectangle [p0, p1] (pixels) between
+// view depths z0..z1. Computed once per tile; tested per light by sphereTouchesBox.
+struct TileBox { vec3 lo; vec3 hi; };
+TileBox tileBox(vec2 p0, vec2 p1, float z0, float z1) {
   vec3 r00 = viewRayAt(p0), r11 = viewRayAt(p1);
   vec3 r01 = viewRayAt(vec2(p0.x, p1.y)), r10 = viewRayAt(vec2(p1.x, p0.y));
   vec3 lo = min(min(r00, r11), min(r01, r10));
   vec3 hi = max(max(r00, r11), max(r01, r10));
-  vec3 boxMin = min(lo * z0, lo * z1), boxMax = max(hi * z0, hi * z1);
-  boxMin.z = -z1;
-  boxMax.z = -z0;
-  vec3 q = clamp(s.xyz, boxMin, boxMax) - s.xyz;
+  TileBox b;
+  b.lo = min(lo * z0, lo * z1);
+  b.hi = max(hi * z0, hi * z1);
+  b.lo.z = -z1;
+  b.hi.z = -z0;
+  return b;
+}
+// Conservative: the box contains the sub-frustum, so a sphere missing the box misses the tile.
+bool sphereTouchesBox(vec4 s, TileBox b) {
+  vec3 q = clamp(s.xyz, b.lo, b.hi) - s.xyz;
   return dot(q, q) < s.w * s.w;
 }
 
-// Sphere vs the four side planes through the eye and the edges of [p0, p1], and the depth range.
-bool sphereTouchesFrustum(vec4 s, vec2 p0, vec2 p1, float z0, float z1) {
-  float z = -s.z;
-  if (z + s.w < z0 || z - s.w > z1) return false;
+// The four side planes through the eye and the edges of [p0, p1] (normals pointing inwards),
+// computed once per coarse tile; sphereTouchesFrustum adds the depth range.
+struct FrustumPlanes { vec3 n[4]; };
+FrustumPlanes frustumPlanes(vec2 p0, vec2 p1) {
   vec3 a = viewRayAt(p0), b = viewRayAt(vec2(p1.x, p0.y)), c = viewRayAt(p1), d = viewRayAt(vec2(p0.x, p1.y));
   vec3 centre = (a + b + c + d) * 0.25;
   vec3 edges[5] = vec3[5](a, b, c, d, a);
+  FrustumPlanes f;
   for (int i = 0; i < 4; ++i) {
     vec3 n = normalize(cross(edges[i], edges[i + 1]));
-    if (dot(n, centre) < 0.0) n = -n;  // point the plane's normal into the frustum
-    if (dot(n, s.xyz) < -s.w) return false;
+    f.n[i] = dot(n, centre) < 0.0 ? -n : n;
   }
+  return f;
+}
+bool sphereTouchesFrustum(vec4 s, FrustumPlanes f, float z0, float z1) {
+  float z = -s.z;
+  if (z + s.w < z0 || z - s.w > z1) return false;
+  for (int i = 0; i < 4; ++i)
+    if (dot(f.n[i], s.xyz) < -s.w) return false;
   return true;
 }
 

@@ -32,6 +32,7 @@ using uint = uint32_t;
 #define UL_BINDING_TILE_DEPTH 12    // buffer TileDepth[] per tile (+ coarse tiles after them)
 #define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view)
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
+#define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
@@ -63,6 +64,7 @@ using uint = uint32_t;
 #define UL_COARSE_TILE_SIZE 128     // pixels per coarse tile side
 #define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
 #define UL_CULL_WORKGROUP 64        // lights tested per step by a culling workgroup
+#define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 
@@ -106,7 +108,8 @@ struct FrameUniforms {
   uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: unused
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
-  uvec4 cullCapacity;   // x: coarse list capacity, y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
+  uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
+  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
 };
 
 // Per-tile view-space depth bounds from the depth buffer (tiled and deferred).

@@ -1,6 +1,8 @@
 #version 460
-// Coarse culling: one workgroup per 128x128 coarse tile tests every light against the coarse
-// tile's frustum (side planes and depth range) and writes the passing lights, in order.
+// Coarse culling: workgroups of (128x128 coarse tile, segment of UL_COARSE_SEGMENT lights) test
+// their lights against the coarse tile's frustum (side planes and depth range) and write the
+// passing lights, in order, to the (tile, segment) list. Many workgroups per coarse tile keep
+// the whole chip busy at a million lights; the fine pass reads the segments in order.
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
@@ -11,6 +13,8 @@ layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 void main() {
   uint coarse = gl_WorkGroupID.y * frame.cullCapacity.z + gl_WorkGroupID.x;
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uint segments = frame.cullSegments.x;
+  uint segment = gl_WorkGroupID.z;
   vec2 p0 = vec2(gl_WorkGroupID.xy * uint(UL_COARSE_TILE_SIZE));
   vec2 p1 = min(p0 + float(UL_COARSE_TILE_SIZE), frame.viewport.xy);
   float z0 = frame.projection.x, z1 = frame.projection.y;
@@ -19,21 +23,25 @@ void main() {
     z0 = uintBitsToFloat(tileDepthData[base + coarse]);
     z1 = uintBitsToFloat(tileDepthData[base + coarseTiles + coarse]);
   }
+  FrustumPlanes planes = frustumPlanes(p0, p1);
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
   uint capacity = frame.cullCapacity.x;
-  uint listBase = coarseTiles + coarse * capacity;
+  uint list = coarse * segments + segment;
+  uint listBase = coarseTiles * segments + list * capacity;
   uint lightCount = frame.counts.x;
+  uint begin = segment * uint(UL_COARSE_SEGMENT);
+  uint end = min(lightCount, begin + uint(UL_COARSE_SEGMENT));
   bool empty = z0 > z1;
-  for (uint first = 0u; first < lightCount && !empty; first += gl_NumSubgroups * gl_SubgroupSize) {
+  for (uint first = begin; first < end && !empty; first += gl_NumSubgroups * gl_SubgroupSize) {
     uint i = first + stepLane();
-    bool passes = i < lightCount && sphereTouchesFrustum(cullingSphere(lights[i]), p0, p1, z0, z1);
+    bool passes = i < end && sphereTouchesFrustum(viewSpheres[i], planes, z0, z1);
     uint slot = orderedAppend(passes);
     if (passes && slot < capacity) coarseData[listBase + slot] = i;
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {
-    coarseData[coarse] = min(sListLength, capacity);
+    coarseData[list] = min(sListLength, capacity);
     atomicMax(listState.maxCoarseLength, sListLength);
     if (sListLength > capacity) atomicMax(listState.overflow, 1u);
   }

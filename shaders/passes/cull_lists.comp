@@ -28,28 +28,34 @@ void main() {
     if (id.z == 0u) z0 = 0.0;
   }
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uint segments = frame.cullSegments.x;
   uvec2 coarseXY = id.xy * tileSize / uint(UL_COARSE_TILE_SIZE);
   uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
-  uint coarseCount = coarseData[coarse];
-  uint coarseBase = coarseTiles + coarse * frame.cullCapacity.x;
+  TileBox box = tileBox(p0, p1, z0, z1);
 
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
   uint capacity = frame.cullCapacity.y;
   uint listBase = cluster * capacity;
   bool empty = z0 > z1;
-  for (uint first = 0u; first < coarseCount && !empty; first += gl_NumSubgroups * gl_SubgroupSize) {
-    uint k = first + stepLane();
-    uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
-    bool passes = false;
-    if (k < coarseCount) {
-      vec4 s = cullingSphere(lights[i]);
-      passes = sphereTouchesTileBox(s, p0, p1, z0, z1);
-      if (passes && kCullMode == 0u)
-        passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
+  // The coarse tile's segments in order: the list stays sorted by light index.
+  for (uint segment = 0u; segment < segments && !empty; ++segment) {
+    uint coarseList = coarse * segments + segment;
+    uint coarseCount = coarseData[coarseList];
+    uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
+    for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize) {
+      uint k = first + stepLane();
+      uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
+      bool passes = false;
+      if (k < coarseCount) {
+        vec4 s = viewSpheres[i];
+        passes = sphereTouchesBox(s, box);
+        if (passes && kCullMode == 0u)
+          passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
+      }
+      uint slot = orderedAppend(passes);
+      if (passes && slot < capacity) lightLists[listBase + slot] = i;
     }
-    uint slot = orderedAppend(passes);
-    if (passes && slot < capacity) lightLists[listBase + slot] = i;
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {

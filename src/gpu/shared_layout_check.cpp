@@ -13,7 +13,7 @@ static_assert(offsetof(GpuPointLight, color) == 16);
 static_assert(offsetof(GpuPointLight, attenuation) == 32);
 static_assert(sizeof(GpuMaterial) == 48);
 static_assert(offsetof(GpuMaterial, textures) == 32);
-static_assert(sizeof(FrameUniforms) == 5 * 64 + 9 * 16);
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 10 * 16);
 static_assert(offsetof(FrameUniforms, cullCapacity) == 320 + 8 * 16);
 static_assert(sizeof(TileDepth) == 16);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 320);

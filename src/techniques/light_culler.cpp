@@ -35,6 +35,7 @@ void LightCuller::create(RenderContext& ctx, CullMode mode) {
   gpu::Device& device = *ctx.device;
   VkDescriptorSetLayout sets[] = {ctx.globalSet->layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
+  preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, 0);
   tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
   listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
@@ -47,7 +48,8 @@ void LightCuller::create(RenderContext& ctx, CullMode mode) {
                                gpu::MemoryUse::Readback, "list state readback");
   ctx.globalSet->writeBuffer(UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tileDepth_.handle());
   ctx.globalSet->writeBuffer(UL_BINDING_LIST_STATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, state_.handle());
-  uint64_t coarse = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 4096;
+  ensureSphereCapacity(ctx, 1024);
+  uint64_t coarse = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
   uint64_t fine = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
   allocate(ctx, coarse, fine);
 }
@@ -56,14 +58,15 @@ void LightCuller::allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t
   gpu::Device& device = *ctx.device;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
-  const uint64_t coarseBytes = (coarseTiles + coarseTiles * coarseCapacity) * 4;
+  const uint64_t coarseLists = coarseTiles * segments_;
+  const uint64_t coarseBytes = (coarseLists + coarseLists * coarseCapacity) * 4;
   const uint64_t listBytes = lists * listCapacity * 4;
   const uint64_t limit = device.limits().maxStorageBufferRange;
   if (coarseBytes > limit || listBytes > limit || coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
     throw Error(ErrorKind::OutOfMemory,
-                fmt::format("light lists would need {} MiB ({} coarse tiles x {} lights, {} lists x {} "
+                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} lists x {} "
                             "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
-                            (coarseBytes + listBytes) >> 20, coarseTiles, coarseCapacity, lists,
+                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
                             listCapacity, limit >> 20));
   if (coarseData_) device.waitIdle();
   coarseData_ = gpu::Buffer(device, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
@@ -76,7 +79,24 @@ void LightCuller::allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t
   ctx.globalSet->writeBuffer(UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, listCounts_.handle());
 }
 
+void LightCuller::ensureSphereCapacity(RenderContext& ctx, uint32_t lightCount) {
+  if (viewSpheres_ && lightCount <= sphereCapacity_) return;
+  uint32_t capacity = std::max<uint32_t>(1024, std::bit_ceil(lightCount));
+  if (viewSpheres_) ctx.device->waitIdle();
+  viewSpheres_ = gpu::Buffer(*ctx.device, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
+                             "view-space light spheres");
+  sphereCapacity_ = capacity;
+  ctx.globalSet->writeBuffer(UL_BINDING_VIEW_SPHERES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, viewSpheres_.handle());
+}
+
 void LightCuller::prepare(RenderContext& ctx) {
+  ensureSphereCapacity(ctx, ctx.lightCount);
+  uint32_t segments = std::max<uint32_t>(1, (ctx.lightCount + UL_COARSE_SEGMENT - 1) / UL_COARSE_SEGMENT);
+  if (segments != segments_) {
+    segments_ = segments;
+    allocate(ctx, coarseCapacity_, listCapacity_);
+  }
+  ctx.frame.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
   ctx.frame.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
   ctx.frame.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(listCapacity_), coarseX_, coarseY_);
 }
@@ -86,6 +106,9 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cmd, std::max(1u, (ctx.lightCount + UL_CULL_WORKGROUP - 1) / UL_CULL_WORKGROUP), 1, 1);
   if (mode_ == CullMode::TilesWithDepth) {
     // Coarse min starts at the largest float, coarse max at 0; the tile pass narrows them.
     vkCmdFillBuffer(cmd, tileDepth_.handle(), tiles * 16, coarseTiles * 4, 0x7F7FFFFFu);
@@ -98,7 +121,7 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, coarseX_, coarseY_, 1);
+  vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
@@ -127,7 +150,9 @@ bool LightCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
 }
 
 std::vector<std::pair<std::string, uint64_t>> LightCuller::memoryUsage() const {
-  return {{fmt::format("coarse light lists ({} per coarse tile)", coarseCapacity_), coarseData_.size()},
+  return {{fmt::format("coarse light lists ({} per coarse tile x segment, {} segments)", coarseCapacity_, segments_),
+           coarseData_.size()},
+          {"view-space light spheres", viewSpheres_.size()},
           {fmt::format("light lists ({} per {})", listCapacity_, mode_ == CullMode::Clusters ? "cluster" : "tile"),
            lightLists_.size() + listCounts_.size()},
           {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
