@@ -41,11 +41,11 @@ bool techniqueIsCulled(const std::string& name) {
   return t && t->culled;
 }
 
-std::string recommendedTechnique(const DeviceInfo&) {
-  // Measured (docs/benchmarks.md): deferred is the fastest culled technique on lavapipe at 2,000
-  // lights and on the H100, where only compute reaches every SM; brute force wins only for a
-  // handful of lights, where every technique is far under a millisecond.
-  return "deferred";
+std::string recommendedTechnique(const DeviceInfo& device) {
+  // Measured (docs/benchmarks.md): on the H100, visibility is fastest from 64 to 1,000,000
+  // lights (its raster is triangle ids only; everything else runs in compute on every SM); on
+  // lavapipe (a CPU) deferred is, 0.61 s against visibility's 4.6 s at 10,000 lights, 1280x720.
+  return device.type == "CPU" ? "deferred" : "visibility";
 }
 
 const char* versionString() { return UNILIGHT_VERSION; }

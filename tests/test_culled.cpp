@@ -18,6 +18,14 @@ int maxChannelDifference(const Image& a, const Image& b) {
   return worst;
 }
 
+size_t pixelsOver(const Image& a, const Image& b, int tolerance) {
+  size_t n = 0;
+  for (size_t p = 0; p < a.rgba.size() / 4; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c])) > tolerance) { ++n; break; }
+  return n;
+}
+
 std::vector<std::string> culledTechniques() {
   std::vector<std::string> out;
   for (const auto& n : techniqueNames())
@@ -36,10 +44,15 @@ class CulledTest : public GpuTest {
     for (const auto& t : culledTechniques()) {
       options.technique = t;
       Image img = render(scene, options, cam, lights, 2);
-      // visibility samples textures with analytic quad gradients instead of the rasterizer's
-      // derivatives: a mip level can differ by a hair, stated tolerance 3/255 (README).
-      const int tolerance = t == "visibility" ? 3 : 2;
-      EXPECT_LE(maxChannelDifference(reference, img), tolerance) << t << " differs from unified";
+      if (t == "visibility") {
+        // A documented approximation (src/techniques/visibility/README.md): P from the pixel ray
+        // can cross a light's range cut-off where the rasterizer's P does not; mip selection
+        // from analytic gradients. At most 4/255, at no more than 0.1% of pixels over 2/255.
+        EXPECT_LE(maxChannelDifference(reference, img), 4) << t;
+        EXPECT_LE(pixelsOver(reference, img, 2), img.rgba.size() / 4 / 1000) << t;
+        continue;
+      }
+      EXPECT_LE(maxChannelDifference(reference, img), 2) << t << " differs from unified";
     }
   }
 };

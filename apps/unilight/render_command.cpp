@@ -89,7 +89,16 @@ int runRender(const RenderOptions& o) {
       std::cout << fmt::format("--technique auto: {} (fastest measured on this kind of device)\n", name);
     }
     ro.technique = name;
-    auto renderer = engine.createRenderer(loaded.scene, ro);
+    std::unique_ptr<Renderer> renderer;
+    try {
+      renderer = engine.createRenderer(loaded.scene, ro);
+    } catch (const Error& e) {
+      // auto's pick may not take this scene (visibility: at most 24 textures): fall back.
+      if (o.technique != "auto" || e.kind() != ErrorKind::Unsupported) throw;
+      std::cout << fmt::format("--technique auto: {} cannot take this scene ({}); using deferred\n", name, e.what());
+      ro.technique = name = "deferred";
+      renderer = engine.createRenderer(loaded.scene, ro);
+    }
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs;
     TimingClock clock = TimingClock::WallClock;

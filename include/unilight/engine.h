@@ -130,8 +130,8 @@ class Engine {
 std::vector<std::string> techniqueNames();
 // One-line description of a technique.
 std::string techniqueDescription(const std::string& name);
-// The technique measured fastest on this kind of device (docs/benchmarks.md): deferred, on
-// lavapipe and on the H100 alike — its lighting runs in compute, on the whole chip.
+// The technique measured fastest on this kind of device (docs/benchmarks.md): visibility on GPUs
+// (measured on the H100), deferred on CPU devices (lavapipe). Both light in compute.
 std::string recommendedTechnique(const DeviceInfo& device);
 // True for techniques that cull lights (and support the light-count view).
 bool techniqueIsCulled(const std::string& name);
