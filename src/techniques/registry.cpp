@@ -116,6 +116,19 @@ void beginRendering(VkCommandBuffer cmd, const RenderContext& ctx, std::span<con
   setViewportAndScissor(cmd, ctx.extent());
 }
 
+void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& p, bool clear,
+                   bool clearDepth, bool withColor, std::span<const VkImageView> targets,
+                   std::span<const glm::uvec2> perDrawLights) {
+  if (targets.empty()) beginHdrRendering(cmd, ctx, clear, clearDepth, withColor);
+  else beginRendering(cmd, ctx, targets, clear, clearDepth);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
+  VkDescriptorSet set = ctx.globalSet->set();
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0, nullptr);
+  bindSceneGeometry(cmd, ctx);
+  drawSceneChunks(cmd, ctx, p.layout(), {}, perDrawLights);
+  vkCmdEndRendering(cmd);
+}
+
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
                                 std::span<const uint32_t> fragmentShader,
                                 std::vector<gpu::SpecializationValue> specialization,

@@ -100,6 +100,11 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
 // Begins dynamic rendering into the given colour targets (GENERAL layout) and the depth buffer.
 void beginRendering(VkCommandBuffer cmd, const RenderContext& ctx, std::span<const VkImageView> colors,
                     bool clear, bool clearDepth);
+// One raster pass over the whole scene with pipeline p into the given targets (empty: the HDR
+// target, or depth only when withColor is false): begin rendering, bind, draw every chunk, end.
+void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& p, bool clear,
+                   bool clearDepth, bool withColor = true, std::span<const VkImageView> targets = {},
+                   std::span<const glm::uvec2> perDrawLights = {});
 // A graphics pipeline of the scene's vertex layout with the raster set layouts.
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
                                 std::span<const uint32_t> fragmentShader,

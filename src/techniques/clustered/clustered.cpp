@@ -21,14 +21,7 @@ class ClusteredTechnique final : public Technique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     culler_.record(recorder.beginPass("cull"), ctx);
-    VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
-    VkDescriptorSet set = ctx.globalSet->set();
-    beginHdrRendering(cmd, ctx, true, true);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, forward_.layout(), {});
-    vkCmdEndRendering(cmd);
+    drawScenePass(recorder.beginPass("raster+lighting"), ctx, forward_, true, true);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

@@ -47,18 +47,10 @@ class DeferredTechnique final : public Technique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkDescriptorSet set = ctx.globalSet->set();
-    VkCommandBuffer cmd = recorder.beginPass("raster");  // G-buffer
     VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view()};
-    beginRendering(cmd, ctx, targets, true, true);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbuffer_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, gbuffer_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, gbuffer_.layout(), {});
-    vkCmdEndRendering(cmd);
-
+    drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
-
-    cmd = recorder.beginPass("lighting");
+    VkCommandBuffer cmd = recorder.beginPass("lighting");
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.handle());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);

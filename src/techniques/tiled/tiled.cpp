@@ -20,24 +20,9 @@ class TiledTechnique final : public Technique {
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    VkDescriptorSet set = ctx.globalSet->set();
-    VkCommandBuffer cmd = recorder.beginPass("raster");  // depth pre-pass
-    beginHdrRendering(cmd, ctx, true, true, false);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPrepass_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPrepass_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, depthPrepass_.layout(), {});
-    vkCmdEndRendering(cmd);
-
+    drawScenePass(recorder.beginPass("raster"), ctx, depthPrepass_, true, true, false);  // depth pre-pass
     culler_.record(recorder.beginPass("cull"), ctx);
-
-    cmd = recorder.beginPass("raster+lighting");
-    beginHdrRendering(cmd, ctx, true, false);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, forward_.layout(), {});
-    vkCmdEndRendering(cmd);
+    drawScenePass(recorder.beginPass("raster+lighting"), ctx, forward_, true, false);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

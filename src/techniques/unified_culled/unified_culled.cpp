@@ -56,14 +56,7 @@ class UnifiedCulledTechnique final : public Technique {
     VkBufferCopy region{0, 0, uploadBytes_};
     vkCmdCopyBuffer(cmd, staging_.handle(), lists_gpu_.handle(), 1, &region);
 
-    cmd = recorder.beginPass("raster+lighting");
-    VkDescriptorSet set = ctx.globalSet->set();
-    beginHdrRendering(cmd, ctx, true, true);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, pipeline_.layout(), {}, drawLights_);
-    vkCmdEndRendering(cmd);
+    drawScenePass(recorder.beginPass("raster+lighting"), ctx, pipeline_, true, true, true, {}, drawLights_);
   }
 
   bool finishFrame(RenderContext&, FrameStats& stats) override {

@@ -11,24 +11,13 @@ namespace {
 class VertexTechnique final : public Technique {
  public:
   void create(RenderContext& ctx) override {
-    gpu::GraphicsPipelineDesc desc;
-    desc.vertexShader = shaders::vertex_vert;
-    desc.fragmentShader = shaders::vertex_frag;
-    desc.colorFormats = {ctx.hdrFormat};
-    desc.depthFormat = ctx.depthFormat;
-    const auto sets = ctx.rasterSetLayouts();
-    pipeline_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    pipeline_ = makeScenePipeline(ctx, shaders::vertex_vert, shaders::vertex_frag, {}, {ctx.hdrFormat}, true,
+                                  VK_COMPARE_OP_GREATER);
   }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
-    beginHdrRendering(cmd, ctx, true, true);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-    VkDescriptorSet set = ctx.globalSet->set();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, pipeline_.layout(), {});
-    vkCmdEndRendering(cmd);
+    drawScenePass(cmd, ctx, pipeline_, true, true);
   }
 
   bool evaluatesAllLights() const override { return true; }

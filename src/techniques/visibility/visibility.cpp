@@ -80,18 +80,11 @@ class VisibilityTechnique final : public Technique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkDescriptorSet set = ctx.globalSet->set();
-    VkCommandBuffer cmd = recorder.beginPass("raster");  // triangle ids + depth
     VkImageView target = visibility_.view();
-    beginRendering(cmd, ctx, std::span<const VkImageView>(&target, 1), true, true);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, raster_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, raster_.layout(), 0, 1, &set, 0, nullptr);
-    bindSceneGeometry(cmd, ctx);
-    drawSceneChunks(cmd, ctx, raster_.layout(), {});
-    vkCmdEndRendering(cmd);
-
+    drawScenePass(recorder.beginPass("raster"), ctx, raster_, true, true, true,
+                  std::span<const VkImageView>(&target, 1));  // triangle ids + depth
     culler_.record(recorder.beginPass("cull"), ctx);
-
-    cmd = recorder.beginPass("lighting");
+    VkCommandBuffer cmd = recorder.beginPass("lighting");
     VkDescriptorSet sets[] = {set, shadeSet_.set()};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.handle());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), 0, 2, sets, 0, nullptr);
