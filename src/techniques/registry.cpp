@@ -129,6 +129,15 @@ void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pip
   vkCmdEndRendering(cmd);
 }
 
+void SinglePassTechnique::create(RenderContext& ctx) {
+  pipeline_ = makeScenePipeline(ctx, vertexShader_, fragmentShader_, {}, {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+}
+
+void SinglePassTechnique::record(RenderContext& ctx, gpu::FrameRecorder& recorder) {
+  // One pass: raster and lighting are the same draw.
+  drawScenePass(recorder.beginPass("raster+lighting"), ctx, pipeline_, true, true);
+}
+
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
                                 std::span<const uint32_t> fragmentShader,
                                 std::vector<gpu::SpecializationValue> specialization,

@@ -79,6 +79,21 @@ class Technique {
   virtual bool evaluatesAllLights() const { return false; }
 };
 
+// A brute-force technique of one forward pass whose shaders do all the lighting (vertex, unified):
+// the two differ only in their shaders.
+class SinglePassTechnique final : public Technique {
+ public:
+  SinglePassTechnique(std::span<const uint32_t> vertexShader, std::span<const uint32_t> fragmentShader)
+      : vertexShader_(vertexShader), fragmentShader_(fragmentShader) {}
+  void create(RenderContext& ctx) override;
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override;
+  bool evaluatesAllLights() const override { return true; }
+
+ private:
+  std::span<const uint32_t> vertexShader_, fragmentShader_;
+  gpu::Pipeline pipeline_;
+};
+
 struct TechniqueInfo {
   std::string name;
   std::string description;
