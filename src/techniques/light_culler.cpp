@@ -22,6 +22,24 @@ void dispatchBarrier(VkCommandBuffer cmd) {
                      VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
 }
 
+std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, uint64_t words) {
+  gpu::Buffer host(device, std::max<uint64_t>(words, 1) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                   gpu::MemoryUse::Readback, "culling snapshot");
+  VkCommandBuffer cmd = device.beginOneShot();
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  if (words > 0) {
+    VkBufferCopy region{0, 0, words * 4};
+    vkCmdCopyBuffer(cmd, buffer.handle(), host.handle(), 1, &region);
+  }
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  device.submitOneShot(cmd);
+  host.invalidate();
+  const auto* p = static_cast<const uint32_t*>(host.mapped());
+  return std::vector<uint32_t>(p, p + words);
+}
+
 }  // namespace
 
 void LightCuller::create(RenderContext& ctx, CullMode mode) {
@@ -147,6 +165,31 @@ bool LightCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   prepare(ctx);
   ++stats.listGrowths;
   return true;
+}
+
+CullingSnapshot LightCuller::snapshot(gpu::Device& device) const {
+  CullingSnapshot out;
+  out.mode = mode_;
+  out.tilesX = tilesX_;
+  out.tilesY = tilesY_;
+  out.slices = slices_;
+  out.tileSize = tileSize_;
+  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+  std::vector<uint32_t> counts = readWords(device, listCounts_, lists);
+  std::vector<uint32_t> entries = readWords(device, lightLists_, lists * listCapacity_);
+  out.lists.resize(lists);
+  for (uint64_t i = 0; i < lists; ++i) {
+    const uint32_t n = uint32_t(std::min<uint64_t>(counts[i], listCapacity_));
+    out.lists[i].assign(entries.begin() + i * listCapacity_, entries.begin() + i * listCapacity_ + n);
+  }
+  if (mode_ == CullMode::TilesWithDepth) {
+    std::vector<uint32_t> depth = readWords(device, tileDepth_, uint64_t(tilesX_) * tilesY_ * 4);
+    out.tileDepth.resize(uint64_t(tilesX_) * tilesY_);
+    std::memcpy(out.tileDepth.data(), depth.data(), out.tileDepth.size() * sizeof(gs::TileDepth));
+  }
+  std::vector<uint32_t> state = readWords(device, state_, 4);
+  std::memcpy(&out.state, state.data(), sizeof(out.state));
+  return out;
 }
 
 std::vector<std::pair<std::string, uint64_t>> LightCuller::memoryUsage() const {

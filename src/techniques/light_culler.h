@@ -12,6 +12,15 @@ namespace unilight::techniques {
 
 enum class CullMode : uint32_t { TilesWithDepth = 0, Clusters = 1 };
 
+// The last frame's culling output, read back for tests and debugging (slow: waits for the GPU).
+struct CullingSnapshot {
+  CullMode mode = CullMode::TilesWithDepth;
+  uint32_t tilesX = 0, tilesY = 0, slices = 1, tileSize = 0;
+  std::vector<std::vector<uint32_t>> lists;  // per tile/cluster: (slice * tilesY + y) * tilesX + x
+  std::vector<gs::TileDepth> tileDepth;      // TilesWithDepth: per tile, the bounds culling used
+  gs::ListState state{};
+};
+
 class LightCuller {
  public:
   void create(RenderContext& ctx, CullMode mode);
@@ -22,6 +31,7 @@ class LightCuller {
   // After the frame: true if a list overflowed (capacities grew; run the frame again).
   bool finishFrame(RenderContext& ctx, FrameStats& stats);
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const;
+  CullingSnapshot snapshot(gpu::Device& device) const;
 
  private:
   void allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t listCapacity);

@@ -183,7 +183,8 @@ void TechniqueRenderer::createTargets() {
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
   hdr_ = gpu::Image(device_, hdr, "HDR target");
   gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
-                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT};
   depth_ = gpu::Image(device_, depth, "depth buffer");
   gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
@@ -423,6 +424,33 @@ Image TechniqueRenderer::readback() {
   std::memcpy(image.rgba.data(), readback_.mapped(), image.rgba.size());
   if (options_.view == ViewMode::LightCount) drawHeatmapLegend(image, heatmapFullScale(ctx_.lightCount));
   return image;
+}
+
+TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
+  const LightCuller* culler = technique_->culler();
+  if (!culler) throw Error(ErrorKind::InvalidArgument, "'" + options_.technique + "' does not cull on the GPU");
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
+  CullingCapture out;
+  out.culling = culler->snapshot(device_);
+  out.frame = ctx_.frame;
+  out.lights.assign(ctx_.frameLights, ctx_.frameLights + ctx_.lightCount);
+  size_t pixels = size_t(options_.width) * options_.height;
+  gpu::Buffer host(device_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
+                   "depth readback");
+  VkCommandBuffer cmd = device_.beginOneShot();
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+  region.imageExtent = {options_.width, options_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, depth_.handle(), VK_IMAGE_LAYOUT_GENERAL, host.handle(), 1, &region);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  device_.submitOneShot(cmd);
+  host.invalidate();
+  out.depth.resize(pixels);
+  std::memcpy(out.depth.data(), host.mapped(), pixels * 4);
+  return out;
 }
 
 LightCountStats TechniqueRenderer::lightCountStats() {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "gpu/frame_timer.h"
+#include "techniques/light_culler.h"
 #include "techniques/technique.h"
 
 namespace unilight::techniques {
@@ -19,6 +20,16 @@ class TechniqueRenderer : public Renderer {
   LightCountStats lightCountStats() override;
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
   const std::string& technique() const override { return options_.technique; }
+
+  // Tests and debugging: the last frame's inputs and GPU culling output, read back (waits for
+  // the GPU). Throws InvalidArgument for techniques that do not cull on the GPU.
+  struct CullingCapture {
+    CullingSnapshot culling;
+    gs::FrameUniforms frame{};
+    std::vector<gs::GpuPointLight> lights;  // as uploaded (animated, ranges resolved)
+    std::vector<float> depth;               // reverse-Z depth per pixel, rows top to bottom
+  };
+  CullingCapture captureCulling();
 
  private:
   void uploadScene();

@@ -77,6 +77,8 @@ class Technique {
   // Brute-force techniques evaluate every light at every pixel (or vertex): the renderer refuses
   // frames whose work would run for tens of seconds and risk a device loss.
   virtual bool evaluatesAllLights() const { return false; }
+  // Techniques that cull on the GPU: their culler (tests read its lists back).
+  virtual const class LightCuller* culler() const { return nullptr; }
 };
 
 // A brute-force technique of one forward pass whose shaders do all the lighting (vertex, unified):

@@ -26,6 +26,7 @@ class ClusteredTechnique final : public Technique {
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override { return culler_.memoryUsage(); }
+  const LightCuller* culler() const override { return &culler_; }
 
  private:
   LightCuller culler_;

@@ -92,6 +92,7 @@ class VisibilityTechnique final : public Technique {
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
+  const LightCuller* culler() const override { return &culler_; }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
     auto m = culler_.memoryUsage();
     m.push_back({"visibility buffer + triangle materials", visibility_.bytes() + triangleMaterials_.size()});
