@@ -76,9 +76,14 @@ class LightSet {
 
   // Validates every light; throws Error naming the first bad one.
   void validate() const;
+  // Identifies the content: a new value (process-wide) on construction and on every add(), kept
+  // by copies. Renderers re-upload colours and attenuation only when it changes.
+  uint64_t revision() const { return revision_; }
 
  private:
+  static uint64_t nextRevision();
   std::vector<PointLight> lights_;
+  uint64_t revision_ = nextRevision();
 };
 
 }  // namespace unilight

@@ -35,9 +35,9 @@ vec3 viewRayAt(vec2 pixel) {
 
 // A light's sphere, grown a little so rounding between the culling and shading passes (depth
 // reconstruction vs interpolated positions) can never drop a light that touches a pixel.
-vec4 cullingSphere(GpuPointLight l) {
-  vec3 c = (frame.viewFromWorld * vec4(l.positionRange.xyz, 1.0)).xyz;
-  float r = l.positionRange.w;
+vec4 cullingSphere(vec4 positionRange) {
+  vec3 c = (frame.viewFromWorld * vec4(positionRange.xyz, 1.0)).xyz;
+  float r = positionRange.w;
   r = r * 1.001 + 1e-4 * abs(c.z) + 1e-5;
   return vec4(c, r);
 }

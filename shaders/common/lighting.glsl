@@ -7,15 +7,21 @@
 #include "point_light.h"
 
 layout(std140, set = 0, binding = UL_BINDING_FRAME) uniform FrameBlock { FrameUniforms frame; };
-layout(std430, set = 0, binding = UL_BINDING_LIGHTS) readonly buffer LightBlock { GpuPointLight lights[]; };
+layout(std430, set = 0, binding = UL_BINDING_LIGHTS) readonly buffer LightBlock { vec4 lightPositions[]; };
+layout(std430, set = 0, binding = UL_BINDING_LIGHT_PARAMS) readonly buffer LightParamBlock { GpuLightParams lightParams[]; };
 layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer MaterialBlock { GpuMaterial materials[]; };
+
+GpuPointLight loadLight(uint i) {
+  GpuLightParams p = lightParams[i];
+  return GpuPointLight(lightPositions[i], p.color, p.attenuation);
+}
 
 bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
 
 // World-space evaluation of light i at P (the unified loop body).
 void accumulateLightWorld(uint i, vec3 P, vec3 N, vec3 V, float shininess,
                           inout vec3 diffuse, inout vec3 specularSum) {
-  GpuPointLight l = lights[i];
+  GpuPointLight l = loadLight(i);
   accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
                        l.positionRange.w, specularEnabled(), shininess, diffuse, specularSum);
 }

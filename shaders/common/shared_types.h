@@ -19,8 +19,9 @@ using uint = uint32_t;
 
 // ---- Descriptor set 0: bindings shared by every technique -------------------------------------
 #define UL_BINDING_FRAME 0          // uniform FrameUniforms
-#define UL_BINDING_LIGHTS 1         // readonly buffer GpuPointLight[]
+#define UL_BINDING_LIGHTS 1         // readonly buffer vec4[]: world position + range per light, uploaded every frame
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
+#define UL_BINDING_LIGHT_PARAMS 3   // readonly buffer GpuLightParams[]: uploaded only when the light set changes
 #define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or per tile/cluster at capacity stride)
 #define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list
 #define UL_BINDING_LIST_STATE 6     // buffer ListState: longest lists and the overflow report
@@ -80,10 +81,17 @@ using uint = uint32_t;
 #define UL_FLAG_SPECULAR 1u
 
 // A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
+// On the GPU it lives in two arrays, so a frame uploads only what moves (16 bytes a light):
+// positionRange in UL_BINDING_LIGHTS, the rest (GpuLightParams) in UL_BINDING_LIGHT_PARAMS.
+// Shaders assemble it with loadLight(i) (lighting.glsl).
 struct GpuPointLight {
   vec4 positionRange;   // xyz: world position, w: range
   vec4 color;           // rgb: colour x intensity, a: unused
   vec4 attenuation;     // x: A0, y: A1, z: A2 (att = 1 / (A0 + A1 d + A2 d^2)), w: unused
+};
+struct GpuLightParams {
+  vec4 color;           // as GpuPointLight
+  vec4 attenuation;
 };
 
 struct GpuMaterial {

@@ -8,5 +8,5 @@ layout(local_size_x = UL_CULL_WORKGROUP) in;
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i < frame.counts.x) viewSpheres[i] = cullingSphere(lights[i]);
+  if (i < frame.counts.x) viewSpheres[i] = cullingSphere(lightPositions[i]);
 }

@@ -70,7 +70,15 @@ void validateLight(const PointLight& l, size_t index) {
 
 LightSet::LightSet(std::vector<PointLight> lights) : lights_(std::move(lights)) {}
 
-void LightSet::add(const PointLight& light) { lights_.push_back(light); }
+uint64_t LightSet::nextRevision() {
+  static std::atomic<uint64_t> counter{0};
+  return ++counter;
+}
+
+void LightSet::add(const PointLight& light) {
+  lights_.push_back(light);
+  revision_ = nextRevision();
+}
 
 void LightSet::validate() const {
   if (lights_.size() > kMaxLights)

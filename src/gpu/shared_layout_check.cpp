@@ -11,6 +11,8 @@ using unilight::Vertex;
 static_assert(sizeof(GpuPointLight) == 48);
 static_assert(offsetof(GpuPointLight, color) == 16);
 static_assert(offsetof(GpuPointLight, attenuation) == 32);
+static_assert(sizeof(GpuLightParams) == 32);
+static_assert(offsetof(GpuLightParams, attenuation) == 16);
 static_assert(sizeof(GpuMaterial) == 48);
 static_assert(offsetof(GpuMaterial, textures) == 32);
 static_assert(sizeof(FrameUniforms) == 5 * 64 + 10 * 16);

@@ -215,6 +215,7 @@ void TechniqueRenderer::createTargets() {
   const gpu::DescriptorBinding global[] = {
       {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
@@ -270,30 +271,45 @@ void TechniqueRenderer::createTargets() {
 }
 
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
-  if (count <= lightCapacity_ && lights_) return;
+  if (count <= lightCapacity_ && lightPositions_) return;
   size_t capacity = std::max<size_t>(1024, std::bit_ceil(count));
-  if (lights_) device_.waitIdle();
-  size_t bytes = capacity * sizeof(gs::GpuPointLight);
-  lights_ = gpu::Buffer(device_, bytes, kStorage, gpu::MemoryUse::DeviceLocal, "lights");
-  lightsStaging_ = gpu::Buffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                               gpu::MemoryUse::Upload, "lights staging");
+  if (lightPositions_) device_.waitIdle();
+  lightPositions_ = gpu::Buffer(device_, capacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
+                                "light positions");
+  positionsStaging_ = gpu::Buffer(device_, capacity * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                  gpu::MemoryUse::Upload, "light positions staging");
+  lightParams_ = gpu::Buffer(device_, capacity * sizeof(gs::GpuLightParams), kStorage,
+                             gpu::MemoryUse::DeviceLocal, "light colours and attenuation");
+  paramsStaging_ = gpu::Buffer(device_, capacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                               gpu::MemoryUse::Upload, "light colours and attenuation staging");
   lightCapacity_ = capacity;
-  if (globalSet_.set())
-    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_.handle());
+  paramsRevision_ = 0;  // new buffers: the next frame uploads everything
+  if (globalSet_.set()) {
+    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lightPositions_.handle());
+    globalSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lightParams_.handle());
+  }
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
-  auto* out = static_cast<gs::GpuPointLight*>(lightsStaging_.mapped());
+  auto* positions = static_cast<glm::vec4*>(positionsStaging_.mapped());
   const float threshold = options_.lightThreshold;
   core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      const PointLight& l = lights[i];
-      out[i].positionRange = glm::vec4(lights.positionAt(i, t), effectiveRange(l, threshold));
-      out[i].color = glm::vec4(l.color * l.intensity, 0.0f);
-      out[i].attenuation = glm::vec4(l.attenuation, 0.0f);
-    }
+    for (size_t i = begin; i < end; ++i)
+      positions[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
   });
-  ctx_.frameLights = out;
+  // Colour and attenuation do not move: staged again only for a different light set.
+  paramsDirty_ = lights.revision() != paramsRevision_;
+  if (paramsDirty_) {
+    hostParams_.resize(lights.size());
+    core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i)
+        hostParams_[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f),
+                          glm::vec4(lights[i].attenuation, 0.0f)};
+    });
+    std::memcpy(paramsStaging_.mapped(), hostParams_.data(), hostParams_.size() * sizeof(gs::GpuLightParams));
+    paramsRevision_ = lights.revision();
+  }
+  ctx_.framePositions = positions;
   ctx_.lightCount = uint32_t(lights.size());
 }
 
@@ -341,8 +357,12 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
   if (ctx_.lightCount > 0) {
-    VkBufferCopy region{0, 0, ctx_.lightCount * sizeof(gs::GpuPointLight)};
-    vkCmdCopyBuffer(cmd, lightsStaging_.handle(), lights_.handle(), 1, &region);
+    VkBufferCopy region{0, 0, ctx_.lightCount * sizeof(glm::vec4)};
+    vkCmdCopyBuffer(cmd, positionsStaging_.handle(), lightPositions_.handle(), 1, &region);
+    if (paramsDirty_) {
+      VkBufferCopy params{0, 0, ctx_.lightCount * sizeof(gs::GpuLightParams)};
+      vkCmdCopyBuffer(cmd, paramsStaging_.handle(), lightParams_.handle(), 1, &params);
+    }
   }
   if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
 }
@@ -433,7 +453,9 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   CullingCapture out;
   out.culling = culler->snapshot(device_);
   out.frame = ctx_.frame;
-  out.lights.assign(ctx_.frameLights, ctx_.frameLights + ctx_.lightCount);
+  out.lights.resize(ctx_.lightCount);
+  for (uint32_t i = 0; i < ctx_.lightCount; ++i)
+    out.lights[i] = {ctx_.framePositions[i], hostParams_[i].color, hostParams_[i].attenuation};
   size_t pixels = size_t(options_.width) * options_.height;
   gpu::Buffer host(device_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
                    "depth readback");
@@ -485,7 +507,8 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
   std::vector<std::pair<std::string, uint64_t>> out = {
       {"scene geometry", vertices_.size() + indices_.size()},
       {"textures", textureBytes},
-      {"lights (device + staging)", lights_.size() + lightsStaging_.size()},
+      {"lights (device + staging)",
+       lightPositions_.size() + positionsStaging_.size() + lightParams_.size() + paramsStaging_.size()},
       {"targets (HDR, depth, display, readback)",
        hdr_.bytes() + depth_.bytes() + display_.bytes() + readback_.size() + lightCount_.size()},
   };

@@ -37,6 +37,7 @@ class TechniqueRenderer : public Renderer {
   void ensureLightCapacity(size_t count);
   void updateFrameUniforms(const Camera& camera);
   void packLights(const LightSet& lights, double timeSeconds);
+  std::vector<gs::GpuLightParams> hostParams_;  // what paramsStaging_ holds (read by captureCulling)
   void recordUpload(VkCommandBuffer cmd);
   void recordResolve(VkCommandBuffer cmd);
 
@@ -49,9 +50,12 @@ class TechniqueRenderer : public Renderer {
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
   std::vector<gpu::Image> textures_;
   gpu::Sampler materialSampler_, pointSampler_;
-  gpu::Buffer lights_, lightsStaging_;
+  // Lights: positions + ranges (16 bytes) staged and copied every frame; colour and attenuation
+  // (32 bytes) copied only when the light set's revision changes.
+  gpu::Buffer lightPositions_, positionsStaging_, lightParams_, paramsStaging_;
   size_t lightCapacity_ = 0;
-  std::vector<gs::GpuPointLight> packedLights_;
+  uint64_t paramsRevision_ = 0;    // LightSet::revision() of the uploaded params; 0: none
+  bool paramsDirty_ = false;       // this frame copies the params
   gpu::Image hdr_, depth_, display_;
   gpu::Buffer lightCount_, readback_, dummy_;
   gpu::DescriptorSet globalSet_, resolveSet_;

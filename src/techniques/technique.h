@@ -53,7 +53,7 @@ struct RenderContext {
 
   // This frame
   gs::FrameUniforms frame{};
-  const gs::GpuPointLight* frameLights = nullptr;  // animated lights, as uploaded
+  const glm::vec4* framePositions = nullptr;  // animated light positions + ranges, as uploaded
   uint32_t lightCount = 0;
   uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }
   VkExtent2D extent() const { return {options.width, options.height}; }

@@ -17,7 +17,7 @@ void main() {
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   for (uint k = 0u; k < K; ++k) {
     if (k >= draw.lightCount) break;
-    GpuPointLight l = lights[draw.firstLight + k];
+    GpuPointLight l = loadLight(draw.firstLight + k);
     accumulatePointLight(vToPTangent[k], n, V, l.color.rgb, l.attenuation, l.positionRange.w,
                          specularEnabled(), m.params.y, diffuse, specularSum);
   }

@@ -18,7 +18,7 @@ void main() {
   mat3 tangentFromWorld = transpose(mat3(T, B, N));
   for (uint k = 0u; k < K; ++k) {
     uint i = draw.firstLight + k;
-    vToPTangent[k] = k < draw.lightCount ? tangentFromWorld * (inPosition - lights[i].positionRange.xyz)
+    vToPTangent[k] = k < draw.lightCount ? tangentFromWorld * (inPosition - lightPositions[i].xyz)
                                          : vec3(0.0);
   }
   vViewTangent = tangentFromWorld * (frame.cameraPosition.xyz - inPosition);

@@ -29,7 +29,10 @@ class UnifiedCulledTechnique final : public Technique {
     core::parallelFor(draws.size(), 1, [&](size_t begin, size_t end) {
       for (size_t d = begin; d < end; ++d) {
         perDraw_[d].clear();
-        core::appendLightsTouchingBox(draws[d].bounds, ctx.frameLights, ctx.lightCount, perDraw_[d]);
+        for (uint32_t i = 0; i < ctx.lightCount; ++i) {
+          const glm::vec4& pr = ctx.framePositions[i];
+          if (core::sphereTouchesBox(glm::vec3(pr), pr.w, draws[d].bounds)) perDraw_[d].push_back(i);
+        }
       }
     });
     lists_.clear();

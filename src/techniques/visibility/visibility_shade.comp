@@ -141,7 +141,7 @@ void main() {
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
-    if (k < count) sLights[gl_LocalInvocationIndex] = lights[lightLists[base + k]];
+    if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
     barrier();
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
