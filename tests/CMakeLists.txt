@@ -34,6 +34,7 @@ unilight_add_test(test_png_output test_png_output.cpp CLI)
 target_link_libraries(test_png_output PRIVATE PkgConfig::STB)
 unilight_add_test(test_determinism test_determinism.cpp CLI)
 unilight_add_test(test_culled test_culled.cpp)
+unilight_add_test(test_culling_lists test_culling_lists.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
 target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
 

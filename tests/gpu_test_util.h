@@ -142,6 +142,39 @@ inline int maxChannelDifference(const Image& a, const Image& b, uint32_t* worstX
   return worst;
 }
 
+// Pixels where some channel differs by more than tolerance.
+inline size_t pixelsOver(const Image& a, const Image& b, int tolerance) {
+  size_t n = 0;
+  for (size_t p = 0; p < a.rgba.size() / 4; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c])) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+// How close a culled technique's image must be to brute-force unified (docs: each technique's
+// README). Exact techniques: 2/255 everywhere. visibility (P from the pixel ray): 4/255, at no
+// more than 0.1% of pixels over 2/255. visibility-compute adds its own raster's coverage: where
+// an edge passes within rounding of a pixel centre and two surfaces' depths tie to ~1e-7, it may
+// pick the other surface, so up to 0.05% of pixels may differ by any amount (0.1% over 2/255).
+inline ::testing::AssertionResult matchesUnified(const std::string& technique, const Image& reference,
+                                                 const Image& img) {
+  uint32_t x = 0, y = 0;
+  const int worst = maxChannelDifference(reference, img, &x, &y);
+  const size_t pixels = size_t(img.width) * img.height;
+  const size_t over2 = pixelsOver(reference, img, 2), over4 = pixelsOver(reference, img, 4);
+  bool ok = true;
+  if (technique == "visibility") ok = worst <= 4 && over2 <= pixels / 1000;
+  else if (technique == "visibility-compute") ok = over4 <= std::max<size_t>(1, pixels / 2000) && over2 <= pixels / 1000;
+  else ok = worst <= 2;
+  if (ok) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << technique << " differs from unified by up to " << worst << "/255 (at " << x
+                                       << ", " << y << "); " << over2 << " of " << pixels << " pixels over 2/255, "
+                                       << over4 << " over 4/255";
+}
+
 // A technique name as a GoogleTest parameter name ("unified-culled" -> "unified_culled").
 inline std::string testName(std::string name) {
   for (char& c : name)

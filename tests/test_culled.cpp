@@ -11,21 +11,6 @@ namespace {
 
 constexpr uint32_t kW = 128, kH = 80;
 
-int maxChannelDifference(const Image& a, const Image& b) {
-  int worst = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i)
-    if (i % 4 != 3) worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
-  return worst;
-}
-
-size_t pixelsOver(const Image& a, const Image& b, int tolerance) {
-  size_t n = 0;
-  for (size_t p = 0; p < a.rgba.size() / 4; ++p)
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c])) > tolerance) { ++n; break; }
-  return n;
-}
-
 std::vector<std::string> culledTechniques() {
   std::vector<std::string> out;
   for (const auto& n : techniqueNames())
@@ -44,15 +29,7 @@ class CulledTest : public GpuTest {
     for (const auto& t : culledTechniques()) {
       options.technique = t;
       Image img = render(scene, options, cam, lights, 2);
-      if (t == "visibility") {
-        // A documented approximation (src/techniques/visibility/README.md): P from the pixel ray
-        // can cross a light's range cut-off where the rasterizer's P does not; mip selection
-        // from analytic gradients. At most 4/255, at no more than 0.1% of pixels over 2/255.
-        EXPECT_LE(maxChannelDifference(reference, img), 4) << t;
-        EXPECT_LE(pixelsOver(reference, img, 2), img.rgba.size() / 4 / 1000) << t;
-        continue;
-      }
-      EXPECT_LE(maxChannelDifference(reference, img), 2) << t << " differs from unified";
+      EXPECT_TRUE(matchesUnified(t, reference, img));
     }
   }
 };
@@ -97,13 +74,13 @@ TEST_F(CulledTest, OverflowingListsGrowAndDropNoLight) {
   o.height = kH;
   o.technique = "unified";
   Image reference = render(scene, o, *scene.camera, lights);
-  for (const auto& t : {"tiled", "clustered", "deferred"}) {
+  for (const auto& t : {"tiled", "clustered", "deferred", "visibility-compute"}) {
     o.technique = t;
-    o.initialListCapacity = 1;  // every list overflows on the first frame
+    o.initialListCapacity = 1;  // every list (and the compute raster's block list) overflows at first
     auto r = engine().createRenderer(scene, o);
     FrameStats s = r->renderFrame(*scene.camera, lights, 0.0);
     EXPECT_GT(s.listGrowths, 0u) << t << ": lists of capacity 1 must have grown";
-    EXPECT_LE(maxChannelDifference(reference, r->readback()), 2) << t << " dropped lights";
+    EXPECT_TRUE(matchesUnified(t, reference, r->readback())) << t << " dropped lights or triangles";
     FrameStats again = r->renderFrame(*scene.camera, lights, 0.0);
     EXPECT_EQ(again.listGrowths, 0u) << t << ": grown lists must hold the next frame";
   }

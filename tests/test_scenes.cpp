@@ -23,7 +23,6 @@
 namespace unilight::test {
 namespace {
 
-constexpr int kCulledTolerance = 2;  // per channel, /255, at every pixel
 
 std::string assetPath(const char* relative) {
   return (std::filesystem::path(UNILIGHT_ASSETS_DIR) / relative).string();
@@ -350,7 +349,7 @@ size_t litPixels(const Image& image) {
 class LoadedSceneTechniques : public GpuTest {
  protected:
   // Renders `frames` frames (t = 0, 1/60, ...) with every technique and checks each against
-  // `unified`: culled ones within kCulledTolerance at every pixel, the others (approximations of
+  // `unified`: culled ones as matchesUnified (gpu_test_util.h) holds them, the others (approximations of
   // it) for a lit image. `fewerFrames[t]` renders t's last n frames only (n = 0: not at all).
   void expectEveryTechnique(const Scene& scene, const Camera& cam, const LightSet& lights, uint32_t w,
                             uint32_t h, int frames, const std::map<std::string, int>& fewerFrames = {},
@@ -378,13 +377,8 @@ class LoadedSceneTechniques : public GpuTest {
       ASSERT_EQ(img.width, w);
       EXPECT_GT(meanBrightness(img, 0, 0, int(w), int(h)), 0.5 * referenceBrightness) << t << " is (nearly) black";
       if (!techniqueIsCulled(t)) continue;
-      uint32_t x = 0, y = 0;
-      const int worst = maxChannelDifference(reference, img, &x, &y);
-      // visibility is a documented approximation (its README): 4/255 at isolated pixels.
-      const int tolerance = t == "visibility" ? 4 : kCulledTolerance;
-      EXPECT_LE(worst, tolerance) << fmt::format(
-          "{} differs from unified by {}/255 at ({}, {}): unified {}, {} {}", t, worst, x, y,
-          str(glm::u8vec3(pixelAt(reference, x, y))), t, str(glm::u8vec3(pixelAt(img, x, y))));
+      // visibility and visibility-compute are documented approximations (their READMEs).
+      EXPECT_TRUE(matchesUnified(t, reference, img));
     }
   }
 };

@@ -69,7 +69,7 @@ struct RendererOptions {
   float lightThreshold = kDefaultLightThreshold;  // cut-off used to derive light ranges
   uint32_t lightsPerPass = 4;    // normalmap: K, lights carried by one pass's interpolators
   ViewMode view = ViewMode::Lit;
-  uint64_t initialListCapacity = 0;  // culled techniques: light-list pool entries; 0 = automatic
+  uint64_t initialListCapacity = 0;  // culled techniques: light-list (and compute-raster) capacity; 0 = automatic
   uint64_t maxLights = 0;        // light capacity to allocate up front; 0 = grow on demand
 };
 

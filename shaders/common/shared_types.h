@@ -13,6 +13,7 @@ using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
+using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
 using uint = uint32_t;
 #endif
@@ -34,6 +35,7 @@ using uint = uint32_t;
 #define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view)
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
+#define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
 
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
@@ -50,6 +52,24 @@ using uint = uint32_t;
 #define UL_VIS_MAX_TEXTURES 24      // within lavapipe's 32 samplers per stage, with set 0's
 #define UL_VIS_MAX_MATERIALS 256    // materials a tile can name (bit mask in shared memory)
 #define UL_VERTEX_FLOATS 12         // sizeof(Vertex) / 4
+
+// ---- The compute rasterizer (visibility-compute) ---------------------------------------------
+// Setup: one invocation per scene triangle clips it (near plane, guard band), snaps it to the
+// subpixel grid and appends its pieces and their 16x16-pixel blocks; raster: one workgroup per
+// block tests its pixels with exact integer edge functions (top-left rule) and keeps the nearest
+// (depth << 32 | triangle + 1) with a 64-bit atomicMax.
+#define UL_SWR_SETUP_WORKGROUP 64   // triangles per setup workgroup
+#define UL_SWR_BLOCK 16             // pixels per raster block side (one invocation a pixel)
+#define UL_SWR_SUBPIXEL_BITS 8      // the subpixel grid (as subPixelPrecisionBits on NVIDIA and lavapipe)
+#define UL_SWR_GUARD_BAND 16384.0   // pixels beyond the viewport before a triangle is clipped in x/y
+#define UL_SWR_MAX_PIECES 6         // triangles a clipped triangle can become (8-gon fan)
+#define UL_SWR_DISPATCH_WIDTH 32768 // raster workgroups per row of the indirect dispatch
+#define UL_SWR_SET 1
+#define UL_SWR_BINDING_VERTICES 0   // buffer float[]: the scene's Vertex array
+#define UL_SWR_BINDING_INDICES 1    // buffer uint[]
+#define UL_SWR_BINDING_TRIANGLES 2  // buffer RasterTriangle[]: set-up pieces
+#define UL_SWR_BINDING_BLOCKS 3     // buffer uvec2[]: (piece, block index within its box) to raster
+#define UL_SWR_BINDING_STATE 4      // buffer RasterState
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
@@ -73,6 +93,7 @@ using uint = uint32_t;
 #define UL_SPEC_LIGHTS_PER_PASS 0   // normalmap: K, the lights one pass carries in interpolators
 #define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
+#define UL_SPEC_DEPTH_SOURCE 3      // tile depth and visibility shading: 0 depth/visibility images, 1 the compute raster's buffer
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -141,6 +162,26 @@ struct DrawConstants {
   uint lightCount;      // normalmap: lights in this pass; unified-culled: lights in this chunk's list
   uint drawFlags;       // bit 0: first additive pass (normalmap adds ambient once)
   uint firstTriangle;   // visibility: index of the draw's first triangle in the index buffer
+};
+
+// A triangle piece set up for the compute rasterizer: vertices on the subpixel grid (window
+// coordinates x 2^UL_SWR_SUBPIXEL_BITS, counter-clockwise in y-down order after setup), the
+// pixel box it covers, and reverse-Z depth as a plane over pixel coordinates.
+struct RasterTriangle {
+  ivec4 xy01;           // x0, y0, x1, y1 (subpixels)
+  ivec4 xy2;            // x2, y2, box min x | min y << 16, box max x | max y << 16 (pixels)
+  vec4 depthPlane;      // depth at pixel centre p = info.z (as float) + dot(xy, p - zw): zw is vertex 0
+  uvec4 info;           // x: scene triangle + 1, y: blocks across the box, z: vertex 0's depth bits, w: unused
+};
+
+// The compute rasterizer's counters. Setup never writes past a capacity: it counts what it
+// wanted, and the host grows the buffers and runs the frame again.
+struct RasterState {
+  uvec4 dispatch;       // xyz: indirect raster dispatch (written by the args pass), w: unused
+  uint pieces;          // triangle pieces wanted this frame
+  uint blocks;          // 16x16 blocks wanted this frame
+  uint pieceCapacity;
+  uint blockCapacity;
 };
 
 // Written by culling. Culling never writes past a list's capacity: it records the longest list

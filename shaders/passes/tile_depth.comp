@@ -6,6 +6,9 @@
 
 layout(local_size_x = UL_TILE_SIZE, local_size_y = UL_TILE_SIZE) in;
 layout(set = 0, binding = UL_BINDING_DEPTH) uniform sampler2D depthImage;
+// 1: depth comes from the compute rasterizer's visibility buffer (y: depth bits) instead.
+layout(constant_id = UL_SPEC_DEPTH_SOURCE) const uint kDepthSource = 0u;
+layout(std430, set = 0, binding = UL_BINDING_VISIBILITY_BUFFER) readonly buffer VisibilityBlock { uvec2 visibility[]; };
 
 shared uint sMin, sMax, sMask;
 
@@ -17,7 +20,8 @@ void main() {
   float z = 0.0;
   bool covered = false;
   if (inside) {
-    float d = texelFetch(depthImage, ivec2(p), 0).r;
+    float d = kDepthSource == 0u ? texelFetch(depthImage, ivec2(p), 0).r
+                                 : uintBitsToFloat(visibility[p.y * uint(frame.viewport.x) + p.x].y);
     covered = d > 0.0;  // reverse-Z: 0 is the cleared far plane (sky)
     if (covered) {
       z = viewDepthFromDepth(vec2(p) + 0.5, d);

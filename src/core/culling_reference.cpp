@@ -82,7 +82,8 @@ double distanceSquared(const SubFrustum& f, glm::dvec3 p) {
   int n = 2;
   for (auto [v, slope] : {std::pair{p.x, f.rayMin.x}, {p.x, f.rayMax.x}, {p.y, f.rayMin.y}, {p.y, f.rayMax.y}})
     if (slope != 0.0 && v / slope > f.z0 && v / slope < f.z1) cuts[n++] = v / slope;
-  std::sort(cuts, cuts + n);
+  for (int i = 1; i < n; ++i)  // insertion sort: std::sort of 6 values trips GCC 12's -Warray-bounds
+    for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
   double best = std::min(at(f.z0), at(f.z1));
   for (int k = 0; k + 1 < n; ++k) {
     const double a = cuts[k], b = cuts[k + 1], mid = 0.5 * (a + b);
@@ -139,6 +140,53 @@ double clusterSliceStart(const gs::FrameUniforms& frame, uint32_t slice) {
   return double(frame.clusterDepth.y) * std::exp(double(slice) / double(frame.clusterDepth.z));
 }
 
+namespace {
+
+// Where one tile's or cluster's pixels can lie (exact), and what the GPU culls it against.
+struct ListRegion {
+  std::vector<SubFrustum> occupied;
+  ViewBox box;
+  uint32_t mask = 0xFFFFFFFFu;  // tiles: the 2.5D mask over [zMin, zMax]
+  double zMin = 0.0, zMax = 0.0;
+};
+
+ListRegion tileRegion(const gs::FrameUniforms& frame, glm::dvec2 p0, glm::dvec2 p1, const gs::TileDepth& td) {
+  ListRegion r;
+  r.zMin = std::bit_cast<float>(td.minDepthBits);
+  r.zMax = std::bit_cast<float>(td.maxDepthBits);
+  if (r.zMin > r.zMax) return r;  // no pixel: nothing occupied
+  r.mask = td.depthMask;
+  // Each run of set bins is one depth range of the tile's sub-frustum.
+  for (uint32_t bin = 0; bin < UL_DEPTH_MASK_BINS; ++bin) {
+    if (!(r.mask >> bin & 1u)) continue;
+    uint32_t last = bin;
+    while (last + 1 < UL_DEPTH_MASK_BINS && (r.mask >> (last + 1) & 1u)) ++last;
+    r.occupied.push_back(
+        subFrustumOf(frame, p0, p1, depthBinRange(bin, r.zMin, r.zMax).x, depthBinRange(last, r.zMin, r.zMax).y));
+    bin = last;
+  }
+  r.box = boundingBoxOf(subFrustumOf(frame, p0, p1, r.zMin, r.zMax));
+  return r;
+}
+
+ListRegion clusterRegion(const gs::FrameUniforms& frame, glm::dvec2 p0, glm::dvec2 p1, uint32_t slice) {
+  const uint32_t slices = frame.cullGrid.z;
+  const double nearPlane = frame.projection.x, farPlane = frame.projection.y;
+  ListRegion r;
+  // Pixels of slice s lie at depths [start(s), start(s + 1)) within [near, far].
+  const double z0 = slice == 0 ? nearPlane : std::max(nearPlane, clusterSliceStart(frame, slice));
+  const double z1 = slice + 1 == slices ? farPlane : std::min(farPlane, clusterSliceStart(frame, slice + 1));
+  if (z0 <= z1) r.occupied.push_back(subFrustumOf(frame, p0, p1, z0, z1));
+  // The GPU's box (cull_lists.comp): sliceNear's exp, from 0 for slice 0 to far * 1.001 for the last.
+  auto sliceNear = [&](uint32_t s) { return nearPlane * std::exp(double(s) * double(frame.clusterDepth.x)); };
+  const double b0 = slice == 0 ? 0.0 : sliceNear(slice);
+  const double b1 = slice + 1 == slices ? farPlane * 1.001 : sliceNear(slice + 1);
+  r.box = boundingBoxOf(subFrustumOf(frame, p0, p1, b0, b1));
+  return r;
+}
+
+}  // namespace
+
 std::vector<ReferenceLightList> referenceLightLists(const gs::FrameUniforms& frame,
                                                     std::span<const gs::GpuPointLight> lights,
                                                     std::span<const gs::TileDepth> tileDepth,
@@ -147,60 +195,32 @@ std::vector<ReferenceLightList> referenceLightLists(const gs::FrameUniforms& fra
   const double tileSize = frame.cullGrid.w;
   const bool tiles = !tileDepth.empty();
   assert(!tiles || (slices == 1 && tileDepth.size() == size_t(tilesX) * tilesY));
-  const double nearPlane = frame.projection.x, farPlane = frame.projection.y;
   std::vector<ViewSphere> spheres;
   spheres.reserve(lights.size());
   for (const gs::GpuPointLight& l : lights) spheres.push_back(viewSphereOf(frame, l));
 
   std::vector<ReferenceLightList> out(size_t(tilesX) * tilesY * slices);
-  std::vector<SubFrustum> occupied;  // where the list's pixels can lie
   for (uint32_t slice = 0; slice < slices; ++slice)
     for (uint32_t y = 0; y < tilesY; ++y)
       for (uint32_t x = 0; x < tilesX; ++x) {
         const glm::dvec2 p0 = glm::dvec2(x, y) * tileSize;
         const glm::dvec2 p1 = glm::min(p0 + tileSize, glm::dvec2(frame.viewport.x, frame.viewport.y));
-        occupied.clear();
-        ViewBox box;
-        uint32_t mask = 0xFFFFFFFFu;
-        double zMin = 0.0, zMax = 0.0;
-        if (tiles) {
-          const gs::TileDepth& td = tileDepth[size_t(y) * tilesX + x];
-          zMin = std::bit_cast<float>(td.minDepthBits);
-          zMax = std::bit_cast<float>(td.maxDepthBits);
-          if (zMin > zMax) continue;  // no pixel: no light
-          mask = td.depthMask;
-          // Each run of set bins is one depth range of the tile's sub-frustum.
-          for (uint32_t bin = 0; bin < UL_DEPTH_MASK_BINS; ++bin) {
-            if (!(mask >> bin & 1u)) continue;
-            uint32_t last = bin;
-            while (last + 1 < UL_DEPTH_MASK_BINS && (mask >> (last + 1) & 1u)) ++last;
-            occupied.push_back(subFrustumOf(frame, p0, p1, depthBinRange(bin, zMin, zMax).x,
-                                            depthBinRange(last, zMin, zMax).y));
-            bin = last;
-          }
-          box = boundingBoxOf(subFrustumOf(frame, p0, p1, zMin, zMax));
-        } else {
-          // Pixels of slice s lie at depths [start(s), start(s + 1)) within [near, far]; the GPU's
-          // box runs from 0 (slice 0) to far * 1.001 (the last slice) with sliceNear's exp.
-          const double z0 = slice == 0 ? nearPlane : std::max(nearPlane, clusterSliceStart(frame, slice));
-          const double z1 = slice + 1 == slices ? farPlane : std::min(farPlane, clusterSliceStart(frame, slice + 1));
-          if (z0 <= z1) occupied.push_back(subFrustumOf(frame, p0, p1, z0, z1));
-          auto gpuSliceNear = [&](uint32_t s) { return nearPlane * std::exp(double(s) * double(frame.clusterDepth.x)); };
-          const double b0 = slice == 0 ? 0.0 : gpuSliceNear(slice);
-          const double b1 = slice + 1 == slices ? farPlane * 1.001 : gpuSliceNear(slice + 1);
-          box = boundingBoxOf(subFrustumOf(frame, p0, p1, b0, b1));
-        }
+        const ListRegion region =
+            tiles ? tileRegion(frame, p0, p1, tileDepth[size_t(y) * tilesX + x]) : clusterRegion(frame, p0, p1, slice);
+        if (tiles && region.zMin > region.zMax) continue;  // an empty tile: empty lists
         ReferenceLightList& list = out[(size_t(slice) * tilesY + y) * tilesX + x];
         for (uint32_t i = 0; i < uint32_t(spheres.size()); ++i) {
           const ViewSphere& s = spheres[i];
           const double grown = s.radius * options.allowedScale + std::abs(s.centre.z) * options.allowedDepthScale +
                                options.allowedMetres;
-          if (distanceSquared(box, s.centre) < grown * grown &&
-              (!tiles || (depthMaskOfRange(-s.centre.z - grown, -s.centre.z + grown, zMin, zMax) & mask) != 0))
+          const uint32_t bins =
+              tiles ? depthMaskOfRange(-s.centre.z - grown, -s.centre.z + grown, region.zMin, region.zMax)
+                    : 0xFFFFFFFFu;
+          if (distanceSquared(region.box, s.centre) < grown * grown && (bins & region.mask) != 0)
             list.allowed.push_back(i);
           const double shrunk = s.radius * (1.0 - options.requiredShrink);
-          for (const SubFrustum& region : occupied)
-            if (distanceSquared(region, s.centre) < shrunk * shrunk) {
+          for (const SubFrustum& part : region.occupied)
+            if (distanceSquared(part, s.centre) < shrunk * shrunk) {
               list.required.push_back(i);
               break;
             }

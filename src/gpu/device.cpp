@@ -235,10 +235,14 @@ Device::Device(const EngineOptions& options) {
     e13.maintenance4 = f13.maintenance4;
     VkPhysicalDeviceVulkan12Features e12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &e13};
     e12.hostQueryReset = f12.hostQueryReset;
+    // 64-bit atomics: the compute rasterizer's depth + triangle-id visibility buffer.
+    e12.shaderBufferInt64Atomics = f12.shaderBufferInt64Atomics;
+    int64Atomics_ = f12.shaderBufferInt64Atomics && f2.features.shaderInt64;
     VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &e12};
     e2.features.fragmentStoresAndAtomics = VK_TRUE;
     e2.features.geometryShader = f2.features.geometryShader;  // gl_PrimitiveID in fragment shaders (visibility)
     e2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
+    e2.features.shaderInt64 = f2.features.shaderInt64;
     e2.features.shaderSampledImageArrayDynamicIndexing = f2.features.shaderSampledImageArrayDynamicIndexing;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &e2};
     dci.queueCreateInfoCount = 1;

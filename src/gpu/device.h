@@ -33,6 +33,8 @@ class Device {
   const DeviceInfo& info() const { return info_; }
   bool isLavapipe() const { return driverId_ == VK_DRIVER_ID_MESA_LLVMPIPE; }
   uint32_t subgroupSize() const { return subgroupSize_; }
+  // shaderInt64 and shaderBufferInt64Atomics (enabled when present): the compute rasterizer.
+  bool int64Atomics() const { return int64Atomics_; }
 
   // A memory type index with all 'required' flags among 'typeBits'; throws if none.
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
@@ -61,6 +63,7 @@ class Device {
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDriverId driverId_{};
   uint32_t subgroupSize_ = 32;
+  bool int64Atomics_ = false;
   DeviceInfo info_;
   mutable std::mutex messagesMutex_;
   std::vector<std::string> messages_;

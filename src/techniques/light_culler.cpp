@@ -42,7 +42,7 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 
 }  // namespace
 
-void LightCuller::create(RenderContext& ctx, CullMode mode) {
+void LightCuller::create(RenderContext& ctx, CullMode mode, bool fromVisibilityBuffer) {
   mode_ = mode;
   tileSize_ = mode == CullMode::Clusters ? UL_CLUSTER_TILE_SIZE : UL_TILE_SIZE;
   slices_ = mode == CullMode::Clusters ? UL_CLUSTER_SLICES : 1;
@@ -54,7 +54,8 @@ void LightCuller::create(RenderContext& ctx, CullMode mode) {
   VkDescriptorSetLayout sets[] = {ctx.globalSet->layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
   preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, 0);
-  tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0);
+  tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
+                                     {{UL_SPEC_DEPTH_SOURCE, fromVisibilityBuffer ? 1u : 0u}});
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
   listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
 

@@ -23,7 +23,8 @@ struct CullingSnapshot {
 
 class LightCuller {
  public:
-  void create(RenderContext& ctx, CullMode mode);
+  // fromVisibilityBuffer: tile depth reads the compute rasterizer's buffer, not the depth image.
+  void create(RenderContext& ctx, CullMode mode, bool fromVisibilityBuffer = false);
   // Sets the grid and capacities in ctx.frame (call before the frame uniforms are uploaded).
   void prepare(RenderContext& ctx);
   // Records the culling dispatches (tile depth first in TilesWithDepth mode) into cmd.

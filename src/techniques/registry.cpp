@@ -13,6 +13,7 @@ std::unique_ptr<Technique> createTiledTechnique();
 std::unique_ptr<Technique> createClusteredTechnique();
 std::unique_ptr<Technique> createDeferredTechnique();
 std::unique_ptr<Technique> createVisibilityTechnique();
+std::unique_ptr<Technique> createVisibilityComputeTechnique();
 
 const std::vector<TechniqueInfo>& registry() {
   static const std::vector<TechniqueInfo> kTechniques = {
@@ -34,6 +35,9 @@ const std::vector<TechniqueInfo>& registry() {
       {"visibility", "visibility buffer (triangle ids only in raster), then tiled culling and all attribute "
                      "fetch, texturing and lighting in compute",
        true, createVisibilityTechnique},
+      {"visibility-compute", "visibility, with the raster in compute too (exact integer edge functions, 64-bit "
+                             "atomics): no pass on the graphics units",
+       true, createVisibilityComputeTechnique},
   };
   return kTechniques;
 }

@@ -229,6 +229,7 @@ void TechniqueRenderer::createTargets() {
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
       {UL_BINDING_VIEW_SPHERES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      {UL_BINDING_VISIBILITY_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
   };
   globalSet_ = gpu::DescriptorSet(device_, global);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -247,7 +248,8 @@ void TechniqueRenderer::createTargets() {
                    materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
   for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
-                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES})
+                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES,
+                     UL_BINDING_VISIBILITY_BUFFER})
     globalSet_.writeBuffer(b, kBuf, dummy_.handle());
   globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
   globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
@@ -457,21 +459,29 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   for (uint32_t i = 0; i < ctx_.lightCount; ++i)
     out.lights[i] = {ctx_.framePositions[i], hostParams_[i].color, hostParams_[i].attenuation};
   size_t pixels = size_t(options_.width) * options_.height;
-  gpu::Buffer host(device_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
-                   "depth readback");
+  const gpu::Buffer* visibility = technique_->visibilityBuffer();
+  gpu::Buffer host(device_, pixels * (visibility ? 8 : 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                   gpu::MemoryUse::Readback, "depth readback");
   VkCommandBuffer cmd = device_.beginOneShot();
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-  region.imageExtent = {options_.width, options_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, depth_.handle(), VK_IMAGE_LAYOUT_GENERAL, host.handle(), 1, &region);
+  if (visibility) {
+    VkBufferCopy copy{0, 0, pixels * 8};
+    vkCmdCopyBuffer(cmd, visibility->handle(), host.handle(), 1, &copy);
+  } else {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {options_.width, options_.height, 1};
+    vkCmdCopyImageToBuffer(cmd, depth_.handle(), VK_IMAGE_LAYOUT_GENERAL, host.handle(), 1, &region);
+  }
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   device_.submitOneShot(cmd);
   host.invalidate();
   out.depth.resize(pixels);
-  std::memcpy(out.depth.data(), host.mapped(), pixels * 4);
+  const auto* words = static_cast<const uint32_t*>(host.mapped());
+  for (size_t i = 0; i < pixels; ++i)  // the visibility buffer's depth bits are the high word
+    std::memcpy(&out.depth[i], visibility ? &words[i * 2 + 1] : &words[i], 4);
   return out;
 }
 

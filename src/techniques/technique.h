@@ -79,6 +79,9 @@ class Technique {
   virtual bool evaluatesAllLights() const { return false; }
   // Techniques that cull on the GPU: their culler (tests read its lists back).
   virtual const class LightCuller* culler() const { return nullptr; }
+  // Techniques that rasterize in compute: their 64-bit visibility buffer (y: depth bits), which
+  // holds the frame's depth instead of the depth image.
+  virtual const gpu::Buffer* visibilityBuffer() const { return nullptr; }
 };
 
 // A brute-force technique of one forward pass whose shaders do all the lighting (vertex, unified):

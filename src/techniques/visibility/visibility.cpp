@@ -3,7 +3,9 @@
 // as tiled does, and one compute pass rebuilds each pixel's surface (vertices, barycentrics from
 // the pixel ray, texture gradients from its quad), samples the material and lights it. On GPUs
 // whose graphics units are a small slice of the chip (the H100's: 2 of 66 TPCs) this leaves the
-// fragment stage almost nothing to do.
+// fragment stage almost nothing to do. visibility-compute goes further: the same technique with
+// the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
+// runs on the graphics units at all.
 #include <algorithm>
 #include <cstring>
 
@@ -11,6 +13,7 @@
 
 #include "embedded_shaders.h"
 #include "techniques/light_culler.h"
+#include "techniques/visibility_compute/compute_rasterizer.h"
 
 namespace unilight::techniques {
 namespace {
@@ -20,6 +23,8 @@ constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 class VisibilityTechnique final : public Technique {
  public:
+  explicit VisibilityTechnique(bool computeRaster) : computeRaster_(computeRaster) {}
+
   void create(RenderContext& ctx) override {
     gpu::Device& device = *ctx.device;
     const Scene& scene = *ctx.scene;
@@ -68,12 +73,16 @@ class VisibilityTechnique final : public Technique {
                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
     }
 
-    culler_.create(ctx, CullMode::TilesWithDepth);
-    raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
-                                {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
+    if (computeRaster_)
+      rasterizer_.create(ctx);
+    else
+      raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
+                                  {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
+    culler_.create(ctx, CullMode::TilesWithDepth, computeRaster_);
     VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), shadeSet_.layout()};
     shade_ = gpu::Pipeline(device, shaders::visibility_shade_comp, sets, 0,
-                           {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+                           {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
+                            {UL_SPEC_DEPTH_SOURCE, computeRaster_ ? 1u : 0u}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
@@ -81,8 +90,11 @@ class VisibilityTechnique final : public Technique {
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkDescriptorSet set = ctx.globalSet->set();
     VkImageView target = visibility_.view();
-    drawScenePass(recorder.beginPass("raster"), ctx, raster_, true, true, true,
-                  std::span<const VkImageView>(&target, 1));  // triangle ids + depth
+    if (computeRaster_)
+      rasterizer_.record(recorder.beginPass("raster"), ctx);  // (depth << 32 | triangle id) in compute
+    else
+      drawScenePass(recorder.beginPass("raster"), ctx, raster_, true, true, true,
+                    std::span<const VkImageView>(&target, 1));  // triangle ids + depth
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
     VkDescriptorSet sets[] = {set, shadeSet_.set()};
@@ -91,17 +103,26 @@ class VisibilityTechnique final : public Technique {
     vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
   }
 
-  bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
+  bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
+    bool rasterGrew = computeRaster_ && rasterizer_.finishFrame(ctx);
+    bool listsGrew = culler_.finishFrame(ctx, stats);
+    return rasterGrew || listsGrew;
+  }
+  const gpu::Buffer* visibilityBuffer() const override { return computeRaster_ ? &rasterizer_.visibility() : nullptr; }
   const LightCuller* culler() const override { return &culler_; }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
     auto m = culler_.memoryUsage();
     m.push_back({"visibility buffer + triangle materials", visibility_.bytes() + triangleMaterials_.size()});
+    if (computeRaster_)
+      for (auto& e : rasterizer_.memoryUsage()) m.push_back(e);
     return m;
   }
 
  private:
   static constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  bool computeRaster_ = false;
   LightCuller culler_;
+  ComputeRasterizer rasterizer_;
   gpu::Image visibility_;
   gpu::Buffer triangleMaterials_;
   gpu::Sampler pointSampler_;
@@ -111,6 +132,7 @@ class VisibilityTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(); }
+std::unique_ptr<Technique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(false); }
+std::unique_ptr<Technique> createVisibilityComputeTechnique() { return std::make_unique<VisibilityTechnique>(true); }
 
 }  // namespace unilight::techniques

@@ -15,6 +15,9 @@ layout(std430, set = UL_VIS_SET, binding = UL_VIS_BINDING_VERTICES) readonly buf
 layout(std430, set = UL_VIS_SET, binding = UL_VIS_BINDING_INDICES) readonly buffer IndexBlock { uint sceneIndices[]; };
 layout(std430, set = UL_VIS_SET, binding = UL_VIS_BINDING_TRIANGLE_MATERIALS) readonly buffer TriMatBlock { uint triangleMaterials[]; };
 layout(set = UL_VIS_SET, binding = UL_VIS_BINDING_VISIBILITY) uniform usampler2D visibilityImage;
+// 1: triangle ids from the compute rasterizer's buffer (visibility-compute) instead of the image.
+layout(constant_id = UL_SPEC_DEPTH_SOURCE) const uint kVisibilitySource = 0u;
+layout(std430, set = 0, binding = UL_BINDING_VISIBILITY_BUFFER) readonly buffer VisibilityBufferBlock { uvec2 visibilityBuffer[]; };
 layout(set = UL_VIS_SET, binding = UL_VIS_BINDING_TEXTURES) uniform sampler2D sceneTextures[UL_VIS_MAX_TEXTURES];
 
 // Texture i of the scene. A switch over constant indices rather than sceneTextures[i]: Mesa
@@ -77,7 +80,10 @@ vec2 barycentricsAt(vec2 pixel, vec3 p0, vec3 e1, vec3 e2) {
 void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   bool inside = pixel.x < uint(frame.viewport.x) && pixel.y < uint(frame.viewport.y);
-  uint vis = inside ? texelFetch(visibilityImage, ivec2(pixel), 0).r : 0u;
+  uint vis = 0u;
+  if (inside)
+    vis = kVisibilitySource == 0u ? texelFetch(visibilityImage, ivec2(pixel), 0).r
+                                  : visibilityBuffer[pixel.y * uint(frame.viewport.x) + pixel.x].x;
   bool covered = vis != 0u;
   if (gl_LocalInvocationIndex < UL_VIS_MAX_MATERIALS / 32) sMaterialMask[gl_LocalInvocationIndex] = 0u;
   barrier();

@@ -1,0 +1,127 @@
+#include "techniques/visibility_compute/compute_rasterizer.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "embedded_shaders.h"
+
+namespace unilight::techniques {
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+
+void computeBarrier(VkCommandBuffer cmd) {
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                     VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
+                         VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+}
+
+}  // namespace
+
+void ComputeRasterizer::create(RenderContext& ctx) {
+  gpu::Device& device = *ctx.device;
+  if (!device.int64Atomics())
+    throw Error(ErrorKind::Unsupported,
+                "the compute rasterizer needs shaderInt64 and shaderBufferInt64Atomics, which this device lacks");
+  triangles_ = uint32_t(ctx.scene->indices.size() / 3);
+  const uint64_t pixels = uint64_t(ctx.options.width) * ctx.options.height;
+  visibility_ = gpu::Buffer(device, pixels * 8, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
+  state_ = gpu::Buffer(device, sizeof(gs::RasterState), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                       gpu::MemoryUse::DeviceLocal, "compute raster state");
+  stateReadback_ = gpu::Buffer(device, sizeof(gs::RasterState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               gpu::MemoryUse::Readback, "compute raster state readback");
+  const gpu::DescriptorBinding bindings[] = {
+      {UL_SWR_BINDING_VERTICES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_INDICES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_TRIANGLES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_BLOCKS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_STATE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+  };
+  set_ = gpu::DescriptorSet(device, bindings);
+  set_.writeBuffer(UL_SWR_BINDING_VERTICES, kBuf, ctx.vertices->handle());
+  set_.writeBuffer(UL_SWR_BINDING_INDICES, kBuf, ctx.indices->handle());
+  set_.writeBuffer(UL_SWR_BINDING_STATE, kBuf, state_.handle());
+  ctx.globalSet->writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, visibility_.handle());
+  VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), set_.layout()};
+  setupPipeline_ = gpu::Pipeline(device, shaders::raster_setup_comp, sets, sizeof(uint32_t));
+  // One push-constant range for all three, so their layouts stay compatible across binds.
+  argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
+  blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t));
+  // Most triangles stay one piece of a few blocks; the first frame that wants more grows these.
+  // RendererOptions::initialListCapacity (tests) sets both, as it sets the light lists'.
+  if (ctx.options.initialListCapacity)
+    allocate(ctx, ctx.options.initialListCapacity, ctx.options.initialListCapacity);
+  else
+    allocate(ctx, std::max<uint64_t>(1024, uint64_t(triangles_) * 2), std::max<uint64_t>(65536, pixels / 64));
+}
+
+void ComputeRasterizer::allocate(RenderContext& ctx, uint64_t pieceCapacity, uint64_t blockCapacity) {
+  gpu::Device& device = *ctx.device;
+  const uint64_t limit = std::min<uint64_t>(device.limits().maxStorageBufferRange, 0xFFFFFFFFull);
+  if (pieceCapacity * sizeof(gs::RasterTriangle) > limit || blockCapacity * 8 > limit)
+    throw Error(ErrorKind::OutOfMemory,
+                fmt::format("the compute rasterizer would need {} triangle pieces and {} blocks ({} MiB); the "
+                            "device allows {} MiB per buffer",
+                            pieceCapacity, blockCapacity,
+                            (pieceCapacity * sizeof(gs::RasterTriangle) + blockCapacity * 8) >> 20, limit >> 20));
+  if (pieces_) device.waitIdle();
+  pieces_ = gpu::Buffer(device, pieceCapacity * sizeof(gs::RasterTriangle), kStorage, gpu::MemoryUse::DeviceLocal,
+                        "compute raster triangle pieces");
+  blocks_ = gpu::Buffer(device, blockCapacity * 8, kStorage, gpu::MemoryUse::DeviceLocal, "compute raster blocks");
+  pieceCapacity_ = pieceCapacity;
+  blockCapacity_ = blockCapacity;
+  set_.writeBuffer(UL_SWR_BINDING_TRIANGLES, kBuf, pieces_.handle());
+  set_.writeBuffer(UL_SWR_BINDING_BLOCKS, kBuf, blocks_.handle());
+}
+
+void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
+  gs::RasterState initial{};
+  initial.pieceCapacity = uint32_t(pieceCapacity_);
+  initial.blockCapacity = uint32_t(blockCapacity_);
+  vkCmdUpdateBuffer(cmd, state_.handle(), 0, sizeof(initial), &initial);
+  vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
+  computeBarrier(cmd);
+  VkDescriptorSet sets[] = {ctx.globalSet->set(), set_.set()};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.layout(), 0, 2, sets, 0, nullptr);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.handle());
+  vkCmdPushConstants(cmd, setupPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t), &triangles_);
+  vkCmdDispatch(cmd, std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP), 1, 1);
+  computeBarrier(cmd);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, argsPipeline_.handle());
+  vkCmdDispatch(cmd, 1, 1, 1);
+  computeBarrier(cmd);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blocksPipeline_.handle());
+  vkCmdDispatchIndirect(cmd, state_.handle(), offsetof(gs::RasterState, dispatch));
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferCopy region{0, 0, sizeof(gs::RasterState)};
+  vkCmdCopyBuffer(cmd, state_.handle(), stateReadback_.handle(), 1, &region);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
+bool ComputeRasterizer::finishFrame(RenderContext& ctx) {
+  stateReadback_.invalidate();
+  gs::RasterState s;
+  std::memcpy(&s, stateReadback_.mapped(), sizeof(s));
+  // blocks wraps only past 2^32; setup then skipped those pieces, and the grown buffer is refused.
+  if (s.pieces <= pieceCapacity_ && s.blocks <= blockCapacity_) return false;
+  allocate(ctx, std::max<uint64_t>(pieceCapacity_, std::bit_ceil(uint64_t(s.pieces))),
+           std::max<uint64_t>(blockCapacity_, std::bit_ceil(uint64_t(s.blocks))));
+  return true;
+}
+
+std::vector<std::pair<std::string, uint64_t>> ComputeRasterizer::memoryUsage() const {
+  return {{"visibility buffer (64-bit, compute raster)", visibility_.size()},
+          {fmt::format("compute raster pieces ({}) and blocks ({})", pieceCapacity_, blockCapacity_),
+           pieces_.size() + blocks_.size() + state_.size()}};
+}
+
+}  // namespace unilight::techniques

@@ -1,0 +1,107 @@
+#version 460
+// Compute raster, setup: one invocation per scene triangle. Clip space as every raster pass
+// computes it (clipPosition), clipped against the near plane and a guard band when it crosses
+// them, projected to window coordinates and snapped to the subpixel grid; each piece with
+// pixels is appended with its depth plane and its 16x16 blocks.
+#include "lighting.glsl"
+#include "clip_position.glsl"
+#include "raster_common.glsl"
+
+layout(local_size_x = UL_SWR_SETUP_WORKGROUP) in;
+layout(push_constant) uniform SetupConstants { uint triangleCount; } pc;
+
+vec3 vertexPosition(uint v) {
+  uint b = v * UL_VERTEX_FLOATS;
+  return vec3(vertexFloats[b], vertexFloats[b + 1u], vertexFloats[b + 2u]);
+}
+
+// Clip planes as dot(plane, clip) >= 0: near (reverse-Z: z <= w), then the guard band in x, y.
+vec4 clipPlane(int i, vec2 guard) {
+  if (i == 0) return vec4(0.0, 0.0, -1.0, 1.0);
+  if (i == 1) return vec4(1.0, 0.0, 0.0, guard.x);
+  if (i == 2) return vec4(-1.0, 0.0, 0.0, guard.x);
+  if (i == 3) return vec4(0.0, 1.0, 0.0, guard.y);
+  return vec4(0.0, -1.0, 0.0, guard.y);
+}
+
+void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
+  const float scale = float(1 << UL_SWR_SUBPIXEL_BITS);
+  vec2 size = frame.viewport.xy;
+  vec3 w = vec3(c0.w, c1.w, c2.w);
+  vec3 x = vec3(c0.x, c1.x, c2.x) / w, y = vec3(c0.y, c1.y, c2.y) / w, z = vec3(c0.z, c1.z, c2.z) / w;
+  // Viewport transform as the fixed-function stage writes it (x * w/2 + w/2), then round to the
+  // subpixel grid.
+  vec2 halfSize = size * 0.5;
+  ivec3 fx = ivec3(round((x * halfSize.x + halfSize.x) * scale));
+  ivec3 fy = ivec3(round((y * halfSize.y + halfSize.y) * scale));
+  ivec2 a = ivec2(fx.x, fy.x), b = ivec2(fx.y, fy.y), c = ivec2(fx.z, fy.z);
+  int64_t area = edgeFunction(a, b, c);
+  if (area == 0) return;
+  if (area < 0) {  // no face culling: make every piece counter-clockwise
+    ivec2 t = b; b = c; c = t;
+    float tz = z.y; z.y = z.z; z.z = tz;
+  }
+  // Pixels whose centres (p + 0.5) lie within the snapped box.
+  const int halfPixel = 1 << (UL_SWR_SUBPIXEL_BITS - 1);
+  ivec2 lo = min(min(a, b), c), hi = max(max(a, b), c);
+  ivec2 p0 = max((lo - halfPixel + (1 << UL_SWR_SUBPIXEL_BITS) - 1) >> UL_SWR_SUBPIXEL_BITS, ivec2(0));
+  ivec2 p1 = min((hi - halfPixel) >> UL_SWR_SUBPIXEL_BITS, ivec2(size) - 1);
+  if (any(greaterThan(p0, p1))) return;
+  // Depth plane over pixel coordinates through the snapped vertices.
+  vec2 va = vec2(a) / scale, vb = vec2(b) / scale, vc = vec2(c) / scale;
+  vec2 e1 = vb - va, e2 = vc - va;
+  float det = e1.x * e2.y - e1.y * e2.x;
+  float dz1 = z.y - z.x, dz2 = z.z - z.x;
+  float gx = (dz1 * e2.y - dz2 * e1.y) / det, gy = (dz2 * e1.x - dz1 * e2.x) / det;
+  vec4 plane = vec4(gx, gy, va);
+
+  uvec2 blocks = uvec2(p1 - p0) / uint(UL_SWR_BLOCK) + 1u;
+  uint blockCount = blocks.x * blocks.y;
+  uint piece = atomicAdd(rasterState.pieces, 1u);
+  uint first = atomicAdd(rasterState.blocks, blockCount);
+  if (piece >= rasterState.pieceCapacity || first + blockCount > rasterState.blockCapacity ||
+      first + blockCount < first)
+    return;  // counted: the host grows the buffers and runs the frame again
+  RasterTriangle t;
+  t.xy01 = ivec4(a, b);
+  t.xy2 = ivec4(c, p0.x | (p0.y << 16), p1.x | (p1.y << 16));
+  t.depthPlane = plane;
+  t.info = uvec4(triangle + 1u, blocks.x, floatBitsToUint(z.x), 0u);
+  pieces[piece] = t;
+  for (uint k = 0u; k < blockCount; ++k) rasterBlocks[first + k] = uvec2(piece, k);
+}
+
+void main() {
+  uint tri = gl_GlobalInvocationID.x;
+  if (tri >= pc.triangleCount) return;
+  vec4 c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = clipPosition(frame.clipFromWorld, vertexPosition(sceneIndices[tri * 3u + uint(k)]));
+  vec2 guard = 1.0 + 2.0 * UL_SWR_GUARD_BAND / frame.viewport.xy;
+  bool inside = true;
+  for (int i = 0; i < 5; ++i) {
+    vec4 pl = clipPlane(i, guard);
+    if (dot(pl, c[0]) < 0.0 || dot(pl, c[1]) < 0.0 || dot(pl, c[2]) < 0.0) inside = false;
+  }
+  if (inside) {
+    emitPiece(c[0], c[1], c[2], tri);
+    return;
+  }
+  // Sutherland-Hodgman against the five planes: at most 8 vertices, a fan of 6 pieces.
+  vec4 poly[8], next[8];
+  poly[0] = c[0]; poly[1] = c[1]; poly[2] = c[2];
+  int n = 3;
+  for (int i = 0; i < 5 && n > 0; ++i) {
+    vec4 pl = clipPlane(i, guard);
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+      vec4 p = poly[k], q = poly[(k + 1) % n];
+      float dp = dot(pl, p), dq = dot(pl, q);
+      if (dp >= 0.0 && m < 8) next[m++] = p;
+      if ((dp >= 0.0) != (dq >= 0.0) && m < 8) next[m++] = mix(p, q, dp / (dp - dq));
+    }
+    n = m;
+    for (int k = 0; k < n; ++k) poly[k] = next[k];
+  }
+  for (int k = 1; k + 1 < n; ++k) emitPiece(poly[0], poly[k], poly[k + 1], tri);
+}
