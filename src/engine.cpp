@@ -42,10 +42,12 @@ bool techniqueIsCulled(const std::string& name) {
 }
 
 std::string recommendedTechnique(const DeviceInfo& device) {
-  // Measured (docs/benchmarks.md): on the H100, visibility is fastest from 64 to 1,000,000
-  // lights (its raster is triangle ids only; everything else runs in compute on every SM); on
-  // lavapipe (a CPU) deferred is, 0.61 s against visibility's 4.6 s at 10,000 lights, 1280x720.
-  return device.type == "CPU" ? "deferred" : "visibility";
+  // Measured (docs/benchmarks.md, H100 sweep 2): visibility-compute is fastest from 64 to
+  // 1,000,000 lights (no pass on the graphics units: its raster takes 0.17 ms where the hardware
+  // visibility raster takes 0.69); on lavapipe (a CPU) deferred is, 0.61 s against visibility's
+  // 4.6 s at 10,000 lights, 1280x720. A device without 64-bit atomics, or a scene over its
+  // texture limit, falls back to deferred (render_command).
+  return device.type == "CPU" ? "deferred" : "visibility-compute";
 }
 
 const char* versionString() { return UNILIGHT_VERSION; }

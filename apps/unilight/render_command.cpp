@@ -93,7 +93,8 @@ int runRender(const RenderOptions& o) {
     try {
       renderer = engine.createRenderer(loaded.scene, ro);
     } catch (const Error& e) {
-      // auto's pick may not take this scene (visibility: at most 24 textures): fall back.
+      // auto's pick may not take this scene or device (visibility: at most 24 textures;
+      // visibility-compute: 64-bit atomics): fall back.
       if (o.technique != "auto" || e.kind() != ErrorKind::Unsupported) throw;
       std::cout << fmt::format("--technique auto: {} cannot take this scene ({}); using deferred\n", name, e.what());
       ro.technique = name = "deferred";

@@ -6,7 +6,7 @@
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require
 
-shared uint sSubgroupPassCount[UL_CULL_WORKGROUP];
+shared uint sSubgroupPassCount[UL_COARSE_WORKGROUP];  // one per subgroup: enough for either pass
 shared uint sListLength;
 
 // The index of this invocation's item within a step of the workgroup (light-index order).

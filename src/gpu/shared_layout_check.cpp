@@ -30,3 +30,4 @@ static_assert(sizeof(Vertex) == UL_VERTEX_FLOATS * 4);
 static_assert(sizeof(ListState) == 16);
 
 }  // namespace unilight::gpu_shared
+static_assert(UL_COARSE_WORKGROUP >= UL_CULL_WORKGROUP, "ordered_append.glsl sizes its array by the coarse workgroup");
