@@ -7,13 +7,13 @@ for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
 export LD_LIBRARY_PATH=$PWD/.devpkg/lib
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,temperature.gpu,power.draw --format=csv,noheader
 mkdir -p /tmp/h
-for round in 1 2; do
+for round in 1; do
   for b in unilight unilight-c256 unilight-c256f32; do
     for spec in "100000 1.16" "1000000 1.16" "1000000 0.54"; do
       set -- $spec
       printf "%-18s %8s r=%s " $b $1 $2
-      .devpkg/$b render --technique visibility-compute --lights $1 --radius $2 --size 1920x1080 --frames 50 --out /tmp/h/v.png 2>&1 \
-        | grep -E "frame|passes" | tr -s ' ' | tr '\n' ' '; echo
+      .devpkg/$b render --technique visibility-compute --lights $1 --radius $2 --size 1920x1080 --frames 50 --verbose --out /tmp/h/v.png 2>&1 \
+        | grep -E "frame|passes|steps" | tr -s ' ' | tr '\n' ' '; echo
     done
   done
 done

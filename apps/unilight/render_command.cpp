@@ -101,7 +101,7 @@ int runRender(const RenderOptions& o) {
       renderer = engine.createRenderer(loaded.scene, ro);
     }
     std::vector<double> frameMs;
-    std::map<std::string, std::vector<double>> passMs;
+    std::map<std::string, std::vector<double>> passMs, detailMs;
     TimingClock clock = TimingClock::WallClock;
     for (uint64_t f = 0; f < frames; ++f) {
       FrameStats s = renderer->renderFrame(loaded.camera, loaded.lights, double(f) / 60.0);
@@ -109,6 +109,7 @@ int runRender(const RenderOptions& o) {
       if (f == 0 && frames > 1) continue;  // frame 1 warms up caches and pipelines
       frameMs.push_back(s.frameMs);
       for (const auto& p : s.passes) passMs[p.name].push_back(p.ms);
+      for (const auto& p : s.details) detailMs[p.name].push_back(p.ms);
     }
     Summary sum = summarize(frameMs);
     std::cout << fmt::format("{:<16} frame {:9.3f} ms median, {:9.3f} min, {:9.3f} max over frames {}..{} ({})\n",
@@ -116,6 +117,11 @@ int runRender(const RenderOptions& o) {
     std::string passes;
     for (const auto& [pass, v] : passMs) passes += fmt::format(" {} {:.3f}", pass, summarize(v).median);
     std::cout << fmt::format("{:<16} passes (median ms):{}\n", "", passes);
+    if (o.scene.verbose && !detailMs.empty()) {  // GPU timestamps inside the passes
+      std::string steps;
+      for (const auto& [step, v] : detailMs) steps += fmt::format(" {} {:.3f}", step, summarize(v).median);
+      std::cout << fmt::format("{:<16} steps (median ms):{}\n", "", steps);
+    }
     if (ro.view == ViewMode::LightCount) {
       LightCountStats lc = renderer->lightCountStats();
       std::cout << fmt::format("{:<16} lights evaluated per pixel: mean {:.2f}, max {}\n", "", lc.mean, lc.max);

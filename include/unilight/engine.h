@@ -49,6 +49,7 @@ struct FrameStats {
   TimingClock clock = TimingClock::WallClock;
   double frameMs = 0.0;          // GPU work of the frame: the sum of its passes
   std::vector<PassTiming> passes;
+  std::vector<PassTiming> details;  // GPU timestamps only: steps inside passes ("cull.coarse"), not summed again
   double cpuMs = 0.0;            // host work before submit: animation, packing, CPU culling
   uint32_t listGrowths = 0;      // times the light-list pool grew (and the frame re-ran)
   uint64_t listEntries = 0;      // light-list entries written by culling this frame

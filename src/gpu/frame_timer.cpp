@@ -9,7 +9,7 @@
 namespace unilight::gpu {
 
 FrameRecorder::FrameRecorder(Device& device, bool gpuTimestamps, uint32_t maxPasses)
-    : device_(device), gpuTimestamps_(gpuTimestamps) {
+    : device_(device), gpuTimestamps_(gpuTimestamps), maxPasses_(maxPasses) {
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = device.commandPool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -22,7 +22,7 @@ FrameRecorder::FrameRecorder(Device& device, bool gpuTimestamps, uint32_t maxPas
   if (gpuTimestamps_) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qi.queryCount = maxPasses * 2;
+    qi.queryCount = maxPasses * 2 + kMaxMarks;
     vkCheck(vkCreateQueryPool(device.device(), &qi, nullptr, &queries_), "vkCreateQueryPool");
     timestampPeriodNs_ = device.limits().timestampPeriod;
     uint32_t familyCount = 0;
@@ -44,6 +44,8 @@ FrameRecorder::~FrameRecorder() {
 
 void FrameRecorder::beginFrame() {
   names_.clear();
+  marks_.clear();
+  details_.clear();
   open_ = false;
 }
 
@@ -68,6 +70,14 @@ VkCommandBuffer FrameRecorder::beginPass(const std::string& name) {
   }
   open_ = true;
   return cmd;
+}
+
+void FrameRecorder::mark(VkCommandBuffer cmd, const char* name) {
+  if (!gpuTimestamps_ || !open_ || marks_.size() >= kMaxMarks) return;
+  uint32_t query = maxPasses_ * 2 + uint32_t(marks_.size());
+  vkCmdResetQueryPool(cmd, queries_, query, 1);
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries_, query);
+  marks_.push_back({uint32_t(names_.size() - 1), query, name});
 }
 
 void FrameRecorder::endPass() {
@@ -105,6 +115,18 @@ std::vector<PassTiming> FrameRecorder::submitAndWait() {
     for (size_t i = 0; i < names_.size(); ++i) {
       uint64_t dt = (ts[2 * i + 1] - ts[2 * i]) & timestampMask_;
       out.push_back({names_[i], double(dt) * timestampPeriodNs_ * 1e-6});
+    }
+    if (!marks_.empty()) {
+      std::vector<uint64_t> mt(marks_.size());
+      vkCheck(vkGetQueryPoolResults(d, queries_, maxPasses_ * 2, uint32_t(mt.size()), mt.size() * 8, mt.data(), 8,
+                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+              "vkGetQueryPoolResults");
+      for (size_t k = 0; k < marks_.size(); ++k) {
+        const Mark& m = marks_[k];
+        uint64_t since = k > 0 && marks_[k - 1].pass == m.pass ? mt[k - 1] : ts[2 * m.pass];
+        uint64_t dt = (mt[k] - since) & timestampMask_;
+        details_.push_back({names_[m.pass] + "." + m.name, double(dt) * timestampPeriodNs_ * 1e-6});
+      }
     }
   } else {
     for (uint32_t i = 0; i < names_.size(); ++i) {

@@ -28,8 +28,14 @@ class FrameRecorder {
   // Opens a pass: returns the command buffer to record it into.
   VkCommandBuffer beginPass(const std::string& name);
   void endPass();
+  // Within the open pass: the work recorded since the pass began (or since the last mark) is
+  // timed under `name` (GPU timestamps only; a no-op on the wall clock). Marks are the detail
+  // behind a pass: they are not added to the frame again.
+  void mark(VkCommandBuffer cmd, const char* name);
   // Submits the frame's passes in order, waits, and returns each pass's time.
   std::vector<PassTiming> submitAndWait();
+  // After submitAndWait: the marks' times, "pass.mark" each, in recording order.
+  const std::vector<PassTiming>& details() const { return details_; }
 
  private:
   Device& device_;
@@ -40,6 +46,11 @@ class FrameRecorder {
   VkFence fence_ = VK_NULL_HANDLE;
   std::vector<VkCommandBuffer> commandBuffers_;
   std::vector<std::string> names_;
+  struct Mark { uint32_t pass; uint32_t query; std::string name; };
+  std::vector<Mark> marks_;
+  std::vector<PassTiming> details_;
+  uint32_t maxPasses_ = 0;
+  static constexpr uint32_t kMaxMarks = 32;
   bool open_ = false;
 };
 

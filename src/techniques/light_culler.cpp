@@ -128,6 +128,7 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, std::max(1u, (ctx.lightCount + UL_CULL_WORKGROUP - 1) / UL_CULL_WORKGROUP), 1, 1);
+  ctx.mark(cmd, "spheres");
   if (mode_ == CullMode::TilesWithDepth) {
     // Coarse min starts at the largest float, coarse max at 0; the tile pass narrows them.
     vkCmdFillBuffer(cmd, tileDepth_.handle(), tiles * 16, coarseTiles * 4, 0x7F7FFFFFu);
@@ -136,15 +137,18 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tileDepthPipeline_.handle());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tileDepthPipeline_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
+    ctx.mark(cmd, "tile-depth");
   }
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
+  ctx.mark(cmd, "coarse");
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
+  ctx.mark(cmd, "lists");
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferCopy region{0, 0, sizeof(gs::ListState)};

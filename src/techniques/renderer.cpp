@@ -93,6 +93,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.globalSet = &globalSet_;
   ctx_.materialSets = &materialSets_;
   ctx_.lightCountBuffer = &lightCount_;
+  ctx_.recorder = recorder_.get();
   technique_->create(ctx_);
 }
 
@@ -416,6 +417,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     technique_->record(ctx_, *recorder_);
     recordResolve(recorder_->beginPass("resolve"));
     stats.passes = recorder_->submitAndWait();
+    stats.details = recorder_->details();
     if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }

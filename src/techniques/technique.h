@@ -56,6 +56,11 @@ struct RenderContext {
   const glm::vec4* framePositions = nullptr;  // animated light positions + ranges, as uploaded
   uint32_t lightCount = 0;
   uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }
+  // Times the work recorded into cmd since its pass began or the last mark (FrameRecorder::mark).
+  gpu::FrameRecorder* recorder = nullptr;
+  void mark(VkCommandBuffer cmd, const char* name) const {
+    if (recorder) recorder->mark(cmd, name);
+  }
   VkExtent2D extent() const { return {options.width, options.height}; }
 };
 

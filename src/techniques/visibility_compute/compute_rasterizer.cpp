@@ -88,17 +88,20 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdUpdateBuffer(cmd, state_.handle(), 0, sizeof(initial), &initial);
   vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
   computeBarrier(cmd);
+  ctx.mark(cmd, "clear");
   VkDescriptorSet sets[] = {ctx.globalSet->set(), set_.set()};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.layout(), 0, 2, sets, 0, nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.handle());
   vkCmdPushConstants(cmd, setupPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t), &triangles_);
   vkCmdDispatch(cmd, std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP), 1, 1);
+  ctx.mark(cmd, "setup");
   computeBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, argsPipeline_.handle());
   vkCmdDispatch(cmd, 1, 1, 1);
   computeBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blocksPipeline_.handle());
   vkCmdDispatchIndirect(cmd, state_.handle(), offsetof(gs::RasterState, dispatch));
+  ctx.mark(cmd, "blocks");
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferCopy region{0, 0, sizeof(gs::RasterState)};
