@@ -52,7 +52,9 @@ TEST_P(MultipassTest, NormalmapPassesMatchUnified) {
       tc.lights, tc.lightsPerPass, (tc.lights + tc.lightsPerPass - 1) / tc.lightsPerPass, worst, wx,
       wy, str(glm::u8vec3(pixelAt(unified, wx, wy))), str(glm::u8vec3(pixelAt(normalmap, wx, wy))));
   // Not vacuous: the quad is lit over a good part of the image.
-  if (tc.lights > 0 || tc.ambient > 0.0f) EXPECT_GT(meanBrightness(unified, 0, 0, kWidth, kHeight), 10.0);
+  if (tc.lights > 0 || tc.ambient > 0.0f) {
+    EXPECT_GT(meanBrightness(unified, 0, 0, kWidth, kHeight), 10.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PassCounts, MultipassTest,
