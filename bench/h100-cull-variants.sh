@@ -8,7 +8,7 @@ export LD_LIBRARY_PATH=$PWD/.devpkg/lib
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,temperature.gpu,power.draw --format=csv,noheader
 mkdir -p /tmp/h
 for round in 1; do
-  for b in unilight unilight-c256 unilight-c256f32 unilight-mid; do
+  for b in unilight unilight-c256 unilight-c256f32; do
     for spec in "100000 1.16" "1000000 1.16" "1000000 0.54"; do
       set -- $spec
       printf "%-18s %8s r=%s " $b $1 $2
@@ -18,7 +18,7 @@ for round in 1; do
   done
 done
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu,power.draw --format=csv,noheader
-echo "== coverage sweep (unilight-mid)"
-timeout 150 .devpkg/unilight-mid bench --modes coverage --techniques deferred,visibility,visibility-compute --light-counts 1000,10000,100000,1000000 \
+echo "== coverage sweep (unilight-c256)"
+timeout 150 .devpkg/unilight-c256 bench --modes coverage --techniques deferred,visibility,visibility-compute --light-counts 1000,10000,100000,1000000 \
   --sizes 1920x1080 --frames 50 --warmup 3 --out-dir "$OUT/coverage" 2>&1 | grep -v '^\[' | tail -n 14
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu,power.draw --format=csv,noheader

@@ -7,7 +7,6 @@ layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) buffer ListBlock { u
 layout(std430, set = 0, binding = UL_BINDING_LIGHT_GRID) buffer GridBlock { uint lightListCounts[]; };
 layout(std430, set = 0, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
 layout(std430, set = 0, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
-layout(std430, set = 0, binding = UL_BINDING_MID_LISTS) buffer MidBlock { uint midData[]; };
 layout(std430, set = 0, binding = UL_BINDING_VIEW_SPHERES) buffer SphereBlock { vec4 viewSpheres[]; };
 // Fine tiles' TileDepth (4 uints each), then coarse minimum, then coarse maximum depth bits.
 layout(std430, set = 0, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };

@@ -36,7 +36,6 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
-#define UL_BINDING_MID_LISTS 17     // buffer uint[]: mid-tile counts, then mid-tile lists
 
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
@@ -79,13 +78,11 @@ using uint = uint32_t;
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
 
 // ---- Light culling ---------------------------------------------------------------------------
-// Three levels: lights are first culled per coarse tile (128 px, whole light set), then per mid
-// tile (32 px, the coarse tile's list), then per tile or cluster (the mid tile's list): the cost
-// follows lights near the view, not N x tiles.
+// Two levels: lights are first culled per coarse tile (128 px, whole light set), then per tile
+// or cluster (only the coarse tile's list): the cost follows lights near the view, not N x tiles.
 #define UL_TILE_SIZE 16             // pixels per tile side: tiled and deferred
 #define UL_CLUSTER_TILE_SIZE 32     // pixels per cluster side: clustered
 #define UL_COARSE_TILE_SIZE 128     // pixels per coarse tile side
-#define UL_MID_TILE_SIZE 32         // pixels per mid tile side (a whole number of tiles and clusters)
 #define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
 #define UL_CULL_WORKGROUP 64        // lights tested per step by a fine (tile/cluster) culling workgroup
 #define UL_COARSE_WORKGROUP 256     // lights tested per step by a coarse culling workgroup (>= UL_CULL_WORKGROUP)
@@ -142,7 +139,7 @@ struct FrameUniforms {
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
-  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: mid list capacity, w: mid tiles x
+  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
 };
 
 // Per-tile view-space depth bounds from the depth buffer (tiled and deferred).
@@ -195,8 +192,6 @@ struct ListState {
   uint maxListLength;   // longest tile/cluster list wanted this frame
   uint entries;         // tile/cluster list entries written
   uint overflow;        // 1 when any list was cut short
-  uint maxMidLength;    // longest mid-tile list wanted this frame
-  uint pad0, pad1, pad2;
 };
 
 #ifdef __cplusplus

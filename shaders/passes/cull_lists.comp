@@ -1,7 +1,7 @@
 #version 460
 // Fine culling: one workgroup per tile (tiled, deferred: 16 px, bounded by the tile's depth and
 // its 2.5D depth mask) or per cluster (clustered: 32 px x exponential depth slice). It tests only
-// its mid tile's list against the tile's view-space box and writes the passing lights in order.
+// its coarse tile's list against the tile's view-space box and writes the passing lights in order.
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
@@ -27,10 +27,10 @@ void main() {
     z1 = id.z + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(id.z + 1u);
     if (id.z == 0u) z0 = 0.0;
   }
-  uint midX = frame.cullSegments.w;
-  uint midTiles = midX * ((uint(frame.viewport.y) + uint(UL_MID_TILE_SIZE) - 1u) / uint(UL_MID_TILE_SIZE));
-  uvec2 midXY = id.xy * tileSize / uint(UL_MID_TILE_SIZE);
-  uint mid = midXY.y * midX + midXY.x;
+  uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uint segments = frame.cullSegments.x;
+  uvec2 coarseXY = id.xy * tileSize / uint(UL_COARSE_TILE_SIZE);
+  uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
   TileBox box = tileBox(p0, p1, z0, z1);
 
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
@@ -38,21 +38,24 @@ void main() {
   uint capacity = frame.cullCapacity.y;
   uint listBase = cluster * capacity;
   bool empty = z0 > z1;
-  // The mid tile's list is sorted by light index, and so this one stays.
-  uint midCount = empty ? 0u : midData[mid];
-  uint midBase = midTiles + mid * frame.cullSegments.z;
-  for (uint first = 0u; first < midCount; first += gl_NumSubgroups * gl_SubgroupSize) {
-    uint k = first + stepLane();
-    uint i = k < midCount ? midData[midBase + k] : 0u;
-    bool passes = false;
-    if (k < midCount) {
-      vec4 s = viewSpheres[i];
-      passes = sphereTouchesBox(s, box);
-      if (passes && kCullMode == 0u)
-        passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
+  // The coarse tile's segments in order: the list stays sorted by light index.
+  for (uint segment = 0u; segment < segments && !empty; ++segment) {
+    uint coarseList = coarse * segments + segment;
+    uint coarseCount = coarseData[coarseList];
+    uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
+    for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize) {
+      uint k = first + stepLane();
+      uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
+      bool passes = false;
+      if (k < coarseCount) {
+        vec4 s = viewSpheres[i];
+        passes = sphereTouchesBox(s, box);
+        if (passes && kCullMode == 0u)
+          passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
+      }
+      uint slot = orderedAppend(passes);
+      if (passes && slot < capacity) lightLists[listBase + slot] = i;
     }
-    uint slot = orderedAppend(passes);
-    if (passes && slot < capacity) lightLists[listBase + slot] = i;
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {

@@ -27,9 +27,7 @@ static_assert(offsetof(FrameUniforms, counts) == 320 + 5 * 16);
 static_assert(offsetof(FrameUniforms, flags) == 320 + 6 * 16);
 static_assert(sizeof(DrawConstants) == 20);
 static_assert(sizeof(Vertex) == UL_VERTEX_FLOATS * 4);
-static_assert(sizeof(ListState) == 32);
-static_assert(UL_COARSE_TILE_SIZE % UL_MID_TILE_SIZE == 0 && UL_MID_TILE_SIZE % UL_TILE_SIZE == 0 &&
-              UL_MID_TILE_SIZE % UL_CLUSTER_TILE_SIZE == 0);
+static_assert(sizeof(ListState) == 16);
 
 }  // namespace unilight::gpu_shared
 static_assert(UL_COARSE_WORKGROUP >= UL_CULL_WORKGROUP, "ordered_append.glsl sizes its array by the coarse workgroup");

@@ -50,8 +50,6 @@ void LightCuller::create(RenderContext& ctx, CullMode mode, bool fromVisibilityB
   tilesY_ = (ctx.options.height + tileSize_ - 1) / tileSize_;
   coarseX_ = (ctx.options.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
   coarseY_ = (ctx.options.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
-  midX_ = (ctx.options.width + UL_MID_TILE_SIZE - 1) / UL_MID_TILE_SIZE;
-  midY_ = (ctx.options.height + UL_MID_TILE_SIZE - 1) / UL_MID_TILE_SIZE;
   gpu::Device& device = *ctx.device;
   VkDescriptorSetLayout sets[] = {ctx.globalSet->layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
@@ -59,7 +57,6 @@ void LightCuller::create(RenderContext& ctx, CullMode mode, bool fromVisibilityB
   tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
                                      {{UL_SPEC_DEPTH_SOURCE, fromVisibilityBuffer ? 1u : 0u}});
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
-  midPipeline_ = gpu::Pipeline(device, shaders::cull_mid_comp, sets, 0, spec);
   listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
 
   const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
@@ -73,35 +70,29 @@ void LightCuller::create(RenderContext& ctx, CullMode mode, bool fromVisibilityB
   ensureSphereCapacity(ctx, 1024);
   uint64_t coarse = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
   uint64_t fine = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
-  allocate(ctx, coarse, coarse, fine);
+  allocate(ctx, coarse, fine);
 }
 
-void LightCuller::allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t midCapacity, uint64_t listCapacity) {
+void LightCuller::allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t listCapacity) {
   gpu::Device& device = *ctx.device;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
   const uint64_t coarseLists = coarseTiles * segments_;
-  const uint64_t midTiles = uint64_t(midX_) * midY_;
   const uint64_t coarseBytes = (coarseLists + coarseLists * coarseCapacity) * 4;
-  const uint64_t midBytes = (midTiles + midTiles * midCapacity) * 4;
   const uint64_t listBytes = lists * listCapacity * 4;
   const uint64_t limit = device.limits().maxStorageBufferRange;
-  if (coarseBytes > limit || midBytes > limit || listBytes > limit ||
-      coarseBytes + midBytes + listBytes > device.deviceLocalHeapBytes() / 2)
+  if (coarseBytes > limit || listBytes > limit || coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
     throw Error(ErrorKind::OutOfMemory,
-                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} mid lists x {}, {} "
-                            "lists x {}); the device allows {} MiB per buffer: use fewer lights or smaller radii",
-                            (coarseBytes + midBytes + listBytes) >> 20, coarseLists, coarseCapacity, midTiles,
-                            midCapacity, lists, listCapacity, limit >> 20));
+                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} lists x {} "
+                            "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
+                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
+                            listCapacity, limit >> 20));
   if (coarseData_) device.waitIdle();
   coarseData_ = gpu::Buffer(device, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
-  midData_ = gpu::Buffer(device, midBytes, kStorage, gpu::MemoryUse::DeviceLocal, "mid-tile light lists");
   lightLists_ = gpu::Buffer(device, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
   listCounts_ = gpu::Buffer(device, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
   coarseCapacity_ = coarseCapacity;
-  midCapacity_ = midCapacity;
   listCapacity_ = listCapacity;
-  ctx.globalSet->writeBuffer(UL_BINDING_MID_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, midData_.handle());
   ctx.globalSet->writeBuffer(UL_BINDING_COARSE_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, coarseData_.handle());
   ctx.globalSet->writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lightLists_.handle());
   ctx.globalSet->writeBuffer(UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, listCounts_.handle());
@@ -122,9 +113,9 @@ void LightCuller::prepare(RenderContext& ctx) {
   uint32_t segments = std::max<uint32_t>(1, (ctx.lightCount + UL_COARSE_SEGMENT - 1) / UL_COARSE_SEGMENT);
   if (segments != segments_) {
     segments_ = segments;
-    allocate(ctx, coarseCapacity_, midCapacity_, listCapacity_);
+    allocate(ctx, coarseCapacity_, listCapacity_);
   }
-  ctx.frame.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, uint32_t(midCapacity_), midX_);
+  ctx.frame.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
   ctx.frame.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
   ctx.frame.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(listCapacity_), coarseX_, coarseY_);
 }
@@ -154,11 +145,6 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
   ctx.mark(cmd, "coarse");
   dispatchBarrier(cmd);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, midPipeline_.handle());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, midPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, midX_, midY_, 1);
-  ctx.mark(cmd, "mid");
-  dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
@@ -179,9 +165,8 @@ bool LightCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   if (!s.overflow) return false;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped.
   uint64_t coarse = std::max<uint64_t>(coarseCapacity_, std::bit_ceil(uint64_t(s.maxCoarseLength)));
-  uint64_t mid = std::max<uint64_t>(midCapacity_, std::bit_ceil(uint64_t(s.maxMidLength)));
   uint64_t fine = std::max<uint64_t>(listCapacity_, std::bit_ceil(uint64_t(s.maxListLength)));
-  allocate(ctx, coarse, mid, fine);
+  allocate(ctx, coarse, fine);
   prepare(ctx);
   ++stats.listGrowths;
   return true;
@@ -207,7 +192,7 @@ CullingSnapshot LightCuller::snapshot(gpu::Device& device) const {
     out.tileDepth.resize(uint64_t(tilesX_) * tilesY_);
     std::memcpy(out.tileDepth.data(), depth.data(), out.tileDepth.size() * sizeof(gs::TileDepth));
   }
-  std::vector<uint32_t> state = readWords(device, state_, sizeof(gs::ListState) / 4);
+  std::vector<uint32_t> state = readWords(device, state_, 4);
   std::memcpy(&out.state, state.data(), sizeof(out.state));
   return out;
 }
@@ -215,7 +200,6 @@ CullingSnapshot LightCuller::snapshot(gpu::Device& device) const {
 std::vector<std::pair<std::string, uint64_t>> LightCuller::memoryUsage() const {
   return {{fmt::format("coarse light lists ({} per coarse tile x segment, {} segments)", coarseCapacity_, segments_),
            coarseData_.size()},
-          {fmt::format("mid-tile light lists ({} per 32 px tile)", midCapacity_), midData_.size()},
           {"view-space light spheres", viewSpheres_.size()},
           {fmt::format("light lists ({} per {})", listCapacity_, mode_ == CullMode::Clusters ? "cluster" : "tile"),
            lightLists_.size() + listCounts_.size()},

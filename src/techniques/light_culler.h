@@ -1,7 +1,7 @@
 // GPU light culling shared by tiled, clustered, deferred and visibility: view-space spheres once
 // per light, tile depth bounds (when a depth buffer exists), coarse 128 px tiles culled against
-// every light (one workgroup per coarse tile and segment of 4096 lights), 32 px mid tiles
-// against their coarse tile's lists, then tiles or clusters against their mid tile's list. Lists are fixed-capacity and ordered by light index; a list
+// every light (one workgroup per coarse tile and segment of 4096 lights), then tiles or clusters
+// culled against their coarse tile's lists. Lists are fixed-capacity and ordered by light index; a list
 // that would overflow is reported, the capacity grows to fit, and the frame runs again, so no
 // light is ever dropped (growth is bounded by the device's memory and buffer limits).
 #pragma once
@@ -35,16 +35,16 @@ class LightCuller {
   CullingSnapshot snapshot(gpu::Device& device) const;
 
  private:
-  void allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t midCapacity, uint64_t listCapacity);
+  void allocate(RenderContext& ctx, uint64_t coarseCapacity, uint64_t listCapacity);
   void ensureSphereCapacity(RenderContext& ctx, uint32_t lightCount);
 
   CullMode mode_ = CullMode::TilesWithDepth;
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
-  uint32_t coarseX_ = 0, coarseY_ = 0, midX_ = 0, midY_ = 0;
-  uint64_t coarseCapacity_ = 0, midCapacity_ = 0, listCapacity_ = 0;
+  uint32_t coarseX_ = 0, coarseY_ = 0;
+  uint64_t coarseCapacity_ = 0, listCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0;
-  gpu::Buffer viewSpheres_, coarseData_, midData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_;
-  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, midPipeline_, listsPipeline_;
+  gpu::Buffer viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_;
+  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_;
 };
 
 }  // namespace unilight::techniques

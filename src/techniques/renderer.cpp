@@ -231,7 +231,6 @@ void TechniqueRenderer::createTargets() {
       {UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
       {UL_BINDING_VIEW_SPHERES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_VISIBILITY_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_MID_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
   };
   globalSet_ = gpu::DescriptorSet(device_, global);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -251,7 +250,7 @@ void TechniqueRenderer::createTargets() {
   }
   for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
                      UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES,
-                     UL_BINDING_VISIBILITY_BUFFER, UL_BINDING_MID_LISTS})
+                     UL_BINDING_VISIBILITY_BUFFER})
     globalSet_.writeBuffer(b, kBuf, dummy_.handle());
   globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
   globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
