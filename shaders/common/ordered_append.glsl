@@ -1,32 +1,47 @@
-// Ordered compaction for the culling workgroups: each step tests one light per invocation, in
-// light-index order, and passing lights are appended in that same order, so every list is
-// sorted and the shading sums run in the brute-force loop's order (same image, deterministic).
+// Ordered compaction for the culling workgroups. Each step hands every invocation
+// UL_CULL_ITEMS consecutive items (light-index order across the workgroup), so a step keeps
+// several loads in flight per invocation; passing items are appended in that same order, so
+// every list is sorted and the shading sums run in the brute-force loop's order (same image,
+// deterministic).
 #ifndef UNILIGHT_ORDERED_APPEND_GLSL
 #define UNILIGHT_ORDERED_APPEND_GLSL
 #extension GL_KHR_shader_subgroup_basic : require
-#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 shared uint sSubgroupPassCount[UL_COARSE_WORKGROUP];  // one per subgroup: enough for either pass
 shared uint sListLength;
 
-// The index of this invocation's item within a step of the workgroup (light-index order).
+// The index of this invocation's first item within a step (items stepLane() * UL_CULL_ITEMS ..
+// + UL_CULL_ITEMS - 1 of the step are its own).
 uint stepLane() { return gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID; }
+uint stepItems() { return gl_NumSubgroups * gl_SubgroupSize * uint(UL_CULL_ITEMS); }
 
-// Returns the position of this invocation's item in the list (valid if passes), and adds the
-// step's passing items to sListLength. Call from every invocation (uniform control flow).
-uint orderedAppend(bool passes) {
-  uvec4 ballot = subgroupBallot(passes);
-  uint before = subgroupBallotExclusiveBitCount(ballot);
-  if (subgroupElect()) sSubgroupPassCount[gl_SubgroupID] = subgroupBallotBitCount(ballot);
+// Workgroup-wide exclusive prefix sum of n in invocation order; total receives the sum. Call
+// from every invocation (uniform control flow).
+uint workgroupExclusiveAdd(uint n, out uint total) {
+  uint before = subgroupExclusiveAdd(n);
+  uint sum = subgroupAdd(n);
+  if (subgroupElect()) sSubgroupPassCount[gl_SubgroupID] = sum;
   barrier();
-  uint offset = sListLength, total = 0u;
+  uint offset = 0u;
+  total = 0u;
   for (uint s = 0u; s < gl_NumSubgroups; ++s) {
     uint c = sSubgroupPassCount[s];
     if (s < gl_SubgroupID) offset += c;
     total += c;
   }
   barrier();
-  if (gl_LocalInvocationIndex == 0u) sListLength += total;
   return offset + before;
+}
+
+// n: how many of this invocation's items pass. Returns the list position of its first passing
+// item, and adds the step's passing items to sListLength.
+uint orderedAppend(uint n) {
+  uint total;
+  uint offset = workgroupExclusiveAdd(n, total);
+  offset += sListLength;  // read after that call's barriers, before the one below
+  barrier();
+  if (gl_LocalInvocationIndex == 0u) sListLength += total;
+  return offset;
 }
 #endif

@@ -33,11 +33,17 @@ void main() {
   uint begin = segment * uint(UL_COARSE_SEGMENT);
   uint end = min(lightCount, begin + uint(UL_COARSE_SEGMENT));
   bool empty = z0 > z1;
-  for (uint first = begin; first < end && !empty; first += gl_NumSubgroups * gl_SubgroupSize) {
-    uint i = first + stepLane();
-    bool passes = i < end && sphereTouchesFrustum(viewSpheres[i], planes, z0, z1);
-    uint slot = orderedAppend(passes);
-    if (passes && slot < capacity) coarseData[listBase + slot] = i;
+  for (uint first = begin; first < end && !empty; first += stepItems()) {
+    uint i0 = first + stepLane() * uint(UL_CULL_ITEMS);
+    uint passMask = 0u;
+    for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
+      if (i0 + j < end && sphereTouchesFrustum(viewSpheres[i0 + j], planes, z0, z1)) passMask |= 1u << j;
+    uint slot = orderedAppend(bitCount(passMask));
+    for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
+      if ((passMask & (1u << j)) != 0u) {
+        if (slot < capacity) coarseData[listBase + slot] = i0 + j;
+        ++slot;
+      }
   }
   barrier();
   if (gl_LocalInvocationIndex == 0u) {
