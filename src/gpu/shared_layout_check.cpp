@@ -34,6 +34,3 @@ static_assert(sizeof(ListState) == 16);
 static_assert(UL_COARSE_WORKGROUP >= UL_CULL_WORKGROUP, "ordered_append.glsl sizes its array by the coarse workgroup");
 static_assert(uint64_t(UL_MAX_SEGMENTS) * UL_COARSE_SEGMENT >= unilight::kMaxLights,
               "cull_lists.comp holds one start per coarse segment in shared memory");
-static_assert(UL_CULL_GROUP * UL_CULL_GROUP <= 32 && UL_CLUSTER_SLICES <= 32 && UL_CULL_WORKGROUP >= 32,
-              "cull_lists.comp: a workgroup's lists are bits of a uint, one invocation each");
-static_assert((UL_COARSE_TILE_SIZE / UL_TILE_SIZE) % UL_CULL_GROUP == 0, "a group of tiles shares one coarse tile");

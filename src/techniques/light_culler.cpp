@@ -147,10 +147,7 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  if (mode_ == CullMode::Clusters)  // one workgroup per tile: its slices
-    vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
-  else  // one workgroup per UL_CULL_GROUP x UL_CULL_GROUP tiles
-    vkCmdDispatch(cmd, (tilesX_ + UL_CULL_GROUP - 1) / UL_CULL_GROUP, (tilesY_ + UL_CULL_GROUP - 1) / UL_CULL_GROUP, 1);
+  vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
   ctx.mark(cmd, "lists");
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
