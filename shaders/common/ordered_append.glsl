@@ -1,8 +1,8 @@
-// Ordered compaction for the culling workgroups. Each step hands every invocation
-// UL_CULL_ITEMS consecutive items (light-index order across the workgroup), so a step keeps
-// several loads in flight per invocation; passing items are appended in that same order, so
-// every list is sorted and the shading sums run in the brute-force loop's order (same image,
-// deterministic).
+// Ordered compaction for the culling workgroups. Each step hands every invocation some
+// consecutive items in light-index order across the workgroup (coarse culling: UL_CULL_ITEMS,
+// to keep several loads in flight; fine culling: one — measured faster there); passing items are
+// appended in that same order, so every list is sorted and the shading sums run in the
+// brute-force loop's order (same image, deterministic).
 #ifndef UNILIGHT_ORDERED_APPEND_GLSL
 #define UNILIGHT_ORDERED_APPEND_GLSL
 #extension GL_KHR_shader_subgroup_basic : require
@@ -11,7 +11,7 @@
 shared uint sSubgroupPassCount[UL_COARSE_WORKGROUP];  // one per subgroup: enough for either pass
 shared uint sListLength;
 
-// The index of this invocation's first item within a step (items stepLane() * UL_CULL_ITEMS ..
+// This invocation's place in a step (coarse culling: items stepLane() * UL_CULL_ITEMS ..
 // + UL_CULL_ITEMS - 1 of the step are its own).
 uint stepLane() { return gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocationID; }
 uint stepItems() { return gl_NumSubgroups * gl_SubgroupSize * uint(UL_CULL_ITEMS); }

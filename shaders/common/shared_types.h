@@ -87,7 +87,6 @@ using uint = uint32_t;
 #define UL_CULL_WORKGROUP 64        // lights tested per step by a fine (tile/cluster) culling workgroup
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
-#define UL_MAX_SEGMENTS 256         // coarse segments at the most lights (kMaxLights / UL_COARSE_SEGMENT)
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step

@@ -3,7 +3,6 @@
 #include <cstddef>
 
 #include "shared_types.h"
-#include "unilight/lights.h"
 #include "unilight/scene.h"
 
 namespace unilight::gpu_shared {
@@ -32,5 +31,3 @@ static_assert(sizeof(ListState) == 16);
 
 }  // namespace unilight::gpu_shared
 static_assert(UL_COARSE_WORKGROUP >= UL_CULL_WORKGROUP, "ordered_append.glsl sizes its array by the coarse workgroup");
-static_assert(uint64_t(UL_MAX_SEGMENTS) * UL_COARSE_SEGMENT >= unilight::kMaxLights,
-              "cull_lists.comp holds one start per coarse segment in shared memory");
