@@ -10,7 +10,7 @@ U=.devpkg/unilight
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 mkdir -p /tmp/h
 for b in unilight-c256 unilight; do
-  for spec in "100000 1.16" "1000000 1.16"; do
+  for spec in "1000000 1.16"; do
     set -- $spec
     printf "%-15s %8s r=%s " $b $1 $2
     .devpkg/$b render --technique visibility-compute --lights $1 --radius $2 --size 1920x1080 --frames 50 --verbose \
@@ -18,8 +18,8 @@ for b in unilight-c256 unilight; do
   done
 done
 for mode in fixed coverage; do
-  for t in visibility-compute deferred visibility tiled clustered; do
-    [ $mode = coverage ] && [ $t = tiled -o $t = clustered ] && continue
+  for t in visibility-compute deferred visibility; do
+    [ $mode = coverage ] && [ $t = visibility ] && continue
     timeout 60 $U bench --modes $mode --techniques $t --light-counts 1000,10000,100000,1000000 --sizes 1920x1080 \
       --frames 50 --warmup 3 --out-dir "$OUT/$mode-$t" 2>&1 | grep -E "^(fixed|coverage) "
   done
