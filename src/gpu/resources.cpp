@@ -1,5 +1,7 @@
 #include "gpu/resources.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "gpu/device.h"
@@ -211,6 +213,51 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &b;
   vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void recordCopyToHost(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT);
+  if (size > 0) {
+    VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(cmd, src.handle(), dst.handle(), 1, &region);
+  }
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_HOST_READ_BIT);
+}
+
+namespace {
+std::vector<uint8_t> finishRead(Device& device, VkCommandBuffer cmd, const Buffer& host, VkDeviceSize size) {
+  device.submitOneShot(cmd);
+  host.invalidate();
+  const auto* p = static_cast<const uint8_t*>(host.mapped());
+  return std::vector<uint8_t>(p, p + size);
+}
+}  // namespace
+
+std::vector<uint8_t> readBuffer(Device& device, const Buffer& buffer, VkDeviceSize size) {
+  Buffer host(device, std::max<VkDeviceSize>(size, 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
+              "readback");
+  VkCommandBuffer cmd = device.beginOneShot();
+  recordCopyToHost(cmd, buffer, host, size);
+  return finishRead(device, cmd, host, size);
+}
+
+std::vector<uint8_t> readImage(Device& device, VkImage image, VkImageAspectFlags aspect, uint32_t width,
+                               uint32_t height, uint32_t texelBytes) {
+  const VkDeviceSize size = VkDeviceSize(width) * height * texelBytes;
+  Buffer host(device, std::max<VkDeviceSize>(size, 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,
+              "image readback");
+  VkCommandBuffer cmd = device.beginOneShot();
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {aspect, 0, 0, 1};
+  region.imageExtent = {width, height, 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_GENERAL, host.handle(), 1, &region);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_HOST_READ_BIT);
+  return finishRead(device, cmd, host, size);
 }
 
 }  // namespace unilight::gpu

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -104,5 +105,16 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   uint32_t mipLevels = VK_REMAINING_MIP_LEVELS);
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+// Records a copy of size bytes from src (written by compute) to the host-visible dst, with the
+// barriers that make it readable on the host once the submission completes.
+void recordCopyToHost(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size);
+
+// Reads back a device buffer's first size bytes, or an image's first mip level (in GENERAL
+// layout, texelBytes a texel, rows top to bottom): one submission, waited for. For readback
+// after a frame, tests and debugging, never per frame.
+std::vector<uint8_t> readBuffer(Device& device, const Buffer& buffer, VkDeviceSize size);
+std::vector<uint8_t> readImage(Device& device, VkImage image, VkImageAspectFlags aspect, uint32_t width,
+                               uint32_t height, uint32_t texelBytes);
 
 }  // namespace unilight::gpu

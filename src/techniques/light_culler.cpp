@@ -23,21 +23,10 @@ void dispatchBarrier(VkCommandBuffer cmd) {
 }
 
 std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, uint64_t words) {
-  gpu::Buffer host(device, std::max<uint64_t>(words, 1) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                   gpu::MemoryUse::Readback, "culling snapshot");
-  VkCommandBuffer cmd = device.beginOneShot();
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  if (words > 0) {
-    VkBufferCopy region{0, 0, words * 4};
-    vkCmdCopyBuffer(cmd, buffer.handle(), host.handle(), 1, &region);
-  }
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  device.submitOneShot(cmd);
-  host.invalidate();
-  const auto* p = static_cast<const uint32_t*>(host.mapped());
-  return std::vector<uint32_t>(p, p + words);
+  std::vector<uint8_t> bytes = gpu::readBuffer(device, buffer, words * 4);
+  std::vector<uint32_t> out(words);
+  std::memcpy(out.data(), bytes.data(), words * 4);
+  return out;
 }
 
 }  // namespace
@@ -149,12 +138,7 @@ void LightCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
   ctx.mark(cmd, "lists");
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferCopy region{0, 0, sizeof(gs::ListState)};
-  vkCmdCopyBuffer(cmd, state_.handle(), stateReadback_.handle(), 1, &region);
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
 }
 
 bool LightCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {

@@ -193,8 +193,6 @@ void TechniqueRenderer::createTargets() {
   display_ = gpu::Image(device_, display, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
-  readback_ = gpu::Buffer(device_, size_t(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          gpu::MemoryUse::Readback, "readback");
   dummy_ = gpu::Buffer(device_, 256, kStorage, gpu::MemoryUse::DeviceLocal, "placeholder");
 
   VkCommandBuffer cmd = device_.beginOneShot();
@@ -430,22 +428,12 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
 
 Image TechniqueRenderer::readback() {
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "readback before any frame was rendered");
-  VkCommandBuffer cmd = device_.beginOneShot();
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {options_.width, options_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, display_.handle(), VK_IMAGE_LAYOUT_GENERAL, readback_.handle(), 1, &region);
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  device_.submitOneShot(cmd);
-  readback_.invalidate();
+  std::vector<uint8_t> pixels =
+      gpu::readImage(device_, display_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 4);
   Image image;
   image.width = options_.width;
   image.height = options_.height;
-  image.rgba.resize(size_t(image.width) * image.height * 4);
-  std::memcpy(image.rgba.data(), readback_.mapped(), image.rgba.size());
+  image.rgba = std::move(pixels);
   if (options_.view == ViewMode::LightCount) drawHeatmapLegend(image, heatmapFullScale(ctx_.lightCount));
   return image;
 }
@@ -462,26 +450,11 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
     out.lights[i] = {ctx_.framePositions[i], hostParams_[i].color, hostParams_[i].attenuation};
   size_t pixels = size_t(options_.width) * options_.height;
   const gpu::Buffer* visibility = technique_->visibilityBuffer();
-  gpu::Buffer host(device_, pixels * (visibility ? 8 : 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                   gpu::MemoryUse::Readback, "depth readback");
-  VkCommandBuffer cmd = device_.beginOneShot();
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  if (visibility) {
-    VkBufferCopy copy{0, 0, pixels * 8};
-    vkCmdCopyBuffer(cmd, visibility->handle(), host.handle(), 1, &copy);
-  } else {
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-    region.imageExtent = {options_.width, options_.height, 1};
-    vkCmdCopyImageToBuffer(cmd, depth_.handle(), VK_IMAGE_LAYOUT_GENERAL, host.handle(), 1, &region);
-  }
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  device_.submitOneShot(cmd);
-  host.invalidate();
+  std::vector<uint8_t> bytes =
+      visibility ? gpu::readBuffer(device_, *visibility, pixels * 8)
+                 : gpu::readImage(device_, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, options_.width, options_.height, 4);
+  const auto* words = reinterpret_cast<const uint32_t*>(bytes.data());
   out.depth.resize(pixels);
-  const auto* words = static_cast<const uint32_t*>(host.mapped());
   for (size_t i = 0; i < pixels; ++i)  // the visibility buffer's depth bits are the high word
     std::memcpy(&out.depth[i], visibility ? &words[i * 2 + 1] : &words[i], 4);
   return out;
@@ -492,18 +465,8 @@ LightCountStats TechniqueRenderer::lightCountStats() {
     throw Error(ErrorKind::InvalidArgument, "light-count statistics need the light-count view");
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
   size_t pixels = size_t(options_.width) * options_.height;
-  gpu::Buffer host(device_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
-                   "light-count readback");
-  VkCommandBuffer cmd = device_.beginOneShot();
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferCopy region{0, 0, pixels * 4};
-  vkCmdCopyBuffer(cmd, lightCount_.handle(), host.handle(), 1, &region);
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  device_.submitOneShot(cmd);
-  host.invalidate();
-  const uint32_t* counts = static_cast<const uint32_t*>(host.mapped());
+  std::vector<uint8_t> bytes = gpu::readBuffer(device_, lightCount_, pixels * 4);
+  const auto* counts = reinterpret_cast<const uint32_t*>(bytes.data());
   LightCountStats s;
   for (size_t i = 0; i < pixels; ++i) {
     s.total += counts[i];
@@ -521,8 +484,8 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
       {"textures", textureBytes},
       {"lights (device + staging)",
        lightPositions_.size() + positionsStaging_.size() + lightParams_.size() + paramsStaging_.size()},
-      {"targets (HDR, depth, display, readback)",
-       hdr_.bytes() + depth_.bytes() + display_.bytes() + readback_.size() + lightCount_.size()},
+      {"targets (HDR, depth, display, light counts)",
+       hdr_.bytes() + depth_.bytes() + display_.bytes() + lightCount_.size()},
   };
   for (auto& e : technique_->memoryUsage()) out.push_back(e);
   return out;

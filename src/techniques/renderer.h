@@ -57,7 +57,7 @@ class TechniqueRenderer : public Renderer {
   uint64_t paramsRevision_ = 0;    // LightSet::revision() of the uploaded params; 0: none
   bool paramsDirty_ = false;       // this frame copies the params
   gpu::Image hdr_, depth_, display_;
-  gpu::Buffer lightCount_, readback_, dummy_;
+  gpu::Buffer lightCount_, dummy_;
   gpu::DescriptorSet globalSet_, resolveSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
   gpu::Pipeline resolvePipeline_;

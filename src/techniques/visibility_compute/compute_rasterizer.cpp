@@ -102,12 +102,7 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blocksPipeline_.handle());
   vkCmdDispatchIndirect(cmd, state_.handle(), offsetof(gs::RasterState, dispatch));
   ctx.mark(cmd, "blocks");
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferCopy region{0, 0, sizeof(gs::RasterState)};
-  vkCmdCopyBuffer(cmd, state_.handle(), stateReadback_.handle(), 1, &region);
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::RasterState));
 }
 
 bool ComputeRasterizer::finishFrame(RenderContext& ctx) {
