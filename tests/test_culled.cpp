@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "core/culling_reference.h"
+#include "core/mesh_builder.h"
 #include "gpu_test_util.h"
 
 namespace unilight::test {
@@ -84,6 +85,40 @@ TEST_F(CulledTest, OverflowingListsGrowAndDropNoLight) {
     FrameStats again = r->renderFrame(*scene.camera, lights, 0.0);
     EXPECT_EQ(again.listGrowths, 0u) << t << ": grown lists must hold the next frame";
   }
+}
+
+// The compute rasterizer's clipping: a 2 km quad of two triangles seen from 3 cm above it (its
+// near vertices lie behind the camera; clipped at the near plane they land beyond the guard
+// band), and a camera inside the courtyard's geometry looking down steeply. visibility-compute
+// must cover the pixels the fixed-function raster (unified) covers, within its documented ties.
+// (Without clipping, both views fail: half and all of the pixels.)
+TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
+  const Scene quad = core::makeFlatQuadScene(2000.0f, 1);
+  const LightSet lights = LightSet::procedural({.count = 40, .seed = 9, .radius = 8.0f},
+                                               glm::vec3(-20.0f, 0.05f, -30.0f), glm::vec3(20.0f, 1.0f, 0.0f));
+  Camera grazing;
+  grazing.position = {0.3f, 0.03f, 1.0f};
+  grazing.target = {0.0f, 0.0f, -50.0f};
+  grazing.nearPlane = 0.01f;
+  grazing.farPlane = 3000.0f;
+  RendererOptions o{.technique = "unified", .width = kW, .height = kH, .ambient = 0.2f};
+  const Image reference = render(quad, o, grazing, lights);
+  o.technique = "visibility-compute";
+  const Image img = render(quad, o, grazing, lights);
+  EXPECT_TRUE(matchesUnified("visibility-compute", reference, img)) << "grazing view of a 2 km quad";
+  EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, reference, 10), size_t(kW) * kH / 4)
+      << "the floor must fill a good part of the view (else the test shows nothing)";
+
+  const Scene courtyard = makeCourtyardScene({.textureSize = 64});
+  Camera steep;
+  steep.position = {1.0f, 0.4f, 2.0f};
+  steep.target = {1.5f, -3.0f, 1.0f};
+  o.technique = "unified";
+  const LightSet more = LightSet::procedural({.count = 300, .seed = 4, .radius = 2.0f}, courtyard.bounds.min,
+                                             courtyard.bounds.max);
+  const Image ref2 = render(courtyard, o, steep, more);
+  o.technique = "visibility-compute";
+  EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
 }
 
 TEST_F(CulledTest, LightCountViewShowsFewerLightsThanBruteForce) {
