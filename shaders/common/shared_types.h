@@ -62,7 +62,6 @@ using uint = uint32_t;
 #define UL_SWR_BLOCK 16             // pixels per raster block side (one invocation a pixel)
 #define UL_SWR_SUBPIXEL_BITS 8      // the subpixel grid (as subPixelPrecisionBits on NVIDIA and lavapipe)
 #define UL_SWR_GUARD_BAND 16384.0   // pixels beyond the viewport before a triangle is clipped in x/y
-#define UL_SWR_MAX_PIECES 6         // triangles a clipped triangle can become (8-gon fan)
 #define UL_SWR_DISPATCH_WIDTH 32768 // raster workgroups per row of the indirect dispatch
 #define UL_SWR_SET 1
 #define UL_SWR_BINDING_VERTICES 0   // buffer float[]: the scene's Vertex array
@@ -167,19 +166,19 @@ struct DrawConstants {
 };
 
 // A triangle piece set up for the compute rasterizer: vertices on the subpixel grid (window
-// coordinates x 2^UL_SWR_SUBPIXEL_BITS, counter-clockwise in y-down order after setup), the
-// pixel box it covers, and reverse-Z depth as a plane over pixel coordinates.
+// coordinates x 2^UL_SWR_SUBPIXEL_BITS, in the winding whose edge functions are positive inside),
+// the pixel box it covers, and its vertices' reverse-Z depths.
 struct RasterTriangle {
   ivec4 xy01;           // x0, y0, x1, y1 (subpixels)
   ivec4 xy2;            // x2, y2, box min x | min y << 16, box max x | max y << 16 (pixels)
-  vec4 depthPlane;      // depth at pixel centre p = info.z (as float) + dot(xy, p - zw): zw is vertex 0
-  uvec4 info;           // x: scene triangle + 1, y: blocks across the box, z: vertex 0's depth bits, w: unused
+  vec4 depth;           // xyz: reverse-Z depth of vertices 0, 1, 2; w: 1 / (twice the area in subpixels^2)
+  uvec4 info;           // x: scene triangle + 1, y: blocks across the box, z, w: unused
 };
 
 // The compute rasterizer's counters. Setup never writes past a capacity: it counts what it
 // wanted, and the host grows the buffers and runs the frame again.
 struct RasterState {
-  uvec4 dispatch;       // xyz: indirect raster dispatch (written by the args pass), w: unused
+  uvec4 dispatch;       // xyz: indirect raster dispatch (written by the args pass), w: 1 if the block counter wrapped
   uint pieces;          // triangle pieces wanted this frame
   uint blocks;          // 16x16 blocks wanted this frame
   uint pieceCapacity;

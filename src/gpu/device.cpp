@@ -194,6 +194,14 @@ Device::Device(const EngineOptions& options) {
     properties_ = props2.properties;
     driverId_ = driver.driverID;
     subgroupSize_ = subgroup.subgroupSize;
+    // Light culling compacts its lists with subgroup ballots and prefix sums in compute.
+    const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
+                                          VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+    if ((subgroup.supportedOperations & needed) != needed || !(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+        subgroup.subgroupSize < 4)
+      throw Error(ErrorKind::Unsupported,
+                  fmt::format("device '{}' lacks compute subgroup basic, ballot and arithmetic operations "
+                              "(subgroups of at least 4) that light culling uses", info_.name));
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     if (properties_.apiVersion < VK_API_VERSION_1_3)
       throw Error(ErrorKind::Unsupported,

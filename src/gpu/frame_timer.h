@@ -28,7 +28,8 @@ class FrameRecorder {
   // Opens a pass: returns the command buffer to record it into.
   VkCommandBuffer beginPass(const std::string& name);
   void endPass();
-  // Within the open pass: the work recorded since the pass began (or since the last mark) is
+  // Within the open pass, outside any render pass (it resets its query in the command buffer):
+  // the work recorded since the pass began (or since the last mark) is
   // timed under `name` (GPU timestamps only; a no-op on the wall clock). Marks are the detail
   // behind a pass: they are not added to the frame again.
   void mark(VkCommandBuffer cmd, const char* name);

@@ -13,7 +13,7 @@ static_assert(offsetof(GpuPointLight, color) == 16);
 static_assert(offsetof(GpuPointLight, attenuation) == 32);
 static_assert(sizeof(GpuLightParams) == 32);
 static_assert(sizeof(RasterTriangle) == 64);
-static_assert(offsetof(RasterTriangle, depthPlane) == 32);
+static_assert(offsetof(RasterTriangle, depth) == 32);
 static_assert(sizeof(RasterState) == 32);
 static_assert(offsetof(RasterState, pieces) == 16);
 static_assert(offsetof(GpuLightParams, attenuation) == 16);

@@ -308,7 +308,7 @@ void TechniqueRenderer::packLights(const LightSet& lights, double t) {
                           glm::vec4(lights[i].attenuation, 0.0f)};
     });
     std::memcpy(paramsStaging_.mapped(), hostParams_.data(), hostParams_.size() * sizeof(gs::GpuLightParams));
-    paramsRevision_ = lights.revision();
+    stagedRevision_ = lights.revision();  // recorded as uploaded only once the frame completes
   }
   ctx_.framePositions = positions;
   ctx_.lightCount = uint32_t(lights.size());
@@ -419,6 +419,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }
+  if (paramsDirty_) paramsRevision_ = stagedRevision_;
   stats.clock = recorder_->clock();
   stats.frameMs = 0.0;
   for (const PassTiming& p : stats.passes) stats.frameMs += p.ms;

@@ -54,7 +54,8 @@ class TechniqueRenderer : public Renderer {
   // (32 bytes) copied only when the light set's revision changes.
   gpu::Buffer lightPositions_, positionsStaging_, lightParams_, paramsStaging_;
   size_t lightCapacity_ = 0;
-  uint64_t paramsRevision_ = 0;    // LightSet::revision() of the uploaded params; 0: none
+  uint64_t paramsRevision_ = 0;    // LightSet::revision() of the params on the GPU; 0: none
+  uint64_t stagedRevision_ = 0;    // ... of the params staged this frame (on the GPU once it completes)
   bool paramsDirty_ = false;       // this frame copies the params
   gpu::Image hdr_, depth_, display_;
   gpu::Buffer lightCount_, dummy_;

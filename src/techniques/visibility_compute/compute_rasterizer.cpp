@@ -30,6 +30,8 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   if (!device.int64Atomics())
     throw Error(ErrorKind::Unsupported,
                 "the compute rasterizer needs shaderInt64 and shaderBufferInt64Atomics, which this device lacks");
+  if (ctx.options.width >= 32768 || ctx.options.height >= 32768)
+    throw Error(ErrorKind::Unsupported, "the compute rasterizer packs pixel boxes in 16 bits: at most 32767 pixels a side");
   triangles_ = uint32_t(ctx.scene->indices.size() / 3);
   const uint64_t pixels = uint64_t(ctx.options.width) * ctx.options.height;
   visibility_ = gpu::Buffer(device, pixels * 8, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
@@ -55,11 +57,10 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
   blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t));
   // Most triangles stay one piece of a few blocks; the first frame that wants more grows these.
-  // RendererOptions::initialListCapacity (tests) sets both, as it sets the light lists'.
-  if (ctx.options.initialListCapacity)
-    allocate(ctx, ctx.options.initialListCapacity, ctx.options.initialListCapacity);
-  else
-    allocate(ctx, std::max<uint64_t>(1024, uint64_t(triangles_) * 2), std::max<uint64_t>(65536, pixels / 64));
+  // RendererOptions::initialListCapacity (tests) sets the block capacity, as it sets the light
+  // lists': pieces keep theirs, so a test sees the block list overflow on its own.
+  allocate(ctx, std::max<uint64_t>(1024, uint64_t(triangles_) * 2),
+           ctx.options.initialListCapacity ? ctx.options.initialListCapacity : std::max<uint64_t>(65536, pixels / 64));
 }
 
 void ComputeRasterizer::allocate(RenderContext& ctx, uint64_t pieceCapacity, uint64_t blockCapacity) {
@@ -93,7 +94,9 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.layout(), 0, 2, sets, 0, nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.handle());
   vkCmdPushConstants(cmd, setupPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t), &triangles_);
-  vkCmdDispatch(cmd, std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP), 1, 1);
+  const uint32_t groups = std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP);
+  vkCmdDispatch(cmd, std::min<uint32_t>(groups, UL_SWR_DISPATCH_WIDTH),
+                (groups + UL_SWR_DISPATCH_WIDTH - 1) / UL_SWR_DISPATCH_WIDTH, 1);
   ctx.mark(cmd, "setup");
   computeBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, argsPipeline_.handle());
@@ -109,7 +112,9 @@ bool ComputeRasterizer::finishFrame(RenderContext& ctx) {
   stateReadback_.invalidate();
   gs::RasterState s;
   std::memcpy(&s, stateReadback_.mapped(), sizeof(s));
-  // blocks wraps only past 2^32; setup then skipped those pieces, and the grown buffer is refused.
+  if (s.dispatch.w != 0)
+    throw Error(ErrorKind::OutOfMemory,
+                "the compute rasterizer's triangle boxes cover over 2^32 16x16 blocks in one frame; use visibility or deferred");
   if (s.pieces <= pieceCapacity_ && s.blocks <= blockCapacity_) return false;
   allocate(ctx, std::max<uint64_t>(pieceCapacity_, std::bit_ceil(uint64_t(s.pieces))),
            std::max<uint64_t>(blockCapacity_, std::bit_ceil(uint64_t(s.blocks))));

@@ -6,8 +6,12 @@
 layout(local_size_x = 1) in;
 
 void main() {
-  uint blocks = min(rasterState.blocks, rasterState.blockCapacity);
-  if (rasterState.pieces > rasterState.pieceCapacity) blocks = 0u;  // the frame runs again
+  // Any overflow: setup skipped some pieces and left block slots unwritten, and the frame runs
+  // again with larger buffers, so raster nothing now.
+  uint blocks = rasterState.blocks;
+  if (rasterState.pieces > rasterState.pieceCapacity || blocks > rasterState.blockCapacity ||
+      rasterState.dispatch.w != 0u)
+    blocks = 0u;
   uint rows = (blocks + uint(UL_SWR_DISPATCH_WIDTH) - 1u) / uint(UL_SWR_DISPATCH_WIDTH);
   rasterState.dispatch = uvec4(min(blocks, uint(UL_SWR_DISPATCH_WIDTH)), rows, 1u, 0u);
 }

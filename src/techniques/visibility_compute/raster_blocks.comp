@@ -27,8 +27,9 @@ void main() {
   bool covered = (w0 > 0 || (w0 == 0 && isTopLeft(b, c))) && (w1 > 0 || (w1 == 0 && isTopLeft(c, a))) &&
                  (w2 > 0 || (w2 == 0 && isTopLeft(a, b)));
   if (!covered) return;
-  float depth = uintBitsToFloat(t.info.z) + dot(t.depthPlane.xy, vec2(pixel) + 0.5 - t.depthPlane.zw);
-  if (!(depth >= 0.0 && depth <= 1.0)) return;  // beyond the far plane (or rounding past near)
+  float depth = (float(w0) * t.depth.x + float(w1) * t.depth.y + float(w2) * t.depth.z) * t.depth.w;
+  depth = min(depth, 1.0);          // the near plane, up to rounding of the clipped vertices
+  if (!(depth > 0.0)) return;       // at or beyond the far plane (0 is the clear value), or NaN
   uint64_t value = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(t.info.x);
   atomicMax(visibility[uint(pixel.y) * uint(frame.viewport.x) + uint(pixel.x)], value);
 }

@@ -9,8 +9,8 @@ layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_TRIANGLES) buffer Tria
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BLOCKS) buffer BlockBlock { uvec2 rasterBlocks[]; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_STATE) buffer StateBlock { RasterState rasterState; };
 
-// Edge function of a -> b at p (subpixels): positive on the inside of a counter-clockwise
-// (y-down) triangle. Exact: coordinates stay within 2^24, so products fit in 64 bits.
+// Edge function of a -> b at p (subpixels): positive on the inside of a piece in setup's winding
+// (clockwise on screen, y down). Exact: coordinates stay within 2^24, so products fit in 64 bits.
 int64_t edgeFunction(ivec2 a, ivec2 b, ivec2 p) {
   return int64_t(b.x - a.x) * int64_t(p.y - a.y) - int64_t(b.y - a.y) * int64_t(p.x - a.x);
 }

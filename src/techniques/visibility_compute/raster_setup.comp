@@ -32,12 +32,13 @@ void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
   // Viewport transform as the fixed-function stage writes it (x * w/2 + w/2), then round to the
   // subpixel grid.
   vec2 halfSize = size * 0.5;
-  ivec3 fx = ivec3(round((x * halfSize.x + halfSize.x) * scale));
-  ivec3 fy = ivec3(round((y * halfSize.y + halfSize.y) * scale));
+  ivec3 fx = ivec3(roundEven((x * halfSize.x + halfSize.x) * scale));  // ties as the hardware: to even
+  ivec3 fy = ivec3(roundEven((y * halfSize.y + halfSize.y) * scale));
   ivec2 a = ivec2(fx.x, fy.x), b = ivec2(fx.y, fy.y), c = ivec2(fx.z, fy.z);
   int64_t area = edgeFunction(a, b, c);
   if (area == 0) return;
-  if (area < 0) {  // no face culling: make every piece counter-clockwise
+  if (area < 0) {  // no face culling: give every piece the winding whose edge functions are positive inside
+    area = -area;
     ivec2 t = b; b = c; c = t;
     float tz = z.y; z.y = z.z; z.z = tz;
   }
@@ -47,36 +48,37 @@ void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
   ivec2 p0 = max((lo - halfPixel + (1 << UL_SWR_SUBPIXEL_BITS) - 1) >> UL_SWR_SUBPIXEL_BITS, ivec2(0));
   ivec2 p1 = min((hi - halfPixel) >> UL_SWR_SUBPIXEL_BITS, ivec2(size) - 1);
   if (any(greaterThan(p0, p1))) return;
-  // Depth plane over pixel coordinates through the snapped vertices.
-  vec2 va = vec2(a) / scale, vb = vec2(b) / scale, vc = vec2(c) / scale;
-  vec2 e1 = vb - va, e2 = vc - va;
-  float det = e1.x * e2.y - e1.y * e2.x;
-  float dz1 = z.y - z.x, dz2 = z.z - z.x;
-  float gx = (dz1 * e2.y - dz2 * e1.y) / det, gy = (dz2 * e1.x - dz1 * e2.x) / det;
-  vec4 plane = vec4(gx, gy, va);
+  if (any(isnan(z)) || any(isinf(z))) return;
 
   uvec2 blocks = uvec2(p1 - p0) / uint(UL_SWR_BLOCK) + 1u;
   uint blockCount = blocks.x * blocks.y;
   uint piece = atomicAdd(rasterState.pieces, 1u);
   uint first = atomicAdd(rasterState.blocks, blockCount);
-  if (piece >= rasterState.pieceCapacity || first + blockCount > rasterState.blockCapacity ||
-      first + blockCount < first)
-    return;  // counted: the host grows the buffers and runs the frame again
+  if (first > 0xFFFFFFFFu - blockCount) atomicMax(rasterState.dispatch.w, 1u);  // the counter wrapped
+  if (piece >= rasterState.pieceCapacity || first > 0xFFFFFFFFu - blockCount ||
+      first + blockCount > rasterState.blockCapacity)
+    return;  // counted: the host grows the buffers and runs the frame again (or reports the wrap)
   RasterTriangle t;
   t.xy01 = ivec4(a, b);
   t.xy2 = ivec4(c, p0.x | (p0.y << 16), p1.x | (p1.y << 16));
-  t.depthPlane = plane;
-  t.info = uvec4(triangle + 1u, blocks.x, floatBitsToUint(z.x), 0u);
+  // Depth comes from the exact edge functions: their weights are never negative inside, so the
+  // sum has no cancellation, whatever the triangle's size or shape.
+  t.depth = vec4(z, 1.0 / float(area));
+  t.info = uvec4(triangle + 1u, blocks.x, 0u, 0u);
   pieces[piece] = t;
   for (uint k = 0u; k < blockCount; ++k) rasterBlocks[first + k] = uvec2(piece, k);
 }
 
 void main() {
-  uint tri = gl_GlobalInvocationID.x;
+  // A 2D grid of workgroups (rows of UL_SWR_DISPATCH_WIDTH), within every device's dispatch limit.
+  uint group = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
+  uint tri = group * uint(UL_SWR_SETUP_WORKGROUP) + gl_LocalInvocationIndex;
   if (tri >= pc.triangleCount) return;
   vec4 c[3];
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     c[k] = clipPosition(frame.clipFromWorld, vertexPosition(sceneIndices[tri * 3u + uint(k)]));
+    if (any(isnan(c[k])) || any(isinf(c[k]))) return;  // a position that overflows: nothing to draw
+  }
   vec2 guard = 1.0 + 2.0 * UL_SWR_GUARD_BAND / frame.viewport.xy;
   bool inside = true;
   for (int i = 0; i < 5; ++i) {
@@ -98,7 +100,10 @@ void main() {
       vec4 p = poly[k], q = poly[(k + 1) % n];
       float dp = dot(pl, p), dq = dot(pl, q);
       if (dp >= 0.0 && m < 8) next[m++] = p;
-      if ((dp >= 0.0) != (dq >= 0.0) && m < 8) next[m++] = mix(p, q, dp / (dp - dq));
+      // Always from the inside vertex to the outside one, so two triangles sharing this edge
+      // compute the same clipped vertex (no crack between them).
+      if ((dp >= 0.0) != (dq >= 0.0) && m < 8)
+        next[m++] = dp >= 0.0 ? mix(p, q, dp / (dp - dq)) : mix(q, p, dq / (dq - dp));
     }
     n = m;
     for (int k = 0; k < n; ++k) poly[k] = next[k];
