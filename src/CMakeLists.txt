@@ -22,7 +22,8 @@ add_library(unilight_gpu STATIC
   gpu/resources.cpp
   gpu/pipeline.cpp
   gpu/frame_timer.cpp
-  gpu/shared_layout_check.cpp)
+  gpu/shared_layout_check.cpp
+  gpu/device_requirements.cpp)
 target_link_libraries(unilight_gpu PUBLIC unilight_core Vulkan::Vulkan)
 
 file(GLOB UNILIGHT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS

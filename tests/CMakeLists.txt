@@ -35,6 +35,7 @@ target_link_libraries(test_png_output PRIVATE PkgConfig::STB)
 unilight_add_test(test_determinism test_determinism.cpp CLI)
 unilight_add_test(test_culled test_culled.cpp)
 unilight_add_test(test_culling_lists test_culling_lists.cpp)
+unilight_add_test(test_library_api test_library_api.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
 target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
 

@@ -9,9 +9,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include <fmt/format.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -174,6 +177,20 @@ inline ::testing::AssertionResult matchesUnified(const std::string& technique, c
                                        << ", " << y << "); " << over2 << " of " << pixels << " pixels over 2/255, "
                                        << over4 << " over 4/255";
 }
+
+// Tests name techniques as the CLI does (parameters, traces); these map a name to the library's
+// typed ID, failing loudly on a typo.
+inline Technique tech(std::string_view name) {
+  const std::optional<Technique> t = parseTechnique(name);
+  if (!t) throw std::invalid_argument(fmt::format("no technique named '{}'", name));
+  return *t;
+}
+inline std::vector<std::string> techniqueNames() {
+  std::vector<std::string> names;
+  for (Technique t : allTechniques()) names.emplace_back(techniqueName(t));
+  return names;
+}
+inline bool techniqueIsCulled(const std::string& name) { return unilight::techniqueIsCulled(tech(name)); }
 
 // A technique name as a GoogleTest parameter name ("unified-culled" -> "unified_culled").
 inline std::string testName(std::string name) {

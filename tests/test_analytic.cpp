@@ -77,7 +77,7 @@ TEST_P(AnalyticTest, PerPixelTechniqueMatchesEquation) {
   const Scene scene = core::makeFlatQuadScene(kQuadSize, kTessellation);
   const Camera camera = analyticCamera(tc.straightDown);
   const LightSet lights = oneStaticLight();
-  RendererOptions ro{.technique = tc.technique, .width = kWidth, .height = kHeight,
+  RendererOptions ro{.technique = tech(tc.technique), .width = kWidth, .height = kHeight,
                      .specular = tc.specular, .ambient = 0.0f, .exposure = 1.0f};
   const Image image = render(scene, ro, camera, lights);
   ASSERT_EQ(image.width, kWidth);
@@ -124,7 +124,7 @@ TEST_F(AnalyticVertexTest, VertexTechniqueMatchesEquationAtVertices) {
   const Scene scene = core::makeFlatQuadScene(kQuadSize, kTessellation);
   const Camera camera = analyticCamera();
   const LightSet lights = oneStaticLight();
-  RendererOptions ro{.technique = "vertex", .width = kWidth, .height = kHeight};
+  RendererOptions ro{.technique = Technique::Vertex, .width = kWidth, .height = kHeight};
   const Image image = render(scene, ro, camera, lights);
 
   const Material& m = scene.materials[0];

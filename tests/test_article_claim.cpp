@@ -31,8 +31,8 @@ TEST_F(ArticleClaimTest, UnifiedLightsTheMiddleOfALargeTriangleAndVertexDoesNot)
   // A 5 x 5 window around the pixel under the light.
   auto windowMean = [&](const Image& image) { return meanBrightness(image, cx - 2, cy - 2, cx + 3, cy + 3); };
 
-  const Image unified = render(scene, {.technique = "unified", .width = kWidth, .height = kHeight}, camera, lights);
-  const Image vertex = render(scene, {.technique = "vertex", .width = kWidth, .height = kHeight}, camera, lights);
+  const Image unified = render(scene, {.technique = Technique::Unified, .width = kWidth, .height = kHeight}, camera, lights);
+  const Image vertex = render(scene, {.technique = Technique::Vertex, .width = kWidth, .height = kHeight}, camera, lights);
   const double u = windowMean(unified), v = windowMean(vertex);
   RecordProperty("unified_centre_mean", fmt::format("{:.2f}", u));
   RecordProperty("vertex_centre_mean", fmt::format("{:.2f}", v));

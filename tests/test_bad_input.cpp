@@ -75,7 +75,7 @@ class BadApiInputTest : public GpuTest, public ::testing::WithParamInterface<std
 
 TEST_P(BadApiInputTest, BadLightsThrowInvalidArgumentNamingTheField) {
   const Scene scene = core::makeFlatQuadScene(4.0f, 2);
-  auto renderer = engine().createRenderer(scene, {.technique = GetParam(), .width = 32, .height = 24});
+  auto renderer = engine().createRenderer(scene, {.technique = tech(GetParam()), .width = 32, .height = 24});
   Camera camera;
   camera.position = {0.0f, 3.0f, 3.0f};
   PointLight good;
@@ -112,14 +112,14 @@ TEST_P(BadApiInputTest, BadLightsThrowInvalidArgumentNamingTheField) {
 TEST_P(BadApiInputTest, BadRendererOptionsAndCameraThrowInvalidArgument) {
   const Scene scene = core::makeFlatQuadScene(4.0f, 2);
   const std::string t = GetParam();
-  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = t, .width = 0, .height = 0}); }, "0x0");
-  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = t, .width = 100000, .height = 100000}); },
+  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = tech(t), .width = 0, .height = 0}); }, "0x0");
+  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = tech(t), .width = 100000, .height = 100000}); },
                         "100000x100000");
-  RendererOptions ro{.technique = t, .width = 32, .height = 24};
+  RendererOptions ro{.technique = tech(t), .width = 32, .height = 24};
   ro.exposure = kNaN;
   expectInvalidArgument([&] { engine().createRenderer(scene, ro); }, "exposure");
 
-  auto renderer = engine().createRenderer(scene, {.technique = t, .width = 32, .height = 24});
+  auto renderer = engine().createRenderer(scene, {.technique = tech(t), .width = 32, .height = 24});
   const LightSet lights({PointLight{.position = {0.0f, 1.0f, 0.0f}}});
   Camera camera;
   camera.position = {kNaN, 3.0f, 3.0f};
@@ -139,8 +139,8 @@ class BadTechniqueTest : public GpuTest {};
 
 TEST_F(BadTechniqueTest, UnknownTechniqueThrowsInvalidArgumentNamingIt) {
   const Scene scene = core::makeFlatQuadScene(4.0f, 1);
-  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = "no-such-technique"}); },
-                        "no-such-technique");
+  EXPECT_EQ(parseTechnique("no-such-technique"), std::nullopt);
+  expectInvalidArgument([&] { engine().createRenderer(scene, {.technique = static_cast<Technique>(99)}); }, "99");
 }
 
 }  // namespace

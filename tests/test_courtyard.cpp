@@ -25,7 +25,7 @@ class CourtyardTest : public GpuTest, public ::testing::WithParamInterface<std::
 TEST_P(CourtyardTest, RendersWithoutValidationMessages) {
   const Scene& scene = courtyard();
   const LightSet lights = LightSet::procedural({.count = 16}, scene.bounds.min, scene.bounds.max);
-  RendererOptions ro{.technique = GetParam(), .width = 96, .height = 64};
+  RendererOptions ro{.technique = tech(GetParam()), .width = 96, .height = 64};
   const Image image = render(scene, ro, courtyardCamera(), lights, /*frames=*/2);
   ASSERT_EQ(image.width, 96u);
   ASSERT_EQ(image.height, 64u);
@@ -43,9 +43,9 @@ TEST_P(CourtyardTest, RendersWithoutValidationMessages) {
 
 TEST_P(CourtyardTest, NoLightsShowsAmbientOnlyLikeUnified) {
   const Scene& scene = courtyard();
-  RendererOptions ro{.technique = "unified", .width = 96, .height = 64, .ambient = 0.3f};
+  RendererOptions ro{.technique = Technique::Unified, .width = 96, .height = 64, .ambient = 0.3f};
   const Image reference = render(scene, ro, courtyardCamera(), LightSet{});
-  ro.technique = GetParam();
+  ro.technique = tech(GetParam());
   const Image image = render(scene, ro, courtyardCamera(), LightSet{});
   if (GetParam() == "visibility-compute") {  // its raster's coverage ties (matchesUnified)
     EXPECT_TRUE(matchesUnified(GetParam(), reference, image));
@@ -64,7 +64,7 @@ TEST_P(CourtyardTest, OddAndTinySizesRender) {
   const LightSet lights = LightSet::procedural({.count = 8}, scene.bounds.min, scene.bounds.max);
   for (auto [w, h] : {std::pair<uint32_t, uint32_t>{1, 1}, {33, 17}, {7, 130}}) {
     SCOPED_TRACE(fmt::format("{} at {}x{}", GetParam(), w, h));
-    const Image image = render(scene, {.technique = GetParam(), .width = w, .height = h}, courtyardCamera(), lights);
+    const Image image = render(scene, {.technique = tech(GetParam()), .width = w, .height = h}, courtyardCamera(), lights);
     EXPECT_EQ(image.width, w);
     EXPECT_EQ(image.height, h);
     EXPECT_EQ(image.rgba.size(), size_t(w) * h * 4);

@@ -6,6 +6,7 @@
 #include "core/culling_reference.h"
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
+#include "techniques/testing.h"
 
 namespace unilight::test {
 namespace {
@@ -25,10 +26,10 @@ class CulledTest : public GpuTest {
                              RendererOptions options = {}) {
     options.width = kW;
     options.height = kH;
-    options.technique = "unified";
+    options.technique = Technique::Unified;
     Image reference = render(scene, options, cam, lights, 2);
     for (const auto& t : culledTechniques()) {
-      options.technique = t;
+      options.technique = tech(t);
       Image img = render(scene, options, cam, lights, 2);
       EXPECT_TRUE(matchesUnified(t, reference, img));
     }
@@ -73,12 +74,12 @@ TEST_F(CulledTest, OverflowingListsGrowAndDropNoLight) {
   RendererOptions o;
   o.width = kW;
   o.height = kH;
-  o.technique = "unified";
+  o.technique = Technique::Unified;
   Image reference = render(scene, o, *scene.camera, lights);
   for (const auto& t : {"tiled", "clustered", "deferred", "visibility-compute"}) {
-    o.technique = t;
-    o.initialListCapacity = 1;  // every list (and the compute raster's block list) overflows at first
-    auto r = engine().createRenderer(scene, o);
+    o.technique = tech(t);
+    // Capacity 1: every list (and the compute raster's block list) overflows at first.
+    auto r = techniques::createRendererForTesting(engine(), scene, o, {.initialListCapacity = 1});
     FrameStats s = r->renderFrame(*scene.camera, lights, 0.0);
     EXPECT_GT(s.listGrowths, 0u) << t << ": lists of capacity 1 must have grown";
     EXPECT_TRUE(matchesUnified(t, reference, r->readback())) << t << " dropped lights or triangles";
@@ -101,9 +102,9 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   grazing.target = {0.0f, 0.0f, -50.0f};
   grazing.nearPlane = 0.01f;
   grazing.farPlane = 3000.0f;
-  RendererOptions o{.technique = "unified", .width = kW, .height = kH, .ambient = 0.2f};
+  RendererOptions o{.technique = Technique::Unified, .width = kW, .height = kH, .ambient = 0.2f};
   const Image reference = render(quad, o, grazing, lights);
-  o.technique = "visibility-compute";
+  o.technique = Technique::VisibilityCompute;
   const Image img = render(quad, o, grazing, lights);
   EXPECT_TRUE(matchesUnified("visibility-compute", reference, img)) << "grazing view of a 2 km quad";
   EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, reference, 10), size_t(kW) * kH / 4)
@@ -113,11 +114,11 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   Camera steep;
   steep.position = {1.0f, 0.4f, 2.0f};
   steep.target = {1.5f, -3.0f, 1.0f};
-  o.technique = "unified";
+  o.technique = Technique::Unified;
   const LightSet more = LightSet::procedural({.count = 300, .seed = 4, .radius = 2.0f}, courtyard.bounds.min,
                                              courtyard.bounds.max);
   const Image ref2 = render(courtyard, o, steep, more);
-  o.technique = "visibility-compute";
+  o.technique = Technique::VisibilityCompute;
   EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
 }
 
@@ -126,7 +127,7 @@ TEST_F(CulledTest, LightCountViewShowsFewerLightsThanBruteForce) {
   LightSet lights = LightSet::procedural({.count = 500, .seed = 5, .radius = 1.5f}, scene.bounds.min,
                                          scene.bounds.max);
   for (const auto& t : culledTechniques()) {
-    RendererOptions o{.technique = t, .width = kW, .height = kH, .view = ViewMode::LightCount};
+    RendererOptions o{.technique = tech(t), .width = kW, .height = kH, .view = ViewMode::LightCount};
     auto r = engine().createRenderer(scene, o);
     r->renderFrame(*scene.camera, lights, 0.0);
     LightCountStats s = r->lightCountStats();

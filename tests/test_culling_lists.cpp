@@ -258,7 +258,7 @@ PointLight staticLight(glm::vec3 position, float range) {
 // Renders two frames (lights move with time; the capture is of the last) and reads back the lists.
 Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& technique, const Camera& cam,
                          const LightSet& lights) {
-  auto renderer = engine.createRenderer(scene, {.technique = technique, .width = kW, .height = kH});
+  auto renderer = engine.createRenderer(scene, {.technique = tech(technique), .width = kW, .height = kH});
   renderer->renderFrame(cam, lights, 0.0);
   renderer->renderFrame(cam, lights, 1.0 / 60.0);
   auto* culled = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());

@@ -21,7 +21,7 @@ TEST(Determinism, SameArgumentsGiveIdenticalPngs) {
   const auto first = renderAll(a, "11");
   const auto second = renderAll(b, "11");
   // The sheet plus one PNG per technique.
-  ASSERT_EQ(first.size(), techniqueNames().size() + 1) << "files: " << first.size();
+  ASSERT_EQ(first.size(), allTechniques().size() + 1) << "files: " << first.size();
   ASSERT_EQ(first.size(), second.size());
   for (size_t i = 0; i < first.size(); ++i) {
     EXPECT_EQ(first[i].first, second[i].first);
@@ -34,7 +34,7 @@ TEST(Determinism, DifferentSeedGivesDifferentPngs) {
   ScratchDir a, b;
   const auto first = renderAll(a, "11");
   const auto second = renderAll(b, "12");
-  ASSERT_EQ(first.size(), techniqueNames().size() + 1);
+  ASSERT_EQ(first.size(), allTechniques().size() + 1);
   ASSERT_EQ(first.size(), second.size());
   for (size_t i = 0; i < first.size(); ++i) {
     EXPECT_EQ(first[i].first, second[i].first);

@@ -19,7 +19,7 @@ TEST_P(LightGrowthTest, ReusedRendererMatchesFreshOneAfterGrowing) {
   const LightSet many = LightSet::procedural({.count = 1100, .seed = 4, .radius = 3.0f}, lo, hi);
   Camera camera;
   camera.position = {0.0f, 11.0f, 13.0f};
-  const RendererOptions ro{.technique = GetParam(), .width = 64, .height = 48};
+  const RendererOptions ro{.technique = tech(GetParam()), .width = 64, .height = 48};
 
   auto reused = engine().createRenderer(scene, ro);
   reused->renderFrame(camera, few, 0.5);
@@ -53,7 +53,7 @@ TEST_P(LightGrowthTest, ChangedColoursAreUploadedAgain) {
   EXPECT_NE(grown.revision(), warm.revision());
   Camera camera;
   camera.position = {0.0f, 11.0f, 13.0f};
-  const RendererOptions ro{.technique = GetParam(), .width = 64, .height = 48};
+  const RendererOptions ro{.technique = tech(GetParam()), .width = 64, .height = 48};
 
   auto reused = engine().createRenderer(scene, ro);
   std::vector<Image> seen;

@@ -38,11 +38,11 @@ TEST_P(MultipassTest, NormalmapPassesMatchUnified) {
   camera.target = {0.0f, 0.0f, -1.0f};
   const double t = 0.75;  // animated lights: both techniques see the same positions
 
-  RendererOptions ro{.technique = "unified", .width = kWidth, .height = kHeight, .specular = tc.specular,
+  RendererOptions ro{.technique = Technique::Unified, .width = kWidth, .height = kHeight, .specular = tc.specular,
                      .ambient = tc.ambient};
   ro.lightsPerPass = tc.lightsPerPass;
   const Image unified = render(scene, ro, camera, lights, 1, t);
-  ro.technique = "normalmap";
+  ro.technique = Technique::Normalmap;
   const Image normalmap = render(scene, ro, camera, lights, 1, t);
 
   uint32_t wx = 0, wy = 0;

@@ -164,7 +164,7 @@ class NormalTangentFixture : public GpuTest {
     for (size_t i = 0; i < std::size(kLightSides); ++i) {
       const LightSide& side = kLightSides[i];
       const Image img =
-          render(scene, {.technique = technique, .width = kNttW, .height = kNttH}, cam, ntLight(scene, side.dir));
+          render(scene, {.technique = tech(technique), .width = kNttW, .height = kNttH}, cam, ntLight(scene, side.dir));
       for (size_t k = 0; k < spheres.size(); ++k) {
         const Sphere& s = spheres[k];
         const SideBrightness b = sideBrightness(img, m, s, side.dir);
@@ -316,7 +316,7 @@ TEST_F(AvocadoTest, FileAndComputedTangentsRenderAlike) {
   for (Vertex& vertex : flipped.vertices) vertex.tangent.w = -vertex.tangent.w;
   for (bool specular : {false, true}) {
     SCOPED_TRACE(specular ? "specular" : "diffuse");
-    const RendererOptions options{.technique = "unified", .width = kAvocadoW, .height = kAvocadoH,
+    const RendererOptions options{.technique = Technique::Unified, .width = kAvocadoW, .height = kAvocadoH,
                                   .specular = specular, .ambient = 0.05f};
     const Image a = render(fileTangents, options, cam, lights);
     const DiffStats d = coveredDifference(a, render(computed, options, cam, lights));
@@ -357,7 +357,7 @@ class LoadedSceneTechniques : public GpuTest {
     options.width = w;
     options.height = h;
     auto timed = [&](const std::string& technique, int n) {
-      options.technique = technique;
+      options.technique = tech(technique);
       const auto t0 = std::chrono::steady_clock::now();
       Image img = render(scene, options, cam, lights, n, double(frames - n) / 60.0);
       std::printf("  %-15s %6.2f s (%zu lights, %d frame%s)\n", technique.c_str(), secondsSince(t0),

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -139,11 +140,17 @@ int runBench(BenchOptions o) {
   if (!(coverage > 0)) throw Error(ErrorKind::InvalidArgument, "--coverage must be > 0");
   const uint64_t maxBruteForce = parseCount("--max-brute-force-lights", o.maxBruteForceText, kMaxLights);
   const uint64_t referenceLights = std::max<uint64_t>(1, parseCount("--reference-lights", o.referenceLightsText, kMaxLights));
-  std::vector<std::string> techniques = o.techniques == "all" ? techniqueNames() : splitList(o.techniques);
-  auto known = techniqueNames();
-  for (const auto& t : techniques)
-    if (std::find(known.begin(), known.end(), t) == known.end())
-      throw Error(ErrorKind::InvalidArgument, fmt::format("--techniques: unknown technique '{}'", t));
+  std::vector<Technique> techniques;
+  if (o.techniques == "all") {
+    techniques.assign(allTechniques().begin(), allTechniques().end());
+  } else {
+    for (const auto& name : splitList(o.techniques)) {
+      std::optional<Technique> t = parseTechnique(name);
+      if (!t || *t == Technique::Auto)
+        throw Error(ErrorKind::InvalidArgument, fmt::format("--techniques: unknown technique '{}'", name));
+      techniques.push_back(*t);
+    }
+  }
   std::vector<uint64_t> counts;
   for (const auto& c : splitList(o.lightCounts)) counts.push_back(parseCount("--light-counts", c, kMaxLights));
   std::vector<std::pair<uint32_t, uint32_t>> sizes;
@@ -171,7 +178,7 @@ int runBench(BenchOptions o) {
   {
     const uint32_t n = dev.gpuTimestamps ? 4096 : 64;
     RendererOptions ro;
-    ro.technique = "deferred";
+    ro.technique = Technique::Deferred;
     std::tie(ro.width, ro.height) = sizes.front();
     LightSet all = makeLights(o.scene, loaded.scene, n);
     std::vector<PointLight> unbounded(all.lights().begin(), all.lights().end());
@@ -234,14 +241,14 @@ int runBench(BenchOptions o) {
       for (const auto& tech : techniques) {
         for (uint64_t n : counts) {
           Point p;
-          p.technique = tech;
+          p.technique = techniqueName(tech);
           p.mode = mode;
           p.width = w;
           p.height = h;
           p.lights = n;
           p.radius = mode == "fixed" ? fixedRadius : radiusForCoverage(coverage, n, loaded.scene.bounds);
-          progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, tech, w, h, n));
-          std::string key = fmt::format("{}/{}x{}/{}", tech, w, h, mode);
+          progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, p.technique, w, h, n));
+          std::string key = fmt::format("{}/{}x{}/{}", p.technique, w, h, mode);
           SceneOptions so = o.scene;
           so.radiusText = fmt::format("{}", p.radius);
           try {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -28,7 +29,7 @@ std::string withSuffix(const std::string& path, const std::string& suffix) {
 void addRenderCommand(CLI::App& app, RenderOptions& o) {
   CLI::App* cmd = app.add_subcommand("render", "render the scene and write the last frame as PNG");
   std::string names = "auto|all";
-  for (const auto& n : techniqueNames()) names += "|" + n;
+  for (Technique t : allTechniques()) names += "|" + std::string(techniqueName(t));
   cmd->add_option("-t,--technique", o.technique, "technique: " + names)->default_str(o.technique);
   cmd->add_option("--size", o.sizeText, "image size WIDTHxHEIGHT")->default_str(o.sizeText);
   cmd->add_option("--frames", o.framesText, "frames to render (lights move every frame)")->default_str(o.framesText);
@@ -55,21 +56,17 @@ int runRender(const RenderOptions& o) {
   else if (o.view != "lit")
     throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", o.view));
 
-  std::vector<std::string> techniques;
+  std::vector<Technique> techniques;
   if (o.technique == "all") {
-    for (const auto& n : techniqueNames())
-      if (ro.view == ViewMode::Lit || techniqueIsCulled(n)) techniques.push_back(n);
-  } else if (o.technique == "auto") {
-    techniques.push_back("auto");
+    for (Technique t : allTechniques())
+      if (ro.view == ViewMode::Lit || techniqueIsCulled(t)) techniques.push_back(t);
+  } else if (std::optional<Technique> t = parseTechnique(o.technique)) {
+    techniques.push_back(*t);
   } else {
-    auto names = techniqueNames();
-    if (std::find(names.begin(), names.end(), o.technique) == names.end()) {
-      std::string known = "auto, all";
-      for (const auto& n : names) known += ", " + n;
-      throw Error(ErrorKind::InvalidArgument,
-                  fmt::format("--technique {}: unknown technique (known: {})", o.technique, known));
-    }
-    techniques.push_back(o.technique);
+    std::string known = "auto, all";
+    for (Technique k : allTechniques()) known += ", " + std::string(techniqueName(k));
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("--technique {}: unknown technique (known: {})", o.technique, known));
   }
   if (o.out.empty()) throw Error(ErrorKind::InvalidArgument, "--out: empty path");
 
@@ -83,23 +80,16 @@ int runRender(const RenderOptions& o) {
 
   std::vector<Image> images;
   std::vector<std::string> labels;
-  for (std::string name : techniques) {
-    if (name == "auto") {
-      name = recommendedTechnique(dev);
-      std::cout << fmt::format("--technique auto: {} (fastest measured on this kind of device)\n", name);
+  for (Technique technique : techniques) {
+    if (technique == Technique::Auto) {
+      // The library's policy (Engine::resolveAuto, docs/library.md): measured fastest on this kind
+      // of device, or deferred where the device or scene cannot take that.
+      technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
+      std::cout << fmt::format("--technique auto: {}\n", techniqueName(technique));
     }
-    ro.technique = name;
-    std::unique_ptr<Renderer> renderer;
-    try {
-      renderer = engine.createRenderer(loaded.scene, ro);
-    } catch (const Error& e) {
-      // auto's pick may not take this scene or device (visibility: at most 24 textures;
-      // visibility-compute: 64-bit atomics): fall back.
-      if (o.technique != "auto" || e.kind() != ErrorKind::Unsupported) throw;
-      std::cout << fmt::format("--technique auto: {} cannot take this scene ({}); using deferred\n", name, e.what());
-      ro.technique = name = "deferred";
-      renderer = engine.createRenderer(loaded.scene, ro);
-    }
+    const std::string name(techniqueName(technique));
+    ro.technique = technique;
+    std::unique_ptr<Renderer> renderer = engine.createRenderer(loaded.scene, ro);
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs, detailMs;
     TimingClock clock = TimingClock::WallClock;

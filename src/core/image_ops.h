@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "unilight/engine.h"
+#include "unilight/image.h"
 
 namespace unilight::core {
 

@@ -134,7 +134,7 @@ std::vector<DeviceInfo> Device::enumerate() {
   return out;
 }
 
-Device::Device(const EngineOptions& options) {
+Device::Device(const DeviceOptions& options) : owned_(true) {
   // Synchronization validation on top of the core checks: a missing barrier is a test failure.
   VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
   VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
@@ -186,36 +186,9 @@ Device::Device(const EngineOptions& options) {
     }
     physical_ = devices[size_t(chosen)];
     info_ = describe(physical_, uint32_t(chosen));
-
-    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
-    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
-    vkGetPhysicalDeviceProperties2(physical_, &props2);
-    properties_ = props2.properties;
-    driverId_ = driver.driverID;
-    subgroupSize_ = subgroup.subgroupSize;
-    // Light culling compacts its lists with subgroup ballots and prefix sums in compute.
-    const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
-                                          VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
-    if ((subgroup.supportedOperations & needed) != needed || !(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
-        subgroup.subgroupSize < 4)
-      throw Error(ErrorKind::Unsupported,
-                  fmt::format("device '{}' lacks compute subgroup basic, ballot and arithmetic operations "
-                              "(subgroups of at least 4) that light culling uses", info_.name));
-    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-    if (properties_.apiVersion < VK_API_VERSION_1_3)
-      throw Error(ErrorKind::Unsupported,
-                  fmt::format("device '{}' supports Vulkan {}, unilight needs 1.3", info_.name, info_.apiVersion));
-
-    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-    vkGetPhysicalDeviceFeatures2(physical_, &f2);
-    if (!f13.dynamicRendering || !f13.synchronization2)
-      throw Error(ErrorKind::Unsupported,
-                  fmt::format("device '{}' lacks dynamicRendering or synchronization2", info_.name));
-    if (!f2.features.fragmentStoresAndAtomics)
-      throw Error(ErrorKind::Unsupported, fmt::format("device '{}' lacks fragmentStoresAndAtomics", info_.name));
+    // The same requirements a caller's device is created with (DeviceRequirements): one list.
+    DeviceRequirements requirements(physical_);
+    readProperties(requirements);
 
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -236,41 +209,91 @@ Device::Device(const EngineOptions& options) {
     qci.queueFamilyIndex = queueFamily_;
     qci.queueCount = 1;
     qci.pQueuePriorities = &priority;
-
-    VkPhysicalDeviceVulkan13Features e13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    e13.dynamicRendering = VK_TRUE;
-    e13.synchronization2 = VK_TRUE;
-    e13.maintenance4 = f13.maintenance4;
-    VkPhysicalDeviceVulkan12Features e12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &e13};
-    e12.hostQueryReset = f12.hostQueryReset;
-    // 64-bit atomics: the compute rasterizer's depth + triangle-id visibility buffer.
-    e12.shaderBufferInt64Atomics = f12.shaderBufferInt64Atomics;
-    int64Atomics_ = f12.shaderBufferInt64Atomics && f2.features.shaderInt64;
-    VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &e12};
-    e2.features.fragmentStoresAndAtomics = VK_TRUE;
-    e2.features.geometryShader = f2.features.geometryShader;  // gl_PrimitiveID in fragment shaders (visibility)
-    e2.features.samplerAnisotropy = f2.features.samplerAnisotropy;
-    e2.features.shaderInt64 = f2.features.shaderInt64;
-    e2.features.shaderSampledImageArrayDynamicIndexing = f2.features.shaderSampledImageArrayDynamicIndexing;
-    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &e2};
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, requirements.chain()};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
+    dci.enabledExtensionCount = uint32_t(requirements.extensions.size());
+    dci.ppEnabledExtensionNames = requirements.extensions.data();
     vkCheck(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-
-    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pci.queueFamilyIndex = queueFamily_;
-    vkCheck(vkCreateCommandPool(device_, &pci, nullptr, &commandPool_), "vkCreateCommandPool");
+    createCommandPool();
   } catch (...) {
     release();
     throw;
   }
 }
 
+Device::Device(const DeviceContext& external) : owned_(false) {
+  auto fail = [](const std::string& what) {
+    throw Error(ErrorKind::InvalidArgument, "DeviceContext: " + what);
+  };
+  if (!external.instance) fail("instance is VK_NULL_HANDLE");
+  if (!external.physicalDevice) fail("physicalDevice is VK_NULL_HANDLE");
+  if (!external.device) fail("device is VK_NULL_HANDLE");
+  if (!external.queue) fail("queue is VK_NULL_HANDLE");
+  if (external.getInstanceProcAddr &&
+      !external.getInstanceProcAddr(external.instance, "vkGetDeviceProcAddr"))
+    fail("getInstanceProcAddr does not resolve vkGetDeviceProcAddr for this instance");
+  instance_ = external.instance;
+  physical_ = external.physicalDevice;
+  device_ = external.device;
+  queue_ = external.queue;
+  queueFamily_ = external.queueFamily;
+  uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+  if (queueFamily_ >= familyCount)
+    fail(fmt::format("queueFamily {} is not a family of this device ({} families)", queueFamily_, familyCount));
+  const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  if ((families[queueFamily_].queueFlags & need) != need)
+    fail(fmt::format("queue family {} lacks graphics or compute", queueFamily_));
+  uint32_t index = 0;
+  auto devices = physicalDevices(instance_);
+  for (uint32_t i = 0; i < devices.size(); ++i)
+    if (devices[i] == physical_) index = i;
+  info_ = describe(physical_, index);
+  // Without timestamps on this family, frames are timed by the wall clock.
+  if (families[queueFamily_].timestampValidBits == 0) info_.gpuTimestamps = false;
+  // The caller created the device with these (DeviceRequirements): what is optional among them is
+  // what the physical device supports.
+  DeviceRequirements requirements(physical_);
+  readProperties(requirements);
+  createCommandPool();
+}
+
+void Device::readProperties(const DeviceRequirements& requirements) {
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+  vkGetPhysicalDeviceProperties2(physical_, &props2);
+  properties_ = props2.properties;
+  driverId_ = driver.driverID;
+  subgroupSize_ = subgroup.subgroupSize;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+  int64Atomics_ = requirements.int64Atomics();
+  geometryShader_ = requirements.geometryShader();
+}
+
+void Device::createCommandPool() {
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queueFamily_;
+  vkCheck(vkCreateCommandPool(device_, &pci, nullptr, &commandPool_), "vkCreateCommandPool");
+}
+
 Device::~Device() { release(); }
 
 void Device::release() {
+  if (!owned_) {
+    // The caller's device: only what unilight made on it goes, after its own work is done.
+    if (commandPool_) {
+      vkQueueWaitIdle(queue_);
+      vkDestroyCommandPool(device_, commandPool_, nullptr);
+      commandPool_ = VK_NULL_HANDLE;
+    }
+    return;
+  }
   if (device_) {
     vkDeviceWaitIdle(device_);
     if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
@@ -329,7 +352,8 @@ void Device::submitOneShot(VkCommandBuffer cmd) {
   vkCheck(r, "one-shot submit");
 }
 
-void Device::waitIdle() { vkCheck(vkDeviceWaitIdle(device_), "vkDeviceWaitIdle"); }
+// Only unilight's queue: on a caller's device, the caller's other queues are none of its business.
+void Device::waitIdle() { vkCheck(vkQueueWaitIdle(queue_), "vkQueueWaitIdle"); }
 
 std::vector<std::string> Device::validationMessages() const {
   std::lock_guard lock(messagesMutex_);

@@ -1,5 +1,7 @@
 // The Vulkan device: instance (optionally with the Khronos validation layer), the chosen physical
 // device, one queue that does graphics and compute, and a command pool. Headless: no surface.
+// Either owned (it creates and destroys instance and device) or the caller's (DeviceContext: it
+// creates and destroys only its command pool, and waits only on its queue).
 #pragma once
 
 #include <memory>
@@ -9,13 +11,20 @@
 
 #include <vulkan/vulkan.h>
 
-#include "unilight/engine.h"
+#include "unilight/device_context.h"
 
 namespace unilight::gpu {
 
+struct DeviceOptions {
+  std::string device;        // index or a substring of the name; empty: prefer a discrete GPU
+  bool validation = false;   // Khronos validation layer (+ synchronization validation)
+};
+
 class Device {
  public:
-  explicit Device(const EngineOptions& options);
+  explicit Device(const DeviceOptions& options);
+  // Non-owning: the caller's instance, device and queue (created with DeviceRequirements).
+  explicit Device(const DeviceContext& external);
   ~Device();
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
@@ -35,6 +44,10 @@ class Device {
   uint32_t subgroupSize() const { return subgroupSize_; }
   // shaderInt64 and shaderBufferInt64Atomics (enabled when present): the compute rasterizer.
   bool int64Atomics() const { return int64Atomics_; }
+  // geometryShader (enabled when present): gl_PrimitiveID in fragment shaders (visibility).
+  bool geometryShader() const { return geometryShader_; }
+  // True when this Device created the instance and device (and collects validation messages).
+  bool ownsDevice() const { return owned_; }
 
   // A memory type index with all 'required' flags among 'typeBits'; throws if none.
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
@@ -50,8 +63,11 @@ class Device {
   void addValidationMessage(std::string message);
 
  private:
+  void readProperties(const DeviceRequirements& requirements);
+  void createCommandPool();
   void release();
 
+  bool owned_ = true;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
@@ -64,6 +80,7 @@ class Device {
   VkDriverId driverId_{};
   uint32_t subgroupSize_ = 32;
   bool int64Atomics_ = false;
+  bool geometryShader_ = false;
   DeviceInfo info_;
   mutable std::mutex messagesMutex_;
   std::vector<std::string> messages_;

@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "unilight/engine.h"
+#include "unilight/renderer.h"
 
 namespace unilight::gpu {
 

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "unilight/engine.h"
+#include "unilight/image.h"
 
 namespace unilight::techniques {
 

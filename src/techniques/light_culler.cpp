@@ -57,8 +57,8 @@ void LightCuller::create(RenderContext& ctx, CullMode mode, bool fromVisibilityB
   ctx.globalSet->writeBuffer(UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, tileDepth_.handle());
   ctx.globalSet->writeBuffer(UL_BINDING_LIST_STATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, state_.handle());
   ensureSphereCapacity(ctx, 1024);
-  uint64_t coarse = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
-  uint64_t fine = ctx.options.initialListCapacity ? ctx.options.initialListCapacity : 256;
+  uint64_t coarse = ctx.initialListCapacity ? ctx.initialListCapacity : 256;
+  uint64_t fine = ctx.initialListCapacity ? ctx.initialListCapacity : 256;
   allocate(ctx, coarse, fine);
 }
 

@@ -45,15 +45,13 @@ void validateCamera(const Camera& c) {
 }  // namespace
 
 TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
-                                     const RendererOptions& options)
+                                     const RendererOptions& options, const RendererTestingOptions& testing)
     : device_(device), scene_(scene), options_(options) {
   const TechniqueInfo* info = findTechnique(options.technique);
-  if (!info) {
-    std::string known;
-    for (const auto& t : registry()) known += (known.empty() ? "" : ", ") + t.name;
+  if (!info)
     throw Error(ErrorKind::InvalidArgument,
-                fmt::format("unknown technique '{}' (known: {})", options.technique, known));
-  }
+                fmt::format("technique id {} is not a technique (Auto is resolved by the Engine)",
+                            uint32_t(options.technique)));
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
   if (options.width == 0 || options.height == 0 || options.width > maxDim || options.height > maxDim)
     throw Error(ErrorKind::InvalidArgument,
@@ -73,7 +71,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("the light-count view is for culled techniques; '{}' evaluates every "
                             "light everywhere",
-                            options.technique));
+                            info->name));
   scene_.validate();
   technique_ = info->create();
   recorder_ = std::make_unique<gpu::FrameRecorder>(device, device.info().gpuTimestamps);
@@ -84,6 +82,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.device = &device_;
   ctx_.scene = &scene_;
   ctx_.options = options_;
+  ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.vertices = &vertices_;
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
@@ -387,7 +386,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
   if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, "frame time must be finite");
   lights.validate();
   if (technique_->evaluatesAllLights()) {
-    double points = options_.technique == "vertex" ? double(scene_.vertices.size())
+    double points = options_.technique == unilight::Technique::Vertex ? double(scene_.vertices.size())
                                                    : double(options_.width) * options_.height;
     double work = points * double(lights.size());
     double limit = device_.isLavapipe() ? kMaxBruteForceEvaluationsCpu : kMaxBruteForceEvaluationsGpu;
@@ -396,7 +395,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
                   fmt::format("'{}' with {} lights at {}x{} is {:.3g} light evaluations a frame, over "
                               "the {:.0e} this device runs safely in one frame; use a culled "
                               "technique (tiled, clustered, deferred) or fewer lights",
-                              options_.technique, lights.size(), options_.width, options_.height,
+                              techniqueName(options_.technique), lights.size(), options_.width, options_.height,
                               work, limit));
   }
   FrameStats stats;
@@ -439,9 +438,15 @@ Image TechniqueRenderer::readback() {
   return image;
 }
 
+RenderTarget TechniqueRenderer::displayImage() const {
+  // Written by the resolve pass each frame; lives in GENERAL from creation (createTargets).
+  return {display_.handle(), display_.view(), display_.desc().format, VK_IMAGE_LAYOUT_GENERAL,
+          options_.width, options_.height};
+}
+
 TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   const LightCuller* culler = technique_->culler();
-  if (!culler) throw Error(ErrorKind::InvalidArgument, "'" + options_.technique + "' does not cull on the GPU");
+  if (!culler) throw Error(ErrorKind::InvalidArgument, "'" + std::string(techniqueName(options_.technique)) + "' does not cull on the GPU");
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
   CullingCapture out;
   out.culling = culler->snapshot(device_);

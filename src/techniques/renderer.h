@@ -7,19 +7,23 @@
 #include "gpu/frame_timer.h"
 #include "techniques/light_culler.h"
 #include "techniques/technique.h"
+#include "techniques/testing.h"
 
 namespace unilight::techniques {
 
 class TechniqueRenderer : public Renderer {
  public:
-  TechniqueRenderer(gpu::Device& device, const Scene& scene, const RendererOptions& options);
+  // options.technique is resolved (not Auto) and supported on this device (Engine checks both).
+  TechniqueRenderer(gpu::Device& device, const Scene& scene, const RendererOptions& options,
+                    const RendererTestingOptions& testing = {});
   ~TechniqueRenderer() override;
 
   FrameStats renderFrame(const Camera& camera, const LightSet& lights, double timeSeconds) override;
   Image readback() override;
   LightCountStats lightCountStats() override;
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
-  const std::string& technique() const override { return options_.technique; }
+  unilight::Technique technique() const override { return options_.technique; }
+  RenderTarget displayImage() const override;
 
   // Tests and debugging: the last frame's inputs and GPU culling output, read back (waits for
   // the GPU). Throws InvalidArgument for techniques that do not cull on the GPU.
@@ -44,7 +48,7 @@ class TechniqueRenderer : public Renderer {
   gpu::Device& device_;
   const Scene scene_;
   RendererOptions options_;
-  std::unique_ptr<Technique> technique_;
+  std::unique_ptr<LightingTechnique> technique_;
   RenderContext ctx_;
 
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;

@@ -17,7 +17,8 @@
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
 #include "shared_types.h"
-#include "unilight/engine.h"
+#include "unilight/error.h"
+#include "unilight/renderer.h"
 
 namespace unilight::techniques {
 
@@ -28,6 +29,7 @@ struct RenderContext {
   gpu::Device* device = nullptr;
   const Scene* scene = nullptr;
   RendererOptions options;
+  uint64_t initialListCapacity = 0;  // tests (testing.h): light-list and compute-raster capacity; 0 = automatic
 
   // Scene
   gpu::Buffer* vertices = nullptr;
@@ -65,9 +67,9 @@ struct RenderContext {
 };
 
 // What the renderer asks of a technique.
-class Technique {
+class LightingTechnique {
  public:
-  virtual ~Technique() = default;
+  virtual ~LightingTechnique() = default;
 
   // Creates pipelines and per-resolution resources; called once.
   virtual void create(RenderContext& ctx) = 0;
@@ -91,7 +93,7 @@ class Technique {
 
 // A brute-force technique of one forward pass whose shaders do all the lighting (vertex, unified):
 // the two differ only in their shaders.
-class SinglePassTechnique final : public Technique {
+class SinglePassTechnique final : public LightingTechnique {
  public:
   SinglePassTechnique(std::span<const uint32_t> vertexShader, std::span<const uint32_t> fragmentShader)
       : vertexShader_(vertexShader), fragmentShader_(fragmentShader) {}
@@ -105,15 +107,16 @@ class SinglePassTechnique final : public Technique {
 };
 
 struct TechniqueInfo {
+  unilight::Technique id;
   std::string name;
   std::string description;
   bool culled;
-  std::unique_ptr<Technique> (*create)();
+  std::unique_ptr<LightingTechnique> (*create)();
 };
 
 // name -> factory, shared by the CLI, the bench and the tests.
 const std::vector<TechniqueInfo>& registry();
-const TechniqueInfo* findTechnique(const std::string& name);
+const TechniqueInfo* findTechnique(unilight::Technique id);
 
 // Helpers shared by the raster techniques.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);

@@ -8,7 +8,7 @@
 namespace unilight::techniques {
 namespace {
 
-class ClusteredTechnique final : public Technique {
+class ClusteredTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
     culler_.create(ctx, CullMode::Clusters);
@@ -35,6 +35,6 @@ class ClusteredTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createClusteredTechnique() { return std::make_unique<ClusteredTechnique>(); }
+std::unique_ptr<LightingTechnique> createClusteredTechnique() { return std::make_unique<ClusteredTechnique>(); }
 
 }  // namespace unilight::techniques

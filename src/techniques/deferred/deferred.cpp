@@ -9,7 +9,7 @@
 namespace unilight::techniques {
 namespace {
 
-class DeferredTechnique final : public Technique {
+class DeferredTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
     gpu::Device& device = *ctx.device;
@@ -73,6 +73,6 @@ class DeferredTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createDeferredTechnique() { return std::make_unique<DeferredTechnique>(); }
+std::unique_ptr<LightingTechnique> createDeferredTechnique() { return std::make_unique<DeferredTechnique>(); }
 
 }  // namespace unilight::techniques

@@ -11,7 +11,7 @@
 namespace unilight::techniques {
 namespace {
 
-class NormalMapTechnique final : public Technique {
+class NormalMapTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
     lightsPerPass_ = ctx.options.lightsPerPass;
@@ -59,6 +59,6 @@ class NormalMapTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createNormalMapTechnique() { return std::make_unique<NormalMapTechnique>(); }
+std::unique_ptr<LightingTechnique> createNormalMapTechnique() { return std::make_unique<NormalMapTechnique>(); }
 
 }  // namespace unilight::techniques

@@ -7,7 +7,7 @@
 namespace unilight::techniques {
 namespace {
 
-class TiledTechnique final : public Technique {
+class TiledTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
     culler_.create(ctx, CullMode::TilesWithDepth);
@@ -36,6 +36,6 @@ class TiledTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createTiledTechnique() { return std::make_unique<TiledTechnique>(); }
+std::unique_ptr<LightingTechnique> createTiledTechnique() { return std::make_unique<TiledTechnique>(); }
 
 }  // namespace unilight::techniques

@@ -6,7 +6,7 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<Technique> createUnifiedTechnique() {
+std::unique_ptr<LightingTechnique> createUnifiedTechnique() {
   return std::make_unique<SinglePassTechnique>(shaders::surface_vert, shaders::unified_frag);
 }
 

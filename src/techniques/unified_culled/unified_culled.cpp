@@ -13,7 +13,7 @@ namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-class UnifiedCulledTechnique final : public Technique {
+class UnifiedCulledTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
     pipeline_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
@@ -82,6 +82,6 @@ class UnifiedCulledTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createUnifiedCulledTechnique() { return std::make_unique<UnifiedCulledTechnique>(); }
+std::unique_ptr<LightingTechnique> createUnifiedCulledTechnique() { return std::make_unique<UnifiedCulledTechnique>(); }
 
 }  // namespace unilight::techniques

@@ -6,7 +6,7 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<Technique> createVertexTechnique() {
+std::unique_ptr<LightingTechnique> createVertexTechnique() {
   return std::make_unique<SinglePassTechnique>(shaders::vertex_vert, shaders::vertex_frag);
 }
 

@@ -21,7 +21,7 @@ namespace {
 constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
-class VisibilityTechnique final : public Technique {
+class VisibilityTechnique final : public LightingTechnique {
  public:
   explicit VisibilityTechnique(bool computeRaster) : computeRaster_(computeRaster) {}
 
@@ -132,7 +132,7 @@ class VisibilityTechnique final : public Technique {
 
 }  // namespace
 
-std::unique_ptr<Technique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(false); }
-std::unique_ptr<Technique> createVisibilityComputeTechnique() { return std::make_unique<VisibilityTechnique>(true); }
+std::unique_ptr<LightingTechnique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(false); }
+std::unique_ptr<LightingTechnique> createVisibilityComputeTechnique() { return std::make_unique<VisibilityTechnique>(true); }
 
 }  // namespace unilight::techniques

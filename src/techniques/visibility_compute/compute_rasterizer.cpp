@@ -57,10 +57,10 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
   blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t));
   // Most triangles stay one piece of a few blocks; the first frame that wants more grows these.
-  // RendererOptions::initialListCapacity (tests) sets the block capacity, as it sets the light
+  // RendererTestingOptions::initialListCapacity (tests) sets the block capacity, as it sets the light
   // lists': pieces keep theirs, so a test sees the block list overflow on its own.
   allocate(ctx, std::max<uint64_t>(1024, uint64_t(triangles_) * 2),
-           ctx.options.initialListCapacity ? ctx.options.initialListCapacity : std::max<uint64_t>(65536, pixels / 64));
+           ctx.initialListCapacity ? ctx.initialListCapacity : std::max<uint64_t>(65536, pixels / 64));
 }
 
 void ComputeRasterizer::allocate(RenderContext& ctx, uint64_t pieceCapacity, uint64_t blockCapacity) {

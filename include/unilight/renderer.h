@@ -1,0 +1,96 @@
+// A renderer: one scene lit by one technique into images it owns. Made by Engine::createRenderer.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "unilight/image.h"
+#include "unilight/lights.h"
+#include "unilight/scene.h"
+#include "unilight/technique.h"
+
+namespace unilight {
+
+// Which clock a figure came from.
+enum class TimingClock { GpuTimestamps, WallClock };
+
+struct PassTiming {
+  std::string name;  // "upload", "cull", "raster", "lighting", "resolve"
+  double ms = 0.0;
+};
+
+struct FrameStats {
+  TimingClock clock = TimingClock::WallClock;
+  double frameMs = 0.0;          // GPU work of the frame: the sum of its passes
+  std::vector<PassTiming> passes;
+  std::vector<PassTiming> details;  // GPU timestamps only: steps inside passes ("cull.coarse"), not summed again
+  double cpuMs = 0.0;            // host work before submit: animation, packing, CPU culling
+  uint32_t listGrowths = 0;      // times the light-list pool grew (and the frame re-ran)
+  uint64_t listEntries = 0;      // light-list entries written by culling this frame
+};
+
+enum class ViewMode {
+  Lit,         // the lit image
+  LightCount,  // a heat map of lights evaluated per pixel, with a legend
+};
+
+struct RendererOptions {
+  Technique technique = Technique::Auto;  // Auto: Engine::resolveAuto, at createRenderer
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  bool specular = false;
+  float ambient = 0.0f;
+  float exposure = 1.0f;
+  float lightThreshold = kDefaultLightThreshold;  // cut-off used to derive light ranges
+  uint32_t lightsPerPass = 4;    // normalmap: K, lights carried by one pass's interpolators
+  ViewMode view = ViewMode::Lit;
+  uint64_t maxLights = 0;        // light capacity to allocate up front; 0 = grow on demand
+};
+
+// Per-pixel statistics of the light-count view.
+struct LightCountStats {
+  double mean = 0.0;
+  uint32_t max = 0;
+  uint64_t total = 0;
+};
+
+// A Vulkan image the renderer owns (the caller may read it, never destroy it).
+struct RenderTarget {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  uint32_t width = 0, height = 0;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  // Animates the lights to timeSeconds, uploads them, culls, draws and shades one frame, and
+  // waits for it. Throws Error for bad lights or camera.
+  virtual FrameStats renderFrame(const Camera& camera, const LightSet& lights,
+                                 double timeSeconds) = 0;
+  // The last frame's pixels (lit image, or heat map with legend in LightCount view).
+  virtual Image readback() = 0;
+  // Light-count view only: statistics over the last frame's pixels.
+  virtual LightCountStats lightCountStats() = 0;
+  // Bytes of device memory this renderer holds, by use ("lights", "light lists", ...).
+  virtual std::vector<std::pair<std::string, uint64_t>> memoryUsage() const = 0;
+  // The technique this renderer runs: the resolved one, never Auto.
+  virtual Technique technique() const = 0;
+  // The last frame's display image: RGBA8 UNORM holding sRGB-encoded values (the same pixels as
+  // readback(), less the light-count legend, which readback() draws on the host), in `layout`
+  // (VK_IMAGE_LAYOUT_GENERAL), with VK_IMAGE_USAGE_TRANSFER_SRC_BIT. renderFrame() waits for its
+  // GPU work, so after it returns the image is idle: the caller may copy or blit from it on the
+  // same queue, after a barrier from VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT /
+  // VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT (its last write is the resolve pass's compute store), and
+  // must leave it in `layout` before the next renderFrame(), whose first barrier orders every
+  // earlier command on that queue before its writes (docs/library.md).
+  virtual RenderTarget displayImage() const = 0;
+};
+
+}  // namespace unilight
