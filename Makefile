@@ -30,7 +30,13 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 2 --timeout 600
-	@if [ -x fuzz/run.sh ]; then fuzz/run.sh 60; fi
+	@[ -x fuzz/run.sh ] || { echo "make test: fuzz/run.sh is missing or not executable, so the fuzzers cannot run" >&2; exit 1; }
+	fuzz/run.sh 60
+
+# Rewrites tests/golden/*.png from this build (lavapipe) after a reviewed change; see tests/golden/README.md.
+.PHONY: update-goldens
+update-goldens: build
+	cd $(BUILD) && UNILIGHT_UPDATE_GOLDENS=1 ctest -R Golden --output-on-failure -j 2 --timeout 600
 
 bench-quick: build
 	$(UNILIGHT) bench --quick --out-dir out/bench-quick

@@ -36,7 +36,12 @@ unilight_add_test(test_determinism test_determinism.cpp CLI)
 unilight_add_test(test_culled test_culled.cpp)
 unilight_add_test(test_culling_lists test_culling_lists.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
-target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
+target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# Golden images (tests/golden/README.md): UNILIGHT_UPDATE_GOLDENS=1 rewrites them (make update-goldens).
+unilight_add_test(test_golden test_golden.cpp)
+target_link_libraries(test_golden PRIVATE PkgConfig::STB)
+target_compile_definitions(test_golden PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               UNILIGHT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/loaders/CMakeLists.txt)
   add_subdirectory(loaders)

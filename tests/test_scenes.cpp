@@ -1,5 +1,5 @@
-// GPU tests on the real glTF scenes in ../shared/assets (authors and licences in its README and
-// SOURCE.txt files; skipped when the folder is absent):
+// GPU tests on the real glTF scenes in tests/data (authors and licences in its README and
+// SOURCE.txt files; a missing file fails the test):
 // - NormalTangentTest: every sphere, modelled or normal-mapped, is brighter on the side facing the
 //   light, for lights to the left, right, above and below; with the tangents' red or green axis
 //   flipped the normal-mapped spheres fail (so the check can see a wrong convention).
@@ -28,8 +28,8 @@ std::string assetPath(const char* relative) {
   return (std::filesystem::path(UNILIGHT_ASSETS_DIR) / relative).string();
 }
 
-#define SKIP_WITHOUT_ASSET(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset not found: " << (path)
+#define REQUIRE_ASSET(path) \
+  if (!std::filesystem::exists(path)) GTEST_FAIL() << "test scene not found (tests/data is part of the repository): " << (path)
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -186,7 +186,7 @@ class NormalTangentTest : public NormalTangentFixture, public ::testing::WithPar
 // (its README), so only the modelled spheres are held to it there.
 TEST_P(NormalTangentTest, EverySphereIsBrighterOnTheLightsSide) {
   const std::string path = assetPath("normal-tangent-test/NormalTangentTest.glb");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const Scene scene = loadGltfScene(path);
   const std::vector<Sphere> spheres = findSpheres(scene);
   ASSERT_EQ(std::count_if(spheres.begin(), spheres.end(), [](const Sphere& s) { return s.normalMapped; }), 15);
@@ -216,7 +216,7 @@ using NormalTangentFlipped = NormalTangentFixture;
 
 TEST_F(NormalTangentFlipped, FlippedTangentAxesAreCaught) {
   const std::string path = assetPath("normal-tangent-test/NormalTangentTest.glb");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const Scene scene = loadGltfScene(path);
   const std::vector<Sphere> spheres = findSpheres(scene);
   ASSERT_EQ(spheres.size(), 30u);
@@ -286,7 +286,7 @@ class AvocadoTest : public GpuTest {};
 
 TEST_F(AvocadoTest, FileAndComputedTangentsRenderAlike) {
   const std::string path = assetPath("avocado/Avocado.gltf");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const Scene fileTangents = loadGltfScene(path);
   const Scene computed = loadGltfScene(path, {.ignoreFileTangents = true});
   ASSERT_EQ(fileTangents.vertices.size(), computed.vertices.size());
@@ -412,7 +412,7 @@ HotelRoom loadHotelRoom(const std::string& path) {
 // would take ~40 s a frame (3.9 s for 125 passes).
 TEST_F(LoadedSceneTechniques, HotelRoomTenThousandMovingLights) {
   const std::string path = assetPath("hotel-room-lotus-carpet/scene.gltf");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const HotelRoom room = loadHotelRoom(path);
   ASSERT_TRUE(room.scene.lights.empty());
   expectEveryTechnique(room.scene, room.camera, room.lights(10000), 96, 64, 2, {{"vertex", 1}, {"normalmap", 0}});
@@ -437,7 +437,7 @@ TEST_F(LoadedSceneTechniques, HotelRoomTenThousandMovingLights) {
 // 4/255; the other culled techniques stay at 2/255.
 TEST_F(LoadedSceneTechniques, HotelRoomThousandMovingLights) {
   const std::string path = assetPath("hotel-room-lotus-carpet/scene.gltf");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const HotelRoom room = loadHotelRoom(path);
   RendererOptions options;
   options.lightsPerPass = 8;
@@ -446,7 +446,7 @@ TEST_F(LoadedSceneTechniques, HotelRoomThousandMovingLights) {
 
 TEST_F(LoadedSceneTechniques, TwoCylinderEngineHundredLights) {
   const std::string path = assetPath("2cylinder-engine/2CylinderEngine.glb");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   const Scene scene = loadGltfScene(path);
   ASSERT_TRUE(scene.camera.has_value());
   ASSERT_TRUE(scene.lights.empty());  // no KHR_lights_punctual: the lights are ours

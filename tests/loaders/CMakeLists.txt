@@ -1,8 +1,8 @@
 # Loader tests: malformed files made by the tests themselves, small valid scenes, the shared
-# real scenes (skipped when ../shared/assets is absent), tangents, mips and the lights file.
+# real scenes in tests/data, tangents, mips and the lights file.
 find_package(GTest REQUIRED)
 if(NOT DEFINED UNILIGHT_ASSETS_DIR)
-  set(UNILIGHT_ASSETS_DIR "${PROJECT_SOURCE_DIR}/../shared/assets")
+  set(UNILIGHT_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../data")
 endif()
 add_executable(unilight_loader_tests
   gltf_assets_test.cpp

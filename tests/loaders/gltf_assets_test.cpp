@@ -1,4 +1,4 @@
-// The real scenes in ../shared/assets (see its README for authors and licences): they load with
+// The real scenes in tests/data (see its README for authors and licences): they load with
 // the documented triangle counts, their chunks and vertices keep the Scene conventions, and
 // computed tangents agree with the file's own on Avocado.
 #include <algorithm>
@@ -22,8 +22,8 @@ std::string assetPath(const char* relative) {
   return (std::filesystem::path(UNILIGHT_ASSETS_DIR) / relative).string();
 }
 
-#define SKIP_WITHOUT_ASSET(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset not found: " << (path)
+#define REQUIRE_ASSET(path) \
+  if (!std::filesystem::exists(path)) GTEST_FAIL() << "test scene not found (tests/data is part of the repository): " << (path)
 
 struct AssetCase {
   const char* path;
@@ -73,7 +73,7 @@ class GltfAsset : public ::testing::TestWithParam<AssetCase> {};
 
 TEST_P(GltfAsset, LoadsWithTheDocumentedTriangleCount) {
   std::string path = assetPath(GetParam().path);
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   std::vector<std::string> warnings;
   Scene scene = loadGltfScene(path, {.warnings = &warnings});
   EXPECT_EQ(scene.indices.size() / 3, GetParam().triangles);
@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(GltfAssets, EngineInstancesItsMeshesAndHasACamera) {
   std::string path = assetPath("2cylinder-engine/2CylinderEngine.glb");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   Scene scene = loadGltfScene(path);
   EXPECT_GT(scene.indices.size() / 3, 75730u);  // more than the unique meshes hold
   EXPECT_TRUE(scene.camera.has_value());
@@ -108,7 +108,7 @@ TEST(GltfAssets, EngineInstancesItsMeshesAndHasACamera) {
 
 TEST(GltfAssets, NormalTangentTestComputedTangentsAreUnitAndOrthogonal) {
   std::string path = assetPath("normal-tangent-test/NormalTangentTest.glb");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   Scene scene = loadGltfScene(path);  // the file has no TANGENT: every tangent is computed
   ASSERT_FALSE(scene.vertices.empty());
   double worstLength = 0.0, worstDot = 0.0;
@@ -127,7 +127,7 @@ TEST(GltfAssets, NormalTangentTestComputedTangentsAreUnitAndOrthogonal) {
 // with computed ones: same vertices in the same order, so they compare vertex by vertex.
 TEST(GltfAssets, AvocadoComputedTangentsAgreeWithTheFile) {
   std::string path = assetPath("avocado/Avocado.gltf");
-  SKIP_WITHOUT_ASSET(path);
+  REQUIRE_ASSET(path);
   Scene fromFile = loadGltfScene(path);
   Scene computed = loadGltfScene(path, {.ignoreFileTangents = true});
   ASSERT_EQ(fromFile.vertices.size(), computed.vertices.size());
