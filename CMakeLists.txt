@@ -24,14 +24,17 @@ find_program(GLSLC glslc REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
+include(GNUInstallDirs)
 include(cmake/Shaders.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
 add_subdirectory(apps/unilight)
+include(cmake/Install.cmake)
 if(UNILIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  include(cmake/PackageTests.cmake)
 endif()
 if(UNILIGHT_BUILD_FUZZERS)
   add_subdirectory(fuzz)

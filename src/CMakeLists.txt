@@ -9,8 +9,13 @@ add_library(unilight_core STATIC
   core/image_ops.cpp
   core/culling_reference.cpp
 )
+# In the build tree every layer sees src/ and the shared GPU headers; an installed package sees only
+# include/ (the public API), where its headers and GLSL includes go (cmake/Install.cmake).
 target_include_directories(unilight_core PUBLIC
-  "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/shaders/common")
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>"
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders/common>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(unilight_core PUBLIC glm::glm fmt::fmt Threads::Threads PRIVATE PkgConfig::STB)
 target_compile_definitions(unilight_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
