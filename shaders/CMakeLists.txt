@@ -1,8 +1,10 @@
-# Every shader in the project: the shared passes here and each technique's own beside its .cpp.
+# Every shader in the project: the shared passes here, the culler's beside it in src/culling/ and
+# each technique's own beside its .cpp.
 file(GLOB UNILIGHT_SHADER_FILES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/passes/*.vert"
   "${CMAKE_CURRENT_SOURCE_DIR}/passes/*.frag"
   "${CMAKE_CURRENT_SOURCE_DIR}/passes/*.comp"
+  "${PROJECT_SOURCE_DIR}/src/culling/*.comp"
   "${PROJECT_SOURCE_DIR}/src/techniques/*/*.vert"
   "${PROJECT_SOURCE_DIR}/src/techniques/*/*.frag"
   "${PROJECT_SOURCE_DIR}/src/techniques/*/*.comp")

@@ -2,6 +2,7 @@
 // src/gpu and src/techniques. No globals: everything lives in the Engine the caller holds.
 #include <fmt/format.h>
 
+#include "engine_access.h"
 #include "gpu/device.h"
 #include "shared_types.h"
 #include "techniques/renderer.h"
@@ -9,18 +10,6 @@
 #include "unilight/unilight.h"
 
 namespace unilight {
-
-struct Engine::Impl {
-  explicit Impl(const EngineOptions& o) : device(gpu::DeviceOptions{o.device, o.validation}) {}
-  explicit Impl(const DeviceContext& c) : device(c) {}
-  gpu::Device device;
-};
-
-namespace detail {
-struct EngineAccess {
-  static gpu::Device& device(Engine& engine) { return engine.impl_->device; }
-};
-}  // namespace detail
 
 Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Engine::Engine(const DeviceContext& external) : impl_(std::make_unique<Impl>(external)) {}

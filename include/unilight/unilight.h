@@ -5,6 +5,7 @@
 #include "unilight/engine.h"
 #include "unilight/error.h"
 #include "unilight/image.h"
+#include "unilight/light_culler.h"
 #include "unilight/lights.h"
 #include "unilight/renderer.h"
 #include "unilight/scene.h"

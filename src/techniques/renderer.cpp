@@ -84,6 +84,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.options = options_;
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.vertices = &vertices_;
+  ctx_.lightPositions = &lightPositions_;
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
   ctx_.materialSampler = materialSampler_.handle();
@@ -445,7 +446,7 @@ RenderTarget TechniqueRenderer::displayImage() const {
 }
 
 TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
-  const LightCuller* culler = technique_->culler();
+  const TechniqueCuller* culler = technique_->culler();
   if (!culler) throw Error(ErrorKind::InvalidArgument, "'" + std::string(techniqueName(options_.technique)) + "' does not cull on the GPU");
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
   CullingCapture out;

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "gpu/frame_timer.h"
-#include "techniques/light_culler.h"
+#include "techniques/technique_culler.h"
 #include "techniques/technique.h"
 #include "techniques/testing.h"
 

@@ -33,6 +33,7 @@ struct RenderContext {
 
   // Scene
   gpu::Buffer* vertices = nullptr;
+  gpu::Buffer* lightPositions = nullptr;  // vec4 per light: world position + range, this frame's
   gpu::Buffer* indices = nullptr;
   const std::vector<gpu::Image>* textures = nullptr;  // the scene's textures, in its order
   VkSampler materialSampler = VK_NULL_HANDLE;
@@ -85,7 +86,7 @@ class LightingTechnique {
   // frames whose work would run for tens of seconds and risk a device loss.
   virtual bool evaluatesAllLights() const { return false; }
   // Techniques that cull on the GPU: their culler (tests read its lists back).
-  virtual const class LightCuller* culler() const { return nullptr; }
+  virtual const class TechniqueCuller* culler() const { return nullptr; }
   // Techniques that rasterize in compute: their 64-bit visibility buffer (y: depth bits), which
   // holds the frame's depth instead of the depth image.
   virtual const gpu::Buffer* visibilityBuffer() const { return nullptr; }

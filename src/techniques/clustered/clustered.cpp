@@ -3,7 +3,7 @@
 // the forward pass finds its pixel's cluster from its view depth and loops over that list.
 // Shares its fragment shader with tiled (src/techniques/tiled/culled_forward.frag, mode 1).
 #include "embedded_shaders.h"
-#include "techniques/light_culler.h"
+#include "techniques/technique_culler.h"
 
 namespace unilight::techniques {
 namespace {
@@ -26,10 +26,10 @@ class ClusteredTechnique final : public LightingTechnique {
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override { return culler_.memoryUsage(); }
-  const LightCuller* culler() const override { return &culler_; }
+  const TechniqueCuller* culler() const override { return &culler_; }
 
  private:
-  LightCuller culler_;
+  TechniqueCuller culler_;
   gpu::Pipeline forward_;
 };
 

@@ -4,7 +4,7 @@
 // lights staged in shared memory. On GPUs whose fragment units are a small slice of the chip
 // (the H100's are on 2 of 66 TPCs) this keeps the light loop on every SM.
 #include "embedded_shaders.h"
-#include "techniques/light_culler.h"
+#include "techniques/technique_culler.h"
 
 namespace unilight::techniques {
 namespace {
@@ -57,7 +57,7 @@ class DeferredTechnique final : public LightingTechnique {
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
-  const LightCuller* culler() const override { return &culler_; }
+  const TechniqueCuller* culler() const override { return &culler_; }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
     auto m = culler_.memoryUsage();
     m.push_back({"G-buffer", albedo_.bytes() + normal_.bytes() + position_.bytes()});
@@ -65,7 +65,7 @@ class DeferredTechnique final : public LightingTechnique {
   }
 
  private:
-  LightCuller culler_;
+  TechniqueCuller culler_;
   gpu::Image albedo_, normal_, position_;
   gpu::Sampler sampler_;
   gpu::Pipeline gbuffer_, lighting_;

@@ -2,7 +2,7 @@
 // per coarse tile and per tile (view-space box + 2.5D depth mask); the forward pass shades each
 // pixel with its tile's list only, testing GREATER_OR_EQUAL against the pre-pass depth.
 #include "embedded_shaders.h"
-#include "techniques/light_culler.h"
+#include "techniques/technique_culler.h"
 
 namespace unilight::techniques {
 namespace {
@@ -27,10 +27,10 @@ class TiledTechnique final : public LightingTechnique {
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override { return culler_.memoryUsage(); }
-  const LightCuller* culler() const override { return &culler_; }
+  const TechniqueCuller* culler() const override { return &culler_; }
 
  private:
-  LightCuller culler_;
+  TechniqueCuller culler_;
   gpu::Pipeline depthPrepass_, forward_;
 };
 

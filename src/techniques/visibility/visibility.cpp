@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "embedded_shaders.h"
-#include "techniques/light_culler.h"
+#include "techniques/technique_culler.h"
 #include "techniques/visibility_compute/compute_rasterizer.h"
 
 namespace unilight::techniques {
@@ -78,7 +78,7 @@ class VisibilityTechnique final : public LightingTechnique {
     else
       raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
-    culler_.create(ctx, CullMode::TilesWithDepth, computeRaster_);
+    culler_.create(ctx, CullMode::TilesWithDepth, computeRaster_ ? &rasterizer_.visibility() : nullptr);
     VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), shadeSet_.layout()};
     shade_ = gpu::Pipeline(device, shaders::visibility_shade_comp, sets, 0,
                            {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
@@ -109,7 +109,7 @@ class VisibilityTechnique final : public LightingTechnique {
     return rasterGrew || listsGrew;
   }
   const gpu::Buffer* visibilityBuffer() const override { return computeRaster_ ? &rasterizer_.visibility() : nullptr; }
-  const LightCuller* culler() const override { return &culler_; }
+  const TechniqueCuller* culler() const override { return &culler_; }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
     auto m = culler_.memoryUsage();
     m.push_back({"visibility buffer + triangle materials", visibility_.bytes() + triangleMaterials_.size()});
@@ -121,7 +121,7 @@ class VisibilityTechnique final : public LightingTechnique {
  private:
   static constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   bool computeRaster_ = false;
-  LightCuller culler_;
+  TechniqueCuller culler_;
   ComputeRasterizer rasterizer_;
   gpu::Image visibility_;
   gpu::Buffer triangleMaterials_;

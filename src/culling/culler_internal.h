@@ -1,0 +1,92 @@
+// The light culler's implementation, shared by the public unilight::LightCuller and the renderer's
+// culled techniques (which call exactly this code). The culler owns its descriptor set (its
+// uniforms, the light positions it reads, its lists, tile depth and list state) and its pipelines;
+// its shaders sit beside it in src/culling/.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gpu/device.h"
+#include "gpu/frame_timer.h"
+#include "gpu/pipeline.h"
+#include "gpu/resources.h"
+#include "shared_types.h"
+#include "unilight/light_culler.h"
+
+namespace unilight::techniques {
+
+namespace gs = unilight::gpu_shared;
+
+enum class CullMode : uint32_t { TilesWithDepth = 0, Clusters = 1 };
+
+// The last frame's culling output, read back for tests and debugging (slow: waits for the GPU).
+struct CullingSnapshot {
+  CullMode mode = CullMode::TilesWithDepth;
+  uint32_t tilesX = 0, tilesY = 0, slices = 1, tileSize = 0;
+  std::vector<std::vector<uint32_t>> lists;  // per tile/cluster: (slice * tilesY + y) * tilesX + x
+  std::vector<gs::TileDepth> tileDepth;      // TilesWithDepth: per tile, the bounds culling used
+  gs::ListState state{};
+};
+
+// Where tile depth comes from: the public CullDepth, plus the compute rasterizer's 64-bit
+// visibility buffer (visibility-compute), which holds its frame's depth instead of an image.
+enum class CullDepthSource : uint32_t { None, Image, VisibilityBuffer };
+
+}  // namespace unilight::techniques
+
+namespace unilight {
+
+struct LightCuller::Impl {
+  using CullMode = techniques::CullMode;
+  using CullDepthSource = techniques::CullDepthSource;
+
+  // initialListCapacity: tests (techniques/testing.h); 0 = automatic.
+  Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity);
+
+  void setDepthImage(VkImageView depth, VkImageLayout layout);
+  void setVisibilityBuffer(VkBuffer visibility);
+
+  // Sizes the per-light and per-segment buffers for lightCount lights (before record). True when a
+  // buffer was replaced (bindOutputs again).
+  bool prepare(uint32_t lightCount);
+  // Records the culling. ownBarriers: the public contract's leading and trailing barriers (the
+  // renderer's passes carry their own). recorder: GPU timestamp marks of the steps, or null.
+  void record(VkCommandBuffer cmd, const CullLights& lights, const CullView& view, bool ownBarriers,
+              gpu::FrameRecorder* recorder);
+  CullResult finishFrame();
+
+  // The grid and capacities, as the renderer's FrameUniforms carry them for its shading passes.
+  void writeGrid(gpu_shared::FrameUniforms& frame) const;
+  // Binds the lists, counts, state, tile depth and spheres into a set of unilight's set-0 layout
+  // (the renderer's shading passes read them there). Call after create and after every growth.
+  void bindOutputs(gpu::DescriptorSet& set) const;
+
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const;
+  techniques::CullingSnapshot snapshot(gpu::Device& device) const;
+
+  gpu::Device& device;
+  CullerOptions options;
+  CullMode mode;
+  CullDepthSource source;
+  CullOutput output;
+
+ private:
+  void allocate(uint64_t coarseCapacity, uint64_t listCapacity);
+  void ensureSphereCapacity(uint32_t lightCount);
+  void writeUniforms(const CullLights& lights, const CullView& view);
+
+  uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
+  uint32_t coarseX_ = 0, coarseY_ = 0;
+  uint64_t coarseCapacity_ = 0, listCapacity_ = 0;
+  uint32_t segments_ = 1, sphereCapacity_ = 0;
+  uint32_t lightCount_ = 0;
+  gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
+      placeholder_;
+  gpu::Sampler depthSampler_;
+  gpu::DescriptorSet set_;
+  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_;
+};
+
+}  // namespace unilight

@@ -1,0 +1,340 @@
+// GPU light culling: view-space spheres once per light, tile depth bounds (when a depth source
+// exists), coarse 128 px tiles culled against every light (one workgroup per coarse tile and
+// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists. Lists
+// are fixed-capacity and ordered by light index; a list that would overflow is reported, the
+// capacity grows to fit, and the frame runs again, so no light is ever dropped (growth is bounded
+// by the device's memory and buffer limits).
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "culling/culler_internal.h"
+#include "embedded_shaders.h"
+#include "engine_access.h"
+#include "unilight/error.h"
+
+namespace unilight {
+namespace {
+
+namespace gs = unilight::gpu_shared;
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+
+void dispatchBarrier(VkCommandBuffer cmd) {
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
+}
+
+std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, uint64_t words) {
+  std::vector<uint8_t> bytes = gpu::readBuffer(device, buffer, words * 4);
+  std::vector<uint32_t> out(words);
+  std::memcpy(out.data(), bytes.data(), words * 4);
+  return out;
+}
+
+}  // namespace
+
+LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity)
+    : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
+      source(s) {
+  const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
+  if (o.width == 0 || o.height == 0 || o.width > maxDim || o.height > maxDim)
+    throw Error(ErrorKind::InvalidArgument, fmt::format("LightCuller: viewport {}x{} is outside 1x1 .. {}x{}",
+                                                        o.width, o.height, maxDim, maxDim));
+  tileSize_ = mode == CullMode::Clusters ? UL_CLUSTER_TILE_SIZE : UL_TILE_SIZE;
+  slices_ = mode == CullMode::Clusters ? UL_CLUSTER_SLICES : 1;
+  tilesX_ = (o.width + tileSize_ - 1) / tileSize_;
+  tilesY_ = (o.height + tileSize_ - 1) / tileSize_;
+  coarseX_ = (o.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
+  coarseY_ = (o.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
+
+  // The culler's own set: the shaders' set-0 binding numbers, only those culling reads or writes.
+  constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+  std::vector<gpu::DescriptorBinding> bindings = {
+      {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kCompute},
+      {UL_BINDING_LIGHTS, kBuf, 1, kCompute},
+      {UL_BINDING_LIGHT_INDICES, kBuf, 1, kCompute},
+      {UL_BINDING_LIGHT_GRID, kBuf, 1, kCompute},
+      {UL_BINDING_LIST_STATE, kBuf, 1, kCompute},
+      {UL_BINDING_COARSE_LISTS, kBuf, 1, kCompute},
+      {UL_BINDING_VIEW_SPHERES, kBuf, 1, kCompute},
+      {UL_BINDING_TILE_DEPTH, kBuf, 1, kCompute},
+  };
+  // The depth sources only where tile depth runs: every binding of a set must hold a descriptor
+  // when it is bound (lavapipe reads them all at bind time).
+  if (source != CullDepthSource::None) {
+    bindings.push_back({UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kCompute});
+    bindings.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1, kCompute});
+  }
+  set_ = gpu::DescriptorSet(device, bindings);
+  VkDescriptorSetLayout sets[] = {set_.layout()};
+  std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
+  preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, 0);
+  if (source != CullDepthSource::None)
+    tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
+                                       {{UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}});
+  coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
+  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
+
+  uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                          gpu::MemoryUse::Upload, "culling uniforms");
+  const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
+  tileDepth_ = gpu::Buffer(device, (tiles * 4 + 2ull * coarseX_ * coarseY_) * 4, kStorage,
+                           gpu::MemoryUse::DeviceLocal, "tile depth bounds");
+  state_ = gpu::Buffer(device, sizeof(gs::ListState), kStorage, gpu::MemoryUse::DeviceLocal, "list state");
+  stateReadback_ = gpu::Buffer(device, sizeof(gs::ListState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               gpu::MemoryUse::Readback, "list state readback");
+  // tile_depth.comp declares both depth sources; the one not in use names this.
+  placeholder_ = gpu::Buffer(device, 16, kStorage, gpu::MemoryUse::DeviceLocal, "unused depth source");
+  depthSampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+  set_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.handle());
+  set_.writeBuffer(UL_BINDING_TILE_DEPTH, kBuf, tileDepth_.handle());
+  set_.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
+  if (source != CullDepthSource::None) set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, placeholder_.handle());
+  ensureSphereCapacity(1024);
+  const uint64_t initial = initialListCapacity ? initialListCapacity : 256;
+  allocate(initial, initial);
+  output.grid = uniforms_.handle();
+}
+
+void LightCuller::Impl::setDepthImage(VkImageView depth, VkImageLayout layout) {
+  set_.writeImage(UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, depth, depthSampler_.handle(), layout);
+}
+
+void LightCuller::Impl::setVisibilityBuffer(VkBuffer visibility) {
+  set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, visibility);
+}
+
+void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity) {
+  const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
+  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+  const uint64_t coarseLists = coarseTiles * segments_;
+  const uint64_t coarseBytes = (coarseLists + coarseLists * coarseCapacity) * 4;
+  const uint64_t listBytes = lists * listCapacity * 4;
+  const uint64_t limit = device.limits().maxStorageBufferRange;
+  if (coarseBytes > limit || listBytes > limit || coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
+    throw Error(ErrorKind::OutOfMemory,
+                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} lists x {} "
+                            "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
+                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
+                            listCapacity, limit >> 20));
+  if (coarseData_) device.waitIdle();
+  coarseData_ = gpu::Buffer(device, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
+  coarseCapacity_ = coarseCapacity;
+  set_.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
+  // The lists the caller binds change only when they grow (finishFrame), not with the light count.
+  if (listCapacity == listCapacity_ && lightLists_) return;
+  lightLists_ = gpu::Buffer(device, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
+  listCounts_ = gpu::Buffer(device, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
+  listCapacity_ = listCapacity;
+  set_.writeBuffer(UL_BINDING_LIGHT_INDICES, kBuf, lightLists_.handle());
+  set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
+  output.lists = lightLists_.handle();
+  output.counts = listCounts_.handle();
+  output.tilesX = tilesX_;
+  output.tilesY = tilesY_;
+  output.slices = slices_;
+  output.tileSize = tileSize_;
+  output.listCapacity = uint32_t(listCapacity_);
+}
+
+void LightCuller::Impl::ensureSphereCapacity(uint32_t lightCount) {
+  if (viewSpheres_ && lightCount <= sphereCapacity_) return;
+  uint32_t capacity = std::max<uint32_t>(1024, std::bit_ceil(lightCount));
+  if (viewSpheres_) device.waitIdle();
+  viewSpheres_ = gpu::Buffer(device, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
+                             "view-space light spheres");
+  sphereCapacity_ = capacity;
+  set_.writeBuffer(UL_BINDING_VIEW_SPHERES, kBuf, viewSpheres_.handle());
+}
+
+bool LightCuller::Impl::prepare(uint32_t lightCount) {
+  lightCount_ = lightCount;
+  const bool spheresGrew = !viewSpheres_ || lightCount > sphereCapacity_;
+  ensureSphereCapacity(lightCount);
+  uint32_t segments = std::max<uint32_t>(1, (lightCount + UL_COARSE_SEGMENT - 1) / UL_COARSE_SEGMENT);
+  if (segments != segments_) {
+    segments_ = segments;
+    allocate(coarseCapacity_, listCapacity_);
+    return true;
+  }
+  return spheresGrew;
+}
+
+void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
+  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
+  f.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
+  f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(listCapacity_), coarseX_, coarseY_);
+}
+
+// The fields of FrameUniforms that culling reads, computed as the renderer computes its own (the
+// same expressions, so the renderer's culled techniques cull exactly as before).
+void LightCuller::Impl::writeUniforms(const CullLights& lights, const CullView& view) {
+  gs::FrameUniforms f{};
+  f.viewFromWorld = view.viewFromWorld;
+  f.clipFromView = view.clipFromView;
+  f.clipFromWorld = view.clipFromView * view.viewFromWorld;
+  f.viewFromClip = glm::inverse(view.clipFromView);
+  f.worldFromView = glm::inverse(view.viewFromWorld);
+  f.viewport = glm::vec4(float(options.width), float(options.height), 1.0f / float(options.width),
+                         1.0f / float(options.height));
+  f.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
+  const float logDepth = std::log(view.farPlane / view.nearPlane);
+  f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane,
+                             float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
+  f.counts = glm::uvec4(lights.count, tilesX_, tilesY_, UL_CLUSTER_SLICES);
+  writeGrid(f);
+  std::memcpy(uniforms_.mapped(), &f, sizeof(f));
+}
+
+void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, const CullView& view,
+                               bool ownBarriers, gpu::FrameRecorder* recorder) {
+  if (lights.count > 0 && !lights.positions)
+    throw Error(ErrorKind::InvalidArgument, "LightCuller::record: positions buffer is VK_NULL_HANDLE");
+  if (!(view.nearPlane > 0.0f) || !(view.farPlane > view.nearPlane))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightCuller::record: near {} and far {} must satisfy 0 < near < far", view.nearPlane,
+                            view.farPlane));
+  if (lights.count != lightCount_ || !viewSpheres_) prepare(lights.count);
+  // Written every frame: a buffer the caller replaced may come back with the same handle value.
+  // (The previous frame has completed, so the set is not in use.) No lights: nothing is read.
+  set_.writeBuffer(UL_BINDING_LIGHTS, kBuf, lights.positions ? lights.positions : placeholder_.handle());
+  writeUniforms(lights, view);
+  auto mark = [&](const char* name) {
+    if (recorder) recorder->mark(cmd, name);
+  };
+  if (ownBarriers)  // everything recorded before (light upload, depth writes, last frame's reads) first
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_MEMORY_READ_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  VkDescriptorSet set = set_.set();
+  const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
+  const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
+  vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cmd, std::max(1u, (lights.count + UL_CULL_WORKGROUP - 1) / UL_CULL_WORKGROUP), 1, 1);
+  mark("spheres");
+  if (mode == CullMode::TilesWithDepth) {
+    // Coarse min starts at the largest float, coarse max at 0; the tile pass narrows them.
+    vkCmdFillBuffer(cmd, tileDepth_.handle(), tiles * 16, coarseTiles * 4, 0x7F7FFFFFu);
+    vkCmdFillBuffer(cmd, tileDepth_.handle(), tiles * 16 + coarseTiles * 4, coarseTiles * 4, 0u);
+    dispatchBarrier(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tileDepthPipeline_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tileDepthPipeline_.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdDispatch(cmd, tilesX_, tilesY_, 1);
+    mark("tile-depth");
+  }
+  dispatchBarrier(cmd);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.handle());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
+  mark("coarse");
+  dispatchBarrier(cmd);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
+  mark("lists");
+  gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
+  if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_READ_BIT);
+}
+
+CullResult LightCuller::Impl::finishFrame() {
+  stateReadback_.invalidate();
+  gs::ListState s;
+  std::memcpy(&s, stateReadback_.mapped(), sizeof(s));
+  CullResult r;
+  r.entries = s.entries;
+  r.longestList = s.maxListLength;
+  if (!s.overflow) return r;
+  // Grow to what this frame wanted (rounded up) and run it again: no light is dropped.
+  uint64_t coarse = std::max<uint64_t>(coarseCapacity_, std::bit_ceil(uint64_t(s.maxCoarseLength)));
+  uint64_t fine = std::max<uint64_t>(listCapacity_, std::bit_ceil(uint64_t(s.maxListLength)));
+  allocate(coarse, fine);
+  r.recordAgain = true;
+  return r;
+}
+
+void LightCuller::Impl::bindOutputs(gpu::DescriptorSet& set) const {
+  set.writeBuffer(UL_BINDING_TILE_DEPTH, kBuf, tileDepth_.handle());
+  set.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
+  set.writeBuffer(UL_BINDING_VIEW_SPHERES, kBuf, viewSpheres_.handle());
+  set.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
+  set.writeBuffer(UL_BINDING_LIGHT_INDICES, kBuf, lightLists_.handle());
+  set.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
+}
+
+techniques::CullingSnapshot LightCuller::Impl::snapshot(gpu::Device& d) const {
+  techniques::CullingSnapshot out;
+  out.mode = mode;
+  out.tilesX = tilesX_;
+  out.tilesY = tilesY_;
+  out.slices = slices_;
+  out.tileSize = tileSize_;
+  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+  std::vector<uint32_t> counts = readWords(d, listCounts_, lists);
+  std::vector<uint32_t> entries = readWords(d, lightLists_, lists * listCapacity_);
+  out.lists.resize(lists);
+  for (uint64_t i = 0; i < lists; ++i) {
+    const uint32_t n = uint32_t(std::min<uint64_t>(counts[i], listCapacity_));
+    out.lists[i].assign(entries.begin() + i * listCapacity_, entries.begin() + i * listCapacity_ + n);
+  }
+  if (mode == CullMode::TilesWithDepth) {
+    std::vector<uint32_t> depth = readWords(d, tileDepth_, uint64_t(tilesX_) * tilesY_ * 4);
+    out.tileDepth.resize(uint64_t(tilesX_) * tilesY_);
+    std::memcpy(out.tileDepth.data(), depth.data(), out.tileDepth.size() * sizeof(gs::TileDepth));
+  }
+  std::vector<uint32_t> state = readWords(d, state_, 4);
+  std::memcpy(&out.state, state.data(), sizeof(out.state));
+  return out;
+}
+
+std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() const {
+  return {{fmt::format("coarse light lists ({} per coarse tile x segment, {} segments)", coarseCapacity_, segments_),
+           coarseData_.size()},
+          {"view-space light spheres", viewSpheres_.size()},
+          {fmt::format("light lists ({} per {})", listCapacity_, mode == CullMode::Clusters ? "cluster" : "tile"),
+           lightLists_.size() + listCounts_.size()},
+          {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
+}
+
+// ---- The public class: the same implementation, with the contract's barriers ----------------
+
+LightCuller::LightCuller(Engine& engine, const CullerOptions& options)
+    : impl_(std::make_unique<Impl>(detail::EngineAccess::device(engine), options,
+                                   options.depth == CullDepth::Image ? techniques::CullDepthSource::Image
+                                                                     : techniques::CullDepthSource::None,
+                                   0)) {}
+LightCuller::LightCuller(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+LightCuller::~LightCuller() = default;
+
+void LightCuller::setDepth(VkImageView depth, VkImageLayout layout) {
+  if (impl_->source != techniques::CullDepthSource::Image)
+    throw Error(ErrorKind::InvalidArgument, "LightCuller::setDepth: this culler was made with CullDepth::None");
+  if (!depth) throw Error(ErrorKind::InvalidArgument, "LightCuller::setDepth: depth view is VK_NULL_HANDLE");
+  impl_->setDepthImage(depth, layout);
+  depthSet_ = true;
+}
+
+void LightCuller::record(VkCommandBuffer cmd, const CullLights& lights, const CullView& view) {
+  if (impl_->source == techniques::CullDepthSource::Image && !depthSet_)
+    throw Error(ErrorKind::InvalidArgument, "LightCuller::record: CullDepth::Image needs setDepth() first");
+  impl_->record(cmd, lights, view, true, nullptr);
+}
+
+CullResult LightCuller::finishFrame() { return impl_->finishFrame(); }
+const CullOutput& LightCuller::output() const { return impl_->output; }
+const CullerOptions& LightCuller::options() const { return impl_->options; }
+
+}  // namespace unilight

@@ -1,0 +1,33 @@
+// How the renderer's culled techniques (tiled, clustered, deferred, visibility, visibility-compute)
+// use the public unilight::LightCuller: this holds one, feeds it the renderer's light positions,
+// depth and camera, and binds its lists where the techniques' shading passes read them. The culling
+// itself is the public culler's code (src/culling/), with the renderer's passes carrying the
+// barriers and GPU timestamp marks.
+#pragma once
+
+#include <memory>
+
+#include "culling/culler_internal.h"
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+
+class TechniqueCuller {
+ public:
+  // visibility: TilesWithDepth reads the compute rasterizer's buffer, not the depth image.
+  void create(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility = nullptr);
+  // Sizes the culler for this frame's lights and sets the grid and capacities in ctx.frame (call
+  // before the frame uniforms are uploaded).
+  void prepare(RenderContext& ctx);
+  // Records the culling dispatches (tile depth first in TilesWithDepth mode) into cmd.
+  void record(VkCommandBuffer cmd, RenderContext& ctx);
+  // After the frame: true if a list overflowed (capacities grew; run the frame again).
+  bool finishFrame(RenderContext& ctx, FrameStats& stats);
+  std::vector<std::pair<std::string, uint64_t>> memoryUsage() const { return culler_->impl().memoryUsage(); }
+  CullingSnapshot snapshot(gpu::Device& device) const { return culler_->impl().snapshot(device); }
+
+ private:
+  std::unique_ptr<unilight::LightCuller> culler_;
+};
+
+}  // namespace unilight::techniques

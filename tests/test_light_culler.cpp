@@ -1,0 +1,160 @@
+// The public LightCuller on the caller's own device: it records into the caller's command buffer,
+// reads the caller's light buffer, and its lists (copied out by the caller) hold every light the
+// exact geometry requires and nothing the GPU's own bounds exclude (core/culling_reference.h).
+// Overflow follows the documented protocol: finishFrame says "record again", the lists grew, the
+// next frame fits. The caller's validation layer (with synchronization validation) stays silent.
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "caller_device.h"
+#include "core/culling_reference.h"
+#include "gpu_test_util.h"
+#include "shared_types.h"
+
+namespace unilight::test {
+namespace {
+
+namespace gs = unilight::gpu_shared;
+constexpr uint32_t kW = 96, kH = 64;
+
+struct CullerFixture {
+  CallerDevice caller;
+  Engine engine{caller.context()};
+};
+
+// The view of the courtyard's own camera (reverse-Z, y down), and the lights as the culler reads them.
+CullView courtyardView(const Scene& scene) {
+  const Camera& c = *scene.camera;
+  CullView v;
+  v.nearPlane = c.nearPlane;
+  v.farPlane = 80.0f;
+  v.viewFromWorld = glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
+  v.clipFromView = glm::perspectiveRH_ZO(glm::radians(c.fovYDegrees), float(kW) / float(kH), v.farPlane, v.nearPlane);
+  v.clipFromView[1][1] *= -1.0f;
+  return v;
+}
+
+std::vector<glm::vec4> positionsOf(const LightSet& lights) {
+  std::vector<glm::vec4> out;
+  for (size_t i = 0; i < lights.size(); ++i)
+    out.push_back(glm::vec4(lights.positionAt(i, 0.0), effectiveRange(lights[i], kDefaultLightThreshold)));
+  return out;
+}
+
+// One frame: the caller's command buffer records the culling, then copies the lists out.
+struct Frame {
+  CullResult result;
+  std::vector<uint32_t> lists, counts;
+};
+Frame cullOnce(CullerFixture& f, LightCuller& culler, VkBuffer positions, uint32_t count, const CullView& view) {
+  const CullOutput& out = culler.output();
+  const uint64_t lists = uint64_t(out.tilesX) * out.tilesY * out.slices;
+  auto listCopy = f.caller.hostBuffer(lists * out.listCapacity * 4);
+  auto countCopy = f.caller.hostBuffer(lists * 4);
+  f.caller.submit([&](VkCommandBuffer cmd) {
+    culler.record(cmd, {positions, count}, view);
+    // The contract covers shader reads after record(); a copy needs the caller's own barrier.
+    CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferCopy l{0, 0, listCopy->size}, c{0, 0, countCopy->size};
+    vkCmdCopyBuffer(cmd, out.lists, listCopy->buffer, 1, &l);
+    vkCmdCopyBuffer(cmd, out.counts, countCopy->buffer, 1, &c);
+    CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  Frame frame;
+  frame.result = culler.finishFrame();
+  frame.lists.resize(lists * out.listCapacity);
+  frame.counts.resize(lists);
+  std::memcpy(frame.lists.data(), listCopy->mapped, listCopy->size);
+  std::memcpy(frame.counts.data(), countCopy->mapped, countCopy->size);
+  return frame;
+}
+
+TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometryAllows) {
+  CullerFixture f;
+  const Scene scene = makeCourtyardScene({.textureSize = 32});
+  // Large radii: every coarse and fine list wants more than the initial 256 entries.
+  const LightSet lights = LightSet::procedural({.count = 700, .seed = 11, .radius = 9.0f}, scene.bounds.min,
+                                               scene.bounds.max);
+  const std::vector<glm::vec4> positions = positionsOf(lights);
+  auto lightBuffer = f.caller.hostBuffer(positions.size() * sizeof(glm::vec4));
+  std::memcpy(lightBuffer->mapped, positions.data(), lightBuffer->size);
+  const CullView view = courtyardView(scene);
+
+  LightCuller culler(f.engine, {.width = kW, .height = kH, .depth = CullDepth::None});
+  Frame first = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
+  ASSERT_TRUE(first.result.recordAgain) << "700 lights of 9 m must overflow lists of 256";
+  // Coarse lists grow first; the fine lists then see every light and may grow once more.
+  Frame frame = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
+  for (int round = 0; round < 3 && frame.result.recordAgain; ++round)
+    frame = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
+  ASSERT_FALSE(frame.result.recordAgain) << "grown lists must hold the frame within a few rounds";
+  EXPECT_GT(culler.output().listCapacity, 256u) << "the fine lists grew too";
+  EXPECT_EQ(frame.result.longestList, *std::max_element(frame.counts.begin(), frame.counts.end()));
+
+  // The reference, from the same inputs as the culler's uniforms.
+  const CullOutput& out = culler.output();
+  gs::FrameUniforms u{};
+  u.viewFromWorld = view.viewFromWorld;
+  u.clipFromView = view.clipFromView;
+  u.viewFromClip = glm::inverse(view.clipFromView);
+  u.viewport = glm::vec4(float(kW), float(kH), 1.0f / float(kW), 1.0f / float(kH));
+  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
+  const float logDepth = std::log(view.farPlane / view.nearPlane);
+  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
+  u.cullGrid = glm::uvec4(out.tilesX, out.tilesY, out.slices, out.tileSize);
+  std::vector<gs::GpuPointLight> gpuLights;
+  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
+  const auto reference = core::referenceLightLists(u, gpuLights, {});
+  ASSERT_EQ(reference.size(), frame.counts.size());
+  uint64_t entries = 0;
+  size_t nonEmpty = 0;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    ASSERT_LE(frame.counts[i], out.listCapacity);
+    std::vector<uint32_t> list(frame.lists.begin() + i * out.listCapacity,
+                               frame.lists.begin() + i * out.listCapacity + frame.counts[i]);
+    entries += list.size();
+    nonEmpty += list.empty() ? 0 : 1;
+    ASSERT_TRUE(std::is_sorted(list.begin(), list.end())) << "list " << i << " is not in light order";
+    for (uint32_t r : reference[i].required)
+      ASSERT_TRUE(std::binary_search(list.begin(), list.end(), r)) << "list " << i << " dropped light " << r;
+    for (uint32_t l : list)
+      ASSERT_TRUE(std::binary_search(reference[i].allowed.begin(), reference[i].allowed.end(), l))
+          << "list " << i << " holds light " << l << ", whose grown sphere misses its box";
+  }
+  EXPECT_EQ(entries, frame.result.entries);
+  EXPECT_GT(nonEmpty, reference.size() / 4) << "most clusters see lights";
+  const std::vector<std::string> messages = f.caller.takeMessages();
+  EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
+}
+
+TEST(PublicLightCuller, BadInputIsNamed) {
+  CullerFixture f;
+  auto expectInvalid = [](auto&& call, const std::string& fragment) {
+    try {
+      call();
+      ADD_FAILURE() << "no error for " << fragment;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectInvalid([&] { LightCuller c(f.engine, {.width = 0, .height = 10}); }, "0x10");
+  LightCuller withDepth(f.engine, {.width = 32, .height = 32, .depth = CullDepth::Image});
+  f.caller.submit([&](VkCommandBuffer cmd) {
+    expectInvalid([&] { withDepth.record(cmd, {}, CullView{}); }, "setDepth");
+  });
+  LightCuller clusters(f.engine, {.width = 32, .height = 32});
+  expectInvalid([&] { clusters.setDepth(VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL); }, "CullDepth::None");
+  f.caller.submit([&](VkCommandBuffer cmd) {
+    expectInvalid([&] { clusters.record(cmd, {}, CullView{.nearPlane = 1.0f, .farPlane = 0.5f}); }, "near");
+  });
+  EXPECT_TRUE(f.caller.takeMessages().empty());
+}
+
+}  // namespace
+}  // namespace unilight::test
