@@ -2,6 +2,7 @@
 # separate projects (find_package and pkg-config), so a broken install fails CI. One fixture:
 #   Package.Install -> Package.MinimalBuild -> Package.MinimalRun
 #                   -> Package.PkgConfigBuild
+#                   -> Package.OwnDeviceBuild -> Package.OwnDeviceRun
 #                   -> Package.ReadmeIsTheMinimalExample (no install needed)
 set(UNILIGHT_PACKAGE_DIR "${CMAKE_BINARY_DIR}/package-test")
 set(UNILIGHT_PACKAGE_PREFIX "${UNILIGHT_PACKAGE_DIR}/prefix")
@@ -38,3 +39,16 @@ set_tests_properties(Package.PkgConfigBuild PROPERTIES FIXTURES_REQUIRED uniligh
 # The README's Library block is examples/minimal/main.cpp from its #include on, line for line.
 add_test(NAME Package.ReadmeIsTheMinimalExample
   COMMAND sh -c "sed -n '/^#include <unilight/,$p' '${PROJECT_SOURCE_DIR}/examples/minimal/main.cpp' > '${UNILIGHT_PACKAGE_DIR}-example.txt' && awk '/^## Library/{s=1} s&&/^```cpp/{c=1;next} c&&/^```/{exit} c' '${PROJECT_SOURCE_DIR}/README.md' | diff '${UNILIGHT_PACKAGE_DIR}-example.txt' -")
+
+# examples/own-device: its own instance and device, G-buffer, shaders (glslc against the installed
+# GLSL include) and lighting pass around unilight::LightCuller. It exits 1 unless every pixel is
+# within 2/255 of its brute-force CPU loop and its validation layer (with synchronization
+# validation) stayed silent, and it must leave own-device.png.
+add_test(NAME Package.OwnDeviceBuild
+  COMMAND sh -c "rm -rf '${UNILIGHT_PACKAGE_DIR}/own-device' && '${CMAKE_COMMAND}' -S '${PROJECT_SOURCE_DIR}/examples/own-device' -B '${UNILIGHT_PACKAGE_DIR}/own-device' ${UNILIGHT_EXAMPLE_ARGS} && '${CMAKE_COMMAND}' --build '${UNILIGHT_PACKAGE_DIR}/own-device'")
+set_tests_properties(Package.OwnDeviceBuild PROPERTIES FIXTURES_REQUIRED unilight_package
+  FIXTURES_SETUP unilight_own_device TIMEOUT 300)
+add_test(NAME Package.OwnDeviceRun
+  COMMAND sh -c "rm -f own-device.png && '${UNILIGHT_PACKAGE_DIR}/own-device/own_device' && head -c 8 own-device.png | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+  WORKING_DIRECTORY "${UNILIGHT_PACKAGE_DIR}")
+set_tests_properties(Package.OwnDeviceRun PROPERTIES FIXTURES_REQUIRED unilight_own_device TIMEOUT 120)

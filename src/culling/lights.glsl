@@ -1,0 +1,70 @@
+// unilight's culled lights in the caller's own shaders (installed as unilight/glsl/lights.glsl).
+// Define the set and the five binding numbers, bind GpuLights' (or your) light buffers and the
+// LightCuller's output, then loop over a pixel's list with the one point-light equation:
+//
+//   #define UL_LIGHTS_SET 0
+//   #define UL_LIGHTS_BINDING_POSITIONS 0  // vec4[]: world xyz + range     (CullLights::positions)
+//   #define UL_LIGHTS_BINDING_PARAMS 1     // GpuLightParams[]: colour, A0..A2
+//   #define UL_LIGHTS_BINDING_LISTS 2      // uint[]                         (CullOutput::lists)
+//   #define UL_LIGHTS_BINDING_COUNTS 3     // uint[]                         (CullOutput::counts)
+//   #define UL_LIGHTS_BINDING_GRID 4       // uniform                        (CullOutput::grid)
+//   #include "unilight/glsl/lights.glsl"
+//   ...
+//   vec3 diffuse = vec3(0), specular = vec3(0);
+//   ulAccumulateLights(ulListOf(pixel, viewDepth), P, N, V, false, 1.0, diffuse, specular);
+//
+// The grid uniform is the culler's own (its FrameUniforms): the lists' layout and capacity and the
+// clusters' depth slices of the frame it culled. Read it, never write it.
+#ifndef UNILIGHT_GLSL_LIGHTS
+#define UNILIGHT_GLSL_LIGHTS
+
+#if !defined(UL_LIGHTS_SET) || !defined(UL_LIGHTS_BINDING_POSITIONS) || !defined(UL_LIGHTS_BINDING_PARAMS) || \
+    !defined(UL_LIGHTS_BINDING_LISTS) || !defined(UL_LIGHTS_BINDING_COUNTS) || !defined(UL_LIGHTS_BINDING_GRID)
+#error "define UL_LIGHTS_SET and UL_LIGHTS_BINDING_{POSITIONS,PARAMS,LISTS,COUNTS,GRID} before including lights.glsl"
+#endif
+
+#include "shared_types.h"
+#include "point_light.h"
+
+layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_POSITIONS) readonly buffer ULLightPositions {
+  vec4 ulLightPositions[];
+};
+layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_PARAMS) readonly buffer ULLightParams {
+  GpuLightParams ulLightParams[];
+};
+layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_LISTS) readonly buffer ULLightLists {
+  uint ulLightLists[];
+};
+layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_COUNTS) readonly buffer ULLightListCounts {
+  uint ulLightListCounts[];
+};
+layout(std140, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_GRID) uniform ULCullGrid { FrameUniforms ulCull; };
+
+// The list of a pixel: its tile (viewDepth unused), or for clusters its tile and the slice of its
+// positive view depth (metres). The slice expression is culling.glsl's sliceOfDepth.
+uint ulListOf(uvec2 pixel, float viewDepth) {
+  uvec2 tile = pixel / ulCull.cullGrid.w;
+  uint slice = 0u;
+  if (ulCull.cullGrid.z > 1u) {
+    float s = log(max(viewDepth, ulCull.clusterDepth.y) / ulCull.clusterDepth.y) * ulCull.clusterDepth.z;
+    slice = min(uint(max(s, 0.0)), uint(UL_CLUSTER_SLICES - 1));
+  }
+  return (slice * ulCull.cullGrid.y + tile.y) * ulCull.cullGrid.x + tile.x;
+}
+
+// Adds every light of `list` at world position P (normal N, view vector V) to diffuse and
+// specularSum, with unilight's point-light equation (point_light.h).
+void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
+                        inout vec3 diffuse, inout vec3 specularSum) {
+  uint base = list * ulCull.cullCapacity.y;
+  uint n = ulLightListCounts[list];
+  for (uint k = 0u; k < n; ++k) {
+    uint i = ulLightLists[base + k];
+    vec4 positionRange = ulLightPositions[i];
+    GpuLightParams p = ulLightParams[i];
+    accumulatePointLight(P - positionRange.xyz, N, V, p.color.rgb, p.attenuation, positionRange.w, specular,
+                         shininess, diffuse, specularSum);
+  }
+}
+
+#endif
