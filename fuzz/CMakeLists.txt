@@ -1,5 +1,5 @@
-# libFuzzer target for the glTF loader: fuzz_gltf_loader, built with clang and
-# -fsanitize=fuzzer,address,undefined. Two ways in:
+# libFuzzer targets for the glTF loader (fuzz_gltf_loader) and the lights file
+# (fuzz_lights_file), built with clang and -fsanitize=fuzzer,address,undefined. Two ways in:
 #   - from the top level with -DUNILIGHT_BUILD_FUZZERS=ON (and CMAKE_CXX_COMPILER=clang++);
 #   - as its own project, as fuzz/run.sh does, so it builds while the renderer does not:
 #       cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
@@ -34,16 +34,25 @@ option(UNILIGHT_FUZZ_INSTRUMENTED_TINYGLTF
 set(UNILIGHT_ROOT "${CMAKE_CURRENT_LIST_DIR}/..")
 include("${UNILIGHT_ROOT}/src/core/loaders/sources.cmake")
 
-add_executable(fuzz_gltf_loader fuzz_gltf_loader.cpp ${UNILIGHT_LOADER_SOURCES} "${UNILIGHT_ROOT}/src/core/lights.cpp")
-target_include_directories(fuzz_gltf_loader PRIVATE "${UNILIGHT_ROOT}/include" "${UNILIGHT_ROOT}/src")
-target_compile_definitions(fuzz_gltf_loader PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 set(UNILIGHT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_compile_options(fuzz_gltf_loader PRIVATE ${UNILIGHT_FUZZ_FLAGS} -g)
-target_link_options(fuzz_gltf_loader PRIVATE ${UNILIGHT_FUZZ_FLAGS})
-target_link_libraries(fuzz_gltf_loader PRIVATE glm::glm fmt::fmt nlohmann_json::nlohmann_json PkgConfig::STB)
+# The code under test, compiled once with the sanitizers for both targets (the object files carry
+# the coverage instrumentation; -fsanitize=fuzzer-no-link, since they have no LLVMFuzzerTestOneInput).
+add_library(fuzz_loader_objects OBJECT ${UNILIGHT_LOADER_SOURCES} "${UNILIGHT_ROOT}/src/core/lights.cpp")
+target_include_directories(fuzz_loader_objects PUBLIC "${UNILIGHT_ROOT}/include" "${UNILIGHT_ROOT}/src")
+target_compile_definitions(fuzz_loader_objects PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_compile_options(fuzz_loader_objects PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+target_link_libraries(fuzz_loader_objects PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json PkgConfig::STB)
 if(UNILIGHT_FUZZ_INSTRUMENTED_TINYGLTF)
-  target_sources(fuzz_gltf_loader PRIVATE tinygltf_instrumented.cpp)
-  target_include_directories(fuzz_gltf_loader SYSTEM PRIVATE $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_sources(fuzz_loader_objects PRIVATE tinygltf_instrumented.cpp)
+  target_include_directories(fuzz_loader_objects SYSTEM PUBLIC $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
 else()
-  target_link_libraries(fuzz_gltf_loader PRIVATE TinyGLTF::TinyGLTF)
+  target_link_libraries(fuzz_loader_objects PUBLIC TinyGLTF::TinyGLTF)
 endif()
+
+foreach(target fuzz_gltf_loader fuzz_lights_file)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE fuzz_loader_objects)
+  target_compile_options(${target} PRIVATE ${UNILIGHT_FUZZ_FLAGS} -g)
+  target_link_options(${target} PRIVATE ${UNILIGHT_FUZZ_FLAGS})
+endforeach()

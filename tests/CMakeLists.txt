@@ -48,3 +48,27 @@ target_compile_definitions(test_golden PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURR
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/loaders/CMakeLists.txt)
   add_subdirectory(loaders)
 endif()
+
+# The fuzz targets' LLVMFuzzerTestOneInput, built with the project's compiler and run without
+# libFuzzer over every file in fuzz/regressions/<target>/ (inputs that once crashed or were found
+# unsafe; each its own ctest case) and over the seed corpora.
+foreach(target gltf lights)
+  if(target STREQUAL "gltf")
+    set(source "${PROJECT_SOURCE_DIR}/fuzz/fuzz_gltf_loader.cpp")
+    set(corpus "${PROJECT_SOURCE_DIR}/fuzz/corpus")
+  else()
+    set(source "${PROJECT_SOURCE_DIR}/fuzz/fuzz_lights_file.cpp")
+    set(corpus "${PROJECT_SOURCE_DIR}/fuzz/corpus-lights")
+  endif()
+  add_executable(replay_fuzz_${target} "${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp" "${source}")
+  target_link_libraries(replay_fuzz_${target} PRIVATE unilight_loaders)
+  file(GLOB regressions CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/fuzz/regressions/${target}/*")
+  foreach(input ${regressions})
+    get_filename_component(name "${input}" NAME)
+    add_test(NAME FuzzRegression.${target}.${name} COMMAND replay_fuzz_${target} "${input}")
+    set_tests_properties(FuzzRegression.${target}.${name} PROPERTIES TIMEOUT 60)
+  endforeach()
+  file(GLOB seeds CONFIGURE_DEPENDS "${corpus}/*")
+  add_test(NAME FuzzCorpus.${target} COMMAND replay_fuzz_${target} ${seeds})
+  set_tests_properties(FuzzCorpus.${target} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -154,25 +154,66 @@ inline size_t pixelsOver(const Image& a, const Image& b, int tolerance) {
   return n;
 }
 
+// A coverage tie's worst case: the largest, over the pixels of img that differ from reference by
+// more than 4/255, of the smallest difference between that pixel and any pixel of reference's
+// 3 x 3 neighbourhood around it. A pixel that took the surface of its neighbour scores ~0; a
+// wrong or missing light scores its own error.
+inline int worstNeighbourhoodDifference(const Image& reference, const Image& img, uint32_t* worstX = nullptr,
+                                        uint32_t* worstY = nullptr) {
+  int worst = 0;
+  auto diff = [](const Image& a, uint32_t ax, uint32_t ay, const Image& b, uint32_t bx, uint32_t by) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(a.rgba[(size_t(ay) * a.width + ax) * 4 + c]) -
+                               int(b.rgba[(size_t(by) * b.width + bx) * 4 + c])));
+    return d;
+  };
+  for (uint32_t y = 0; y < img.height; ++y)
+    for (uint32_t x = 0; x < img.width; ++x) {
+      if (diff(img, x, y, reference, x, y) <= 4) continue;
+      int best = 255;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = int(x) + dx, ny = int(y) + dy;
+          if (nx < 0 || ny < 0 || nx >= int(img.width) || ny >= int(img.height)) continue;
+          best = std::min(best, diff(img, x, y, reference, uint32_t(nx), uint32_t(ny)));
+        }
+      if (best > worst) {
+        worst = best;
+        if (worstX) *worstX = x;
+        if (worstY) *worstY = y;
+      }
+    }
+  return worst;
+}
+
 // How close a culled technique's image must be to brute-force unified (docs: each technique's
 // README). Exact techniques: 2/255 everywhere. visibility (P from the pixel ray): 4/255, at no
 // more than 0.1% of pixels over 2/255. visibility-compute adds its own raster's coverage: where
 // an edge passes within rounding of a pixel centre and two surfaces' depths tie to ~1e-7, it may
-// pick the other surface, so up to 0.05% of pixels may differ by any amount (0.1% over 2/255).
+// pick the other surface, so up to 0.05% of pixels may differ by more than 4/255 (0.1% over
+// 2/255); its worst case: each of those must show what unified shows at a neighbouring pixel,
+// within kCoverageTieTolerance (measured at most 4/255 over the suite's views, where pixels differed
+// from unified by up to 121/255, on lavapipe at commit 6bb4cf5).
+inline constexpr int kCoverageTieTolerance = 8;
 inline ::testing::AssertionResult matchesUnified(const std::string& technique, const Image& reference,
                                                  const Image& img) {
   uint32_t x = 0, y = 0;
   const int worst = maxChannelDifference(reference, img, &x, &y);
   const size_t pixels = size_t(img.width) * img.height;
   const size_t over2 = pixelsOver(reference, img, 2), over4 = pixelsOver(reference, img, 4);
+  uint32_t tx = 0, ty = 0;
+  const int tie = technique == "visibility-compute" ? worstNeighbourhoodDifference(reference, img, &tx, &ty) : 0;
   bool ok = true;
   if (technique == "visibility") ok = worst <= 4 && over2 <= pixels / 1000;
-  else if (technique == "visibility-compute") ok = over4 <= std::max<size_t>(1, pixels / 2000) && over2 <= pixels / 1000;
+  else if (technique == "visibility-compute")
+    ok = over4 <= std::max<size_t>(1, pixels / 2000) && over2 <= pixels / 1000 && tie <= kCoverageTieTolerance;
   else ok = worst <= 2;
   if (ok) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << technique << " differs from unified by up to " << worst << "/255 (at " << x
                                        << ", " << y << "); " << over2 << " of " << pixels << " pixels over 2/255, "
-                                       << over4 << " over 4/255";
+                                       << over4 << " over 4/255; worst pixel against unified's 3x3 neighbourhood "
+                                       << tie << "/255 (at " << tx << ", " << ty << ")";
 }
 
 // A technique name as a GoogleTest parameter name ("unified-culled" -> "unified_culled").

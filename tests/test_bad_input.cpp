@@ -103,9 +103,14 @@ TEST_P(BadApiInputTest, BadLightsThrowInvalidArgumentNamingTheField) {
     expectInvalidArgument([&] { renderer->renderFrame(camera, lights, 0.0); }, c.field);
     expectInvalidArgument([&] { renderer->renderFrame(camera, lights, 0.0); }, "light 1");
   }
-  // Still usable: a good frame renders and lights the quad.
-  ASSERT_NO_THROW(renderer->renderFrame(camera, LightSet({good}), 0.0));
+  // Still usable: a good frame renders the same pixels as a fresh renderer's, and lights the quad.
+  const LightSet goodLights({good});
+  ASSERT_NO_THROW(renderer->renderFrame(camera, goodLights, 0.0));
   const Image image = renderer->readback();
+  const Image fresh = render(scene, {.technique = GetParam(), .width = 32, .height = 24}, camera, goodLights);
+  uint32_t wx = 0, wy = 0;
+  EXPECT_EQ(maxChannelDifference(fresh, image, &wx, &wy), 0)
+      << "after the rejected frames the image differs from a fresh renderer's at (" << wx << ", " << wy << ")";
   EXPECT_GT(meanBrightness(image, 0, 0, 32, 24), 1.0);
 }
 
@@ -129,7 +134,14 @@ TEST_P(BadApiInputTest, BadRendererOptionsAndCameraThrowInvalidArgument) {
   expectInvalidArgument([&] { renderer->renderFrame(camera, lights, 0.0); }, "field of view");
   expectInvalidArgument([&] { renderer->renderFrame(Camera{}, lights, std::numeric_limits<double>::infinity()); },
                         "time");
+  // After the rejected calls a good frame renders, and renders what a fresh renderer does.
   EXPECT_NO_THROW(renderer->renderFrame(Camera{}, lights, 0.0));
+  const Image image = renderer->readback();
+  const Image fresh = render(scene, {.technique = t, .width = 32, .height = 24}, Camera{}, lights);
+  uint32_t wx = 0, wy = 0;
+  EXPECT_EQ(maxChannelDifference(fresh, image, &wx, &wy), 0)
+      << "after the rejected calls the image differs from a fresh renderer's at (" << wx << ", " << wy << ")";
+  EXPECT_GT(meanBrightness(image, 0, 0, 32, 24), 1.0) << "the light above the quad must light it";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTechniques, BadApiInputTest, ::testing::ValuesIn(techniqueNames()),

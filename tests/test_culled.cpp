@@ -1,6 +1,9 @@
-// Every culled technique must reproduce brute-force `unified` within 2/255 per channel: on the
-// built-in courtyard at several light counts and radii (tiny and huge), with lights behind the
-// camera and straddling the near plane, and when the light lists overflow and must grow.
+// Every culled technique must reproduce brute-force `unified` within 2/255 per channel
+// (matchesUnified): on the built-in courtyard when every light reaches everything, with lights
+// behind the camera and straddling the near plane, when the light lists overflow and must grow;
+// and where culling matters: from three cameras (one inside a dense cluster of lights), with up
+// to 5,000 lights (two coarse segments) whose lists hold under 5% of them, and at sizes with
+// partial tiles and one-pixel-wide images.
 #include <cstdlib>
 
 #include "core/culling_reference.h"
@@ -35,9 +38,10 @@ class CulledTest : public GpuTest {
   }
 };
 
-TEST_F(CulledTest, MatchBruteForceAtSeveralCountsAndRadii) {
+// Every list holds every light: 16 lights of derived range (~190 m) and 40 of 500 m.
+TEST_F(CulledTest, MatchBruteForceWhenEveryLightReachesEverything) {
   Scene scene = makeCourtyardScene({.textureSize = 64});
-  for (auto [count, radius] : {std::pair{16u, 0.0f}, {300u, 2.0f}, {300u, 0.05f}, {40u, 500.0f}}) {
+  for (auto [count, radius] : {std::pair{16u, 0.0f}, {40u, 500.0f}}) {
     LightSet lights = LightSet::procedural({.count = count, .seed = 7, .radius = radius}, scene.bounds.min,
                                            scene.bounds.max);
     SCOPED_TRACE(::testing::Message() << count << " lights, radius " << radius);
@@ -75,8 +79,18 @@ TEST_F(CulledTest, OverflowingListsGrowAndDropNoLight) {
   o.height = kH;
   o.technique = "unified";
   Image reference = render(scene, o, *scene.camera, lights);
-  for (const auto& t : {"tiled", "clustered", "deferred", "visibility-compute"}) {
+  for (const std::string& t : culledTechniques()) {
     o.technique = t;
+    if (t == "unified-culled") {
+      // Its per-draw lists come from the CPU into an upload buffer that grows by itself (its
+      // README): a frame of 2 lights sizes it small, then the 200 must all arrive.
+      o.initialListCapacity = 0;
+      auto r = engine().createRenderer(scene, o);
+      r->renderFrame(*scene.camera, LightSet({lights[0], lights[1]}), 0.0);
+      r->renderFrame(*scene.camera, lights, 0.0);
+      EXPECT_TRUE(matchesUnified(t, reference, r->readback())) << t << " dropped lights after its lists grew";
+      continue;
+    }
     o.initialListCapacity = 1;  // every list (and the compute raster's block list) overflows at first
     auto r = engine().createRenderer(scene, o);
     FrameStats s = r->renderFrame(*scene.camera, lights, 0.0);
@@ -121,19 +135,95 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
 }
 
-TEST_F(CulledTest, LightCountViewShowsFewerLightsThanBruteForce) {
-  Scene scene = makeCourtyardScene({.textureSize = 64});
-  LightSet lights = LightSet::procedural({.count = 500, .seed = 5, .radius = 1.5f}, scene.bounds.min,
-                                         scene.bounds.max);
-  for (const auto& t : culledTechniques()) {
-    RendererOptions o{.technique = t, .width = kW, .height = kH, .view = ViewMode::LightCount};
+// ---- Cases where culling matters, per technique ------------------------------------------------
+
+// Three views of the courtyard: its own camera, a low one from the far side, and one standing
+// inside a dense cluster of short lights.
+struct CullingView {
+  const char* name;
+  Camera camera;
+  LightSet lights;
+  double maxListFraction;  // mean lights per pixel / light count must stay below this
+};
+
+std::vector<CullingView> cullingViews(const Scene& scene) {
+  std::vector<CullingView> views;
+  const Camera own = *scene.camera;
+  Camera low;
+  low.position = {12.0f, 1.2f, -10.0f};
+  low.target = {-4.0f, 1.0f, 6.0f};
+  low.nearPlane = 0.1f;
+  Camera inCluster;
+  inCluster.position = {-6.0f, 1.5f, 4.0f};
+  inCluster.target = {2.0f, 1.0f, -2.0f};
+  inCluster.nearPlane = 0.1f;
+  // 600 lights of 0.7 m in a 3 x 2 x 3 m box around the camera, 1,400 of 1.2 m everywhere.
+  const LightSet dense = LightSet::procedural({.count = 600, .seed = 23, .radius = 0.7f},
+                                              inCluster.position - glm::vec3(1.5f, 1.0f, 1.5f),
+                                              inCluster.position + glm::vec3(1.5f, 1.0f, 1.5f));
+  std::vector<PointLight> cluster(dense.lights().begin(), dense.lights().end());
+  const LightSet sparse =
+      LightSet::procedural({.count = 1400, .seed = 24, .radius = 1.2f}, scene.bounds.min, scene.bounds.max);
+  cluster.insert(cluster.end(), sparse.lights().begin(), sparse.lights().end());
+  views.push_back({"own camera, 2,000 lights of 0.6 m", own,
+                   LightSet::procedural({.count = 2000, .seed = 21, .radius = 0.6f}, scene.bounds.min, scene.bounds.max),
+                   0.05});
+  // 5,000 lights: past one coarse segment (UL_COARSE_SEGMENT = 4,096), merged in order per tile.
+  views.push_back({"low camera, 5,000 lights of 0.5 m", low,
+                   LightSet::procedural({.count = 5000, .seed = 22, .radius = 0.5f}, scene.bounds.min, scene.bounds.max),
+                   0.05});
+  views.push_back({"inside a cluster of 600 lights", inCluster, LightSet(cluster), 0.05});
+  return views;
+}
+
+class CullingMattersTest : public GpuTest, public ::testing::WithParamInterface<std::string> {};
+
+// The lists hold a small fraction of the lights (so culling removes most of them), and the image
+// still matches brute force.
+TEST_P(CullingMattersTest, SparseListsMatchBruteForceFromThreeCameras) {
+  const std::string& t = GetParam();
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  for (const CullingView& v : cullingViews(scene)) {
+    SCOPED_TRACE(v.name);
+    RendererOptions o{.technique = "unified", .width = kW, .height = kH, .specular = true, .ambient = 0.02f};
+    const Image reference = render(scene, o, v.camera, v.lights);
+    o.technique = t;
+    EXPECT_TRUE(matchesUnified(t, reference, render(scene, o, v.camera, v.lights)));
+    o.view = ViewMode::LightCount;
     auto r = engine().createRenderer(scene, o);
-    r->renderFrame(*scene.camera, lights, 0.0);
-    LightCountStats s = r->lightCountStats();
-    EXPECT_GT(s.max, 0u) << t;
-    EXPECT_LT(s.mean, 500.0) << t << ": culling must evaluate fewer lights than brute force";
+    r->renderFrame(v.camera, v.lights, 0.0);
+    const LightCountStats stats = r->lightCountStats();
+    const double fraction = stats.mean / double(v.lights.size());
+    std::printf("%s, %s: %zu lights, mean %.2f lights a pixel (%.3f%%), max %u\n", t.c_str(), v.name,
+                v.lights.size(), stats.mean, 100.0 * fraction, stats.max);
+    EXPECT_GT(stats.mean, 0.5) << "some lights must reach the view";
+    EXPECT_LT(fraction, v.maxListFraction) << "mean list length " << stats.mean << " of " << v.lights.size()
+                                           << " lights: culling removes too little";
   }
 }
+
+// Sizes that are not multiples of the 16 px tile, the 32 px cluster tile or the 128 px coarse
+// tile, and one-pixel-wide images: the partial tiles on the right and bottom edges must get their
+// lists (a dispatch that drops them leaves those pixels unlit).
+TEST_P(CullingMattersTest, EdgeSizesMatchBruteForce) {
+  const std::string& t = GetParam();
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  const LightSet lights =
+      LightSet::procedural({.count = 800, .seed = 21, .radius = 1.5f}, scene.bounds.min, scene.bounds.max);
+  for (auto [w, h] : {std::pair<uint32_t, uint32_t>{97, 61}, {1, 300}, {300, 1}, {200, 136}}) {
+    SCOPED_TRACE(::testing::Message() << w << "x" << h);
+    RendererOptions o{.technique = "unified", .width = w, .height = h, .ambient = 0.02f};
+    const Image reference = render(scene, o, *scene.camera, lights);
+    o.technique = t;
+    const Image img = render(scene, o, *scene.camera, lights);
+    ASSERT_EQ(img.width, w);
+    ASSERT_EQ(img.height, h);
+    EXPECT_TRUE(matchesUnified(t, reference, img));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Culled, CullingMattersTest, ::testing::ValuesIn(culledTechniques()),
+                         [](const auto& info) { return testName(info.param); });
 
 TEST(CulledInput, TooManyLightsAndBadRadiiAreErrors) {
   Aabb b;

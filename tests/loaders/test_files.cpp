@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <stb_image_write.h>
 
 namespace unilight::testing {
@@ -27,6 +29,15 @@ std::string TempDir::write(const std::string& name, std::span<const uint8_t> byt
   fs::create_directories(file.parent_path());
   std::ofstream out(file, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  // UNILIGHT_DUMP_TEST_FILES=DIR keeps a copy of every file a test writes (the fuzz corpora are
+  // grown from them: fuzz/README.md).
+  if (const char* dump = std::getenv("UNILIGHT_DUMP_TEST_FILES")) {
+    static int counter = 0;
+    const fs::path copy = fs::path(dump) / (std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
+                                            fs::path(name).filename().string());
+    std::ofstream(copy, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                std::streamsize(bytes.size()));
+  }
   return file.string();
 }
 
