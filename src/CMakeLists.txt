@@ -6,6 +6,7 @@ add_library(unilight_core STATIC
   core/mesh_builder.cpp
   core/procedural_textures.cpp
   core/png.cpp
+  core/output_file.cpp
   core/image_ops.cpp
   core/culling_reference.cpp
 )

@@ -5,6 +5,13 @@
 #define STB_IMAGE_STATIC  // private copy: the library may carry its own stb_image
 #include <stb_image.h>
 
+#include <poll.h>
+#include <sys/inotify.h>
+
+#include <climits>
+#include <csignal>
+#include <random>
+
 #include "cli_test_util.h"
 #include "unilight/unilight.h"
 
@@ -27,9 +34,12 @@ Image gradientImage(uint32_t w, uint32_t h) {
   return image;
 }
 
+// A temporary of writePng: ".ul-XXXXXX" today, "<name>.tmp-XXXXXX" before.
+bool isTempFile(const std::string& name) { return name.rfind(".ul-", 0) == 0 || name.find(".tmp-") != std::string::npos; }
+
 bool hasTempFile(const fs::path& dir) {
   for (const std::string& n : listDirectory(dir))
-    if (n.find(".tmp-") != std::string::npos) return true;
+    if (isTempFile(n)) return true;
   return false;
 }
 
@@ -137,6 +147,63 @@ TEST(WritePng, DoesNotWriteThroughAnEntryAtItsTemporaryName) {
     EXPECT_EQ(e.kind(), ErrorKind::Io) << e.what();  // refusing is fine; clobbering is not
   }
   EXPECT_EQ(readFile(victim), "precious") << "writePng wrote the PNG through " << planted;
+}
+
+// A SIGTERM or SIGINT while the temporary file exists removes it (and still ends the process by
+// the signal). The parent watches the folder with inotify and signals the writer the moment a
+// temporary appears, so the signal lands inside the write window: a 1024x1024 noise image is
+// about 4 MB of PNG to write and fsync.
+TEST(WritePng, SignalDuringTheWriteLeavesNoTemporaryFile) {
+  ScratchDir dir;
+  Image image;
+  image.width = image.height = 1024;
+  image.rgba.resize(size_t(image.width) * image.height * 4);
+  std::mt19937 random(7);
+  for (auto& byte : image.rgba) byte = uint8_t(random());
+  const fs::path path = dir / "image.png";
+  int leftovers = 0, signalled = 0;
+  for (int trial = 0; trial < 2; ++trial) {
+    const int sig = trial % 2 ? SIGINT : SIGTERM;
+    int watch = ::inotify_init1(IN_NONBLOCK);
+    ASSERT_GE(watch, 0);
+    ASSERT_GE(::inotify_add_watch(watch, dir.path().c_str(), IN_CREATE), 0);
+    pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        for (;;) writePng(image, path.string());
+      } catch (...) {
+      }
+      ::_exit(3);
+    }
+    bool sent = false;
+    alignas(inotify_event) char events[sizeof(inotify_event) + NAME_MAX + 1];
+    pollfd p{watch, POLLIN, 0};
+    while (!sent && ::poll(&p, 1, 20000) > 0) {
+      ssize_t n = ::read(watch, events, sizeof(events));
+      for (char* e = events; n > 0 && e < events + n;) {
+        auto* event = reinterpret_cast<inotify_event*>(e);
+        if (event->len > 0 && isTempFile(event->name) && !sent) {
+          ::kill(pid, sig);
+          sent = true;
+        }
+        e += sizeof(inotify_event) + event->len;
+      }
+    }
+    ::close(watch);
+    if (!sent) ::kill(pid, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(sent) << "no temporary file appeared in 20 s";
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "the writer did not die of signal " << sig;
+    ++signalled;
+    for (const std::string& n : listDirectory(dir.path()))
+      if (isTempFile(n)) {
+        ++leftovers;
+        fs::remove(dir / n);
+      }
+  }
+  EXPECT_EQ(leftovers, 0) << leftovers << " of " << signalled << " interrupted writes left a temporary file";
 }
 
 // ---- CLI -----------------------------------------------------------------------------------------

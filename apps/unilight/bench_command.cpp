@@ -7,8 +7,6 @@
 #include "bench_command.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -157,6 +155,16 @@ int runBench(BenchOptions o) {
     if (m != "fixed" && m != "coverage")
       throw Error(ErrorKind::InvalidArgument, fmt::format("--modes: '{}' is neither fixed nor coverage", m));
 
+  // bench.json, bench.csv and one chart per mode and size, checked before the sweep and written
+  // (all or none) before it and after every point, so a sweep cut short still leaves its results.
+  const std::string outDir = o.outDir.empty() ? "." : o.outDir;
+  std::vector<std::string> outPaths = {outDir + "/bench.json", outDir + "/bench.csv"};
+  for (const auto& [w, h] : sizes)
+    for (const auto& mode : modes) outPaths.push_back(fmt::format("{}/chart-{}-{}x{}.svg", outDir, mode, w, h));
+  {
+    core::OutputSet check("--out-dir", inputFiles(o.scene));
+    for (const std::string& path : outPaths) check.check(path);
+  }
   SceneOptions sceneOptions = o.scene;
   sceneOptions.lightsText = "0";
   LoadedScene loaded = loadScene(sceneOptions);
@@ -191,9 +199,7 @@ int runBench(BenchOptions o) {
   }
 
   std::vector<Point> points;
-  // Written after every point, so a sweep cut short still leaves its results.
-  auto writeOutputs = [&]() {
-    std::filesystem::create_directories(o.outDir);
+  auto writeResults = [&]() {
     nlohmann::json j;
     j["device"] = {{"name", dev.name}, {"type", dev.type}, {"driver", dev.driver}, {"vulkan", dev.apiVersion},
                    {"clock", dev.gpuTimestamps ? "GPU timestamps" : "wall clock around fences"}};
@@ -203,9 +209,10 @@ int runBench(BenchOptions o) {
     j["fixedRadius"] = fixedRadius;
     j["coverage"] = coverage;
     j["computeEvaluationsPerSecond"] = evalRate;
-    std::ofstream csv(o.outDir + "/bench.csv");
-    csv << "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
-           "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,status\n";
+    j["points"] = nlohmann::json::array();
+    std::string csv =
+        "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
+        "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,status\n";
     auto pass = [](const Point& p, const char* n) { auto it = p.passMedian.find(n); return it == p.passMedian.end() ? 0.0 : it->second; };
     for (const Point& p : points) {
       nlohmann::json pj = {{"mode", p.mode}, {"technique", p.technique}, {"width", p.width}, {"height", p.height},
@@ -215,17 +222,20 @@ int runBench(BenchOptions o) {
                            {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
                            {"idealLightingMs", p.idealLightingMs}};
       j["points"].push_back(pj);
-      csv << fmt::format("{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},\"{}\"\n",
+      csv += fmt::format("{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},\"{}\"\n",
                          p.mode, p.technique, p.width, p.height, p.lights, p.radius, p.frames, p.frame.median, p.frame.min,
                          p.frame.max, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), pass(p, "raster+lighting"),
                          pass(p, "lighting"), pass(p, "resolve"), p.cpuMs, p.meanLightsPerPixel, p.maxLightsPerPixel,
                          p.idealLightingMs, p.status);
     }
-    std::ofstream(o.outDir + "/bench.json") << j.dump(2) << "\n";
+    auto bytes = [](const std::string& text) { return std::vector<uint8_t>(text.begin(), text.end()); };
+    std::vector<std::vector<uint8_t>> files = {bytes(j.dump(2) + "\n"), bytes(csv)};
     for (const auto& [w, h] : sizes)
-      for (const auto& mode : modes)
-        std::ofstream(fmt::format("{}/chart-{}-{}x{}.svg", o.outDir, mode, w, h)) << svgChart(points, mode, w, h, dev.name);
+      for (const auto& mode : modes) files.push_back(bytes(svgChart(points, mode, w, h, dev.name)));
+    core::OutputSet outputs("--out-dir", inputFiles(o.scene));
+    writeOutputs(outputs, outPaths, files);
   };
+  writeResults();  // an empty sweep: a folder that cannot be written fails before the work
   const size_t total = techniques.size() * counts.size() * sizes.size() * modes.size();
   size_t done = 0;
   std::map<std::string, bool> tooSlow;  // technique/size/mode whose last point ran past the budget
@@ -289,7 +299,7 @@ int runBench(BenchOptions o) {
             p.status = e.what();
           }
           points.push_back(p);
-          writeOutputs();
+          writeResults();
           ++done;
         }
       }
@@ -315,7 +325,7 @@ int runBench(BenchOptions o) {
                              p.frame.median, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), lighting,
                              p.meanLightsPerPixel, p.idealLightingMs);
   }
-  std::cout << "wrote " << o.outDir << "/bench.json, bench.csv and chart-*.svg\n";
+  std::cout << "wrote " << outDir << "/bench.json, bench.csv and chart-*.svg\n";
   return reportValidation(engine) ? kExitValidation : kExitOk;
 }
 

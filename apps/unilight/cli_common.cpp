@@ -125,6 +125,24 @@ LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count) {
   return lights;
 }
 
+std::vector<std::string> inputFiles(const SceneOptions& o) {
+  std::vector<std::string> files;
+  for (const std::string& f : {o.scenePath, o.lightsFile})
+    if (!f.empty()) files.push_back(f);
+  return files;
+}
+
+void writeOutputs(core::OutputSet& outputs, const std::vector<std::string>& paths,
+                  const std::vector<std::vector<uint8_t>>& files) {
+  try {
+    outputs.createMissingFolders(true);
+    for (size_t i = 0; i < paths.size(); ++i) outputs.add(paths[i], files[i]);
+    outputs.commit();
+  } catch (const Error& e) {
+    throw RuntimeFailure(e.what());
+  }
+}
+
 LoadedScene loadScene(const SceneOptions& o) {
   LoadedScene s;
   if (o.scenePath.empty()) {

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "core/output_file.h"
 #include "unilight/unilight.h"
 
 namespace unilight::cli {
@@ -20,6 +22,13 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitValidation = 3;
 
 int exitCodeFor(const Error& e);
+
+// A failure after the input was accepted, whatever the library's error kind: a write that fails
+// (full disk, unwritable folder), a validation layer that is not installed. Exit 1.
+class RuntimeFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 uint64_t parseCount(const std::string& option, const std::string& text, uint64_t max);
 void parseSize(const std::string& text, uint32_t* width, uint32_t* height);
@@ -43,6 +52,9 @@ struct SceneOptions {
 };
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
 
+// The files a run reads, which no output may be: --scene and --lights-file.
+std::vector<std::string> inputFiles(const SceneOptions& o);
+
 struct LoadedScene {
   Scene scene;
   LightSet lights;
@@ -56,6 +68,11 @@ struct Summary {
   double median = 0, min = 0, max = 0;
 };
 Summary summarize(std::vector<double> values);
+
+// Writes files[i] to paths[i] through `outputs`, all or none; a failure is a RuntimeFailure
+// naming the file.
+void writeOutputs(core::OutputSet& outputs, const std::vector<std::string>& paths,
+                  const std::vector<std::vector<uint8_t>>& files);
 
 int runCompare(const std::string& a, const std::string& b, int tolerance, const std::string& diffPath);
 

@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return cli::runRender(render);
     if (app.got_subcommand("bench")) return cli::runBench(bench);
     if (compare->parsed()) return cli::runCompare(compareA, compareB, compareTolerance, compareDiff);
+  } catch (const cli::RuntimeFailure& e) {
+    std::cerr << "unilight: error: " << e.what() << "\n";
+    return cli::kExitFailure;
   } catch (const Error& e) {
     std::cerr << "unilight: error: " << e.what() << "\n";
     return cli::exitCodeFor(e);

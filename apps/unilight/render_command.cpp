@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/image_ops.h"
+#include "core/output_file.h"
 
 namespace unilight::cli {
 namespace {
@@ -72,6 +73,14 @@ int runRender(const RenderOptions& o) {
     techniques.push_back(o.technique);
   }
   if (o.out.empty()) throw Error(ErrorKind::InvalidArgument, "--out: empty path");
+  // Every file this run writes, checked before any work: the sheet and, with several techniques,
+  // one PNG each beside it.
+  core::OutputSet outputs("--out", inputFiles(o.scene));
+  std::vector<std::string> outPaths;
+  if (techniques.size() > 1)
+    for (const std::string& name : techniques) outPaths.push_back(withSuffix(o.out, name));
+  outPaths.push_back(o.out);
+  for (const std::string& path : outPaths) outputs.check(path);
 
   LoadedScene loaded = loadScene(o.scene);
   Engine engine(EngineOptions{o.scene.device, o.scene.validation});
@@ -139,20 +148,17 @@ int runRender(const RenderOptions& o) {
   }
   if (reportValidation(engine)) return kExitValidation;
 
-  std::filesystem::path outPath(o.out);
-  if (outPath.has_parent_path()) std::filesystem::create_directories(outPath.parent_path());
-  if (techniques.size() == 1) {
-    writePng(images[0], o.out);
-    std::cout << "wrote " << o.out << "\n";
+  // All or nothing: every PNG is written to a temporary first, then all are renamed.
+  std::vector<std::vector<uint8_t>> pngs;
+  if (images.size() > 1) {
+    for (const Image& image : images) pngs.push_back(core::encodePng(image, o.out));
+    pngs.push_back(core::encodePng(core::composeSheet(images, labels), o.out));
   } else {
-    for (size_t i = 0; i < images.size(); ++i) {
-      std::string path = withSuffix(o.out, labels[i]);
-      writePng(images[i], path);
-      std::cout << "wrote " << path << "\n";
-    }
-    writePng(core::composeSheet(images, labels), o.out);
-    std::cout << "wrote " << o.out << " (side-by-side sheet)\n";
+    pngs.push_back(core::encodePng(images[0], o.out));
   }
+  writeOutputs(outputs, outPaths, pngs);
+  for (size_t i = 0; i < outPaths.size(); ++i)
+    std::cout << "wrote " << outPaths[i] << (i + 1 == outPaths.size() && images.size() > 1 ? " (side-by-side sheet)\n" : "\n");
   return kExitOk;
 }
 

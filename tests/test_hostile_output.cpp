@@ -1,0 +1,188 @@
+// Outputs under hostile conditions (issue 8): the CLI never replaces what is not a regular file,
+// never writes over its own input, names the option when a target cannot be used (exit 2),
+// reports a failed write as a runtime failure (exit 1) and leaves either every output or none,
+// and no temporary, behind.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
+#include <csignal>
+
+#include "cli_test_util.h"
+
+namespace unilight::test {
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// A small, quick render; the caller appends --out and anything else.
+std::vector<std::string> renderArgs() {
+  return {"render", "--validation", "--size", "32x24", "--frames", "1", "--lights", "4", "--technique", "unified"};
+}
+
+std::vector<std::string> with(std::vector<std::string> args, std::initializer_list<std::string> more) {
+  args.insert(args.end(), more);
+  return args;
+}
+
+bool hasTemporary(const fs::path& dir) {
+  for (const std::string& n : listDirectory(dir))
+    if (n.rfind(".ul-", 0) == 0 || n.find(".tmp-") != std::string::npos) return true;
+  return false;
+}
+
+// One triangle with its buffer in a data: URI.
+const char* kTriangleGltf = R"({"asset": {"version": "2.0"},
+  "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAAAAAAIC/"}],
+  "bufferViews": [{"buffer": 0, "byteLength": 36}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, -1], "max": [1, 0, 0]}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+  "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
+
+// ---- 1. targets that are not regular files --------------------------------------------------------
+
+TEST(HostileOutput, OutThatIsAFifoSymlinkDirectoryOrDeviceIsRefused) {
+  ScratchDir dir;
+  const fs::path victim = dir / "victim.txt";
+  writeFile(victim, "precious");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0644), 0);
+  fs::create_symlink(victim, dir / "link.png");
+  fs::create_directory(dir / "folder.png");
+  std::vector<std::string> targets = {"fifo", "link.png", "folder.png"};
+  // A device node of our own (the null device's numbers) stands for /dev/null, which an
+  // unfixed CLI run as root would replace.
+  if (::mknod((dir / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) targets.push_back("null");
+  for (const std::string& name : targets) {
+    SCOPED_TRACE(name);
+    const fs::path target = dir / name;
+    struct stat before {};
+    ASSERT_EQ(::lstat(target.c_str(), &before), 0);
+    const CliResult r = runCli(with(renderArgs(), {"--out", target.string()}));
+    EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+    EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+    struct stat after {};
+    ASSERT_EQ(::lstat(target.c_str(), &after), 0) << name << " was removed";
+    EXPECT_EQ(after.st_mode & S_IFMT, before.st_mode & S_IFMT) << name << " was replaced";
+    EXPECT_EQ(after.st_ino, before.st_ino) << name << " was replaced";
+  }
+  EXPECT_EQ(readFile(victim), "precious");
+  EXPECT_FALSE(hasTemporary(dir.path())) << joined(listDirectory(dir.path()));
+}
+
+// ---- 2. an output that is one of the inputs -----------------------------------------------------
+
+TEST(HostileOutput, OutThatIsTheLightsFileOrTheSceneIsRefused) {
+  ScratchDir dir;
+  const std::string lightsText = R"({"lights": [{"position": [0, 1, 0]}]})";
+  const fs::path lights = dir / "lights.json";
+  writeFile(lights, lightsText);
+  const fs::path scene = dir / "scene.gltf";
+  writeFile(scene, kTriangleGltf);
+  const fs::path alias = dir / "alias.png";  // another name for the lights file
+  fs::create_hard_link(lights, alias);
+
+  for (const fs::path& out : {lights, alias}) {
+    SCOPED_TRACE(out.string());
+    const CliResult r = runCli(with(renderArgs(), {"--lights-file", lights.string(), "--out", out.string()}));
+    EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+    EXPECT_NE(r.err.find("same file as the input"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(lights), lightsText) << "the lights file was overwritten";
+  }
+  const CliResult r = runCli(with(renderArgs(), {"--scene", scene.string(), "--out", scene.string()}));
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("same file as the input"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(scene), kTriangleGltf) << "the scene was overwritten";
+  EXPECT_FALSE(hasTemporary(dir.path())) << joined(listDirectory(dir.path()));
+}
+
+// ---- 6. bench --out-dir that cannot be written ---------------------------------------------------
+
+TEST(HostileOutput, BenchOutDirThatCannotBeWrittenFailsNamingTheFile) {
+  // /proc/self exists and is a folder, and nobody (root included) can create files in it.
+  const CliResult r = runCli({"bench", "--validation", "--techniques", "unified", "--light-counts", "1", "--sizes",
+                              "16x16", "--modes", "fixed", "--frames", "1", "--warmup", "0", "--out-dir",
+                              "/proc/self"});
+  EXPECT_EQ(r.exitCode, kExitFailure) << r.out << r.err;
+  EXPECT_NE(r.err.find("/proc/self/bench"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+}
+
+// ---- 7. a folder on the way that is a file -------------------------------------------------------
+
+TEST(HostileOutput, OutInsideARegularFileIsBadInputNamingOut) {
+  ScratchDir dir;
+  writeFile(dir / "f", "a file");
+  const CliResult r = runCli(with(renderArgs(), {"--out", (dir / "f" / "o.png").string()}));
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+  EXPECT_EQ(listDirectory(dir.path()), std::vector<std::string>{"f"});
+  EXPECT_EQ(readFile(dir / "f"), "a file");
+}
+
+// ---- 8. long names and the set of files ----------------------------------------------------------
+
+TEST(HostileOutput, ALegal250CharacterNameIsWritten) {
+  ScratchDir dir;
+  const std::string name = std::string(246, 'n') + ".png";  // 250 bytes, under NAME_MAX (255)
+  const CliResult r = runCli(with(renderArgs(), {"--out", (dir / name).string()}));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(listDirectory(dir.path()), std::vector<std::string>{name});
+}
+
+TEST(HostileOutput, TechniqueAllRefusesANameThatDoesNotFitBeforeRendering) {
+  ScratchDir dir;
+  // The sheet's name fits; "<name>-visibility-compute.png" does not.
+  const std::string name = std::string(236, 's') + ".png";
+  const CliResult r = runCli({"render", "--size", "16x16", "--frames", "1", "--lights", "2", "--technique", "all",
+                              "--out", (dir / name).string()});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("NAME_MAX"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDirectory(dir.path()).empty()) << "partial output: " << joined(listDirectory(dir.path()));
+}
+
+// ---- a write that fails: exit 1, nothing left ----------------------------------------------------
+
+// A file-size limit stands for a full disk: writes past it fail (EFBIG) as they would with
+// ENOSPC. The limit and the ignored SIGXFSZ are inherited by the CLI.
+CliResult runCliWithFileSizeLimit(rlim_t bytes, const std::vector<std::string>& args) {
+  rlimit old {};
+  EXPECT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = bytes;
+  EXPECT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  CliResult r = runCli(args);
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, oldHandler);
+  return r;
+}
+
+// --technique all at 16x16: each technique's PNG is about 420 bytes, the sheet about 1.6 KB, so
+// under a 1 KB limit only the last file fails: the nine written before it must not stay.
+TEST(HostileOutput, TechniqueAllWritesEveryFileOrNone) {
+  ScratchDir dir;
+  const CliResult r = runCliWithFileSizeLimit(1024, {"render", "--size", "16x16", "--frames", "1", "--lights", "2",
+                                                     "--technique", "all", "--out", (dir / "sheet.png").string()});
+  EXPECT_EQ(r.exitCode, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("sheet.png"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDirectory(dir.path()).empty()) << "partial output: " << joined(listDirectory(dir.path()));
+}
+
+TEST(HostileOutput, AFailedWriteIsARuntimeFailureAndLeavesNothing) {
+  ScratchDir dir;
+  const fs::path out = dir / "frame.png";
+  // The 64x48 PNG is larger than 2 KB; the CLI's stdout and stderr are not.
+  const CliResult r = runCliWithFileSizeLimit(2048, {"render", "--size", "64x48", "--frames", "1", "--lights", "8",
+                                                     "--technique", "unified", "--out", out.string()});
+  EXPECT_EQ(r.exitCode, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_TRUE(listDirectory(dir.path()).empty()) << "left behind: " << joined(listDirectory(dir.path()));
+}
+
+}  // namespace
+}  // namespace unilight::test
