@@ -98,6 +98,47 @@ TEST(HostileOutput, OutThatIsTheLightsFileOrTheSceneIsRefused) {
   EXPECT_FALSE(hasTemporary(dir.path())) << joined(listDirectory(dir.path()));
 }
 
+TEST(HostileOutput, CompareDiffThatIsAnInputIsRefused) {
+  ScratchDir dir;
+  const fs::path a = dir / "a.png", b = dir / "b.png";
+  ASSERT_EQ(runCli(with(renderArgs(), {"--out", a.string()})).exitCode, 0);
+  ASSERT_EQ(runCli(with(renderArgs(), {"--seed", "2", "--out", b.string()})).exitCode, 0);
+  const std::string before = readFile(a);
+  const CliResult r = runCli({"compare", a.string(), b.string(), "--diff", a.string()});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("--diff"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(a), before) << "compare wrote its diff over its input";
+}
+
+// ---- 9. compare's inputs and values -------------------------------------------------------------
+
+TEST(HostileOutput, CompareRefusesANegativeToleranceAFifoAndABmpNamedPng) {
+  ScratchDir dir;
+  const fs::path a = dir / "a.png";
+  ASSERT_EQ(runCli(with(renderArgs(), {"--out", a.string()})).exitCode, 0);
+
+  CliResult r = runCli({"compare", a.string(), a.string(), "--tolerance", "-1"});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.out << r.err;
+  EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
+
+  // A FIFO nobody writes to: opening it for reading would wait forever.
+  const fs::path fifo = dir / "fifo.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  r = runCli({"compare", a.string(), fifo.string()});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+
+  // A 1x1 BMP (stb_image would decode it) named .png.
+  const unsigned char bmp[] = {'B', 'M', 58, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0, 40, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0,
+                               1, 0, 24, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                               255, 0, 0, 0};
+  const fs::path fake = dir / "fake.png";
+  writeFile(fake, std::string(reinterpret_cast<const char*>(bmp), sizeof(bmp)));
+  r = runCli({"compare", fake.string(), fake.string()});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.out << r.err;
+  EXPECT_NE(r.err.find("not a PNG"), std::string::npos) << r.err;
+}
+
 // ---- 6. bench --out-dir that cannot be written ---------------------------------------------------
 
 TEST(HostileOutput, BenchOutDirThatCannotBeWrittenFailsNamingTheFile) {

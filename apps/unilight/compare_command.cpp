@@ -1,7 +1,16 @@
 // unilight compare A.png B.png: the largest per-channel difference, how many pixels exceed the
-// tolerance, and optionally a diff image (differences x 16). Exit 0 within tolerance, 1 if not.
+// tolerance, and optionally a diff image (differences x 16). Exit 0 within tolerance, 1 if not,
+// 2 for bad input: a file that is not a regular file (a FIFO would block forever), not a PNG
+// (whatever its name), too large, or a --diff that is one of the inputs.
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <memory>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <stb_image.h>
@@ -10,19 +19,60 @@
 
 namespace unilight::cli {
 
+namespace {
+
+// Larger than any image unilight writes (16384 x 16384 pixels) would be refused anyway.
+constexpr uint64_t kMaxCompareFileBytes = 1ull << 30;
+constexpr uint64_t kMaxComparePixels = 16384ull * 16384ull;
+
+std::vector<uint8_t> readRegularFile(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error(ErrorKind::Io, fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+  std::unique_ptr<int, void (*)(int*)> closer(&fd, [](int* f) { ::close(*f); });
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw Error(ErrorKind::Io, fmt::format("{}: cannot stat: {}", path, std::strerror(errno)));
+  if (!S_ISREG(st.st_mode)) throw Error(ErrorKind::InvalidFile, fmt::format("{}: not a regular file", path));
+  if (uint64_t(st.st_size) > kMaxCompareFileBytes)
+    throw Error(ErrorKind::InvalidFile, fmt::format("{}: {} bytes, more than the {} a compared PNG may have", path,
+                                                    st.st_size, kMaxCompareFileBytes));
+  std::vector<uint8_t> bytes(size_t(st.st_size));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error(ErrorKind::Io, fmt::format("{}: read {} of {} bytes", path, done, bytes.size()));
+    done += size_t(n);
+  }
+  return bytes;
+}
+
+}  // namespace
+
 Image loadPng(const std::string& path) {
+  std::vector<uint8_t> bytes = readRegularFile(path);
+  static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0)
+    throw Error(ErrorKind::InvalidFile, fmt::format("{}: not a PNG file (no PNG signature)", path));
   int w = 0, h = 0, n = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-  if (!data) throw Error(ErrorKind::Io, fmt::format("{}: cannot read the PNG ({})", path, stbi_failure_reason()));
+  if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
+    throw Error(ErrorKind::InvalidFile, fmt::format("{}: cannot read the PNG header ({})", path, stbi_failure_reason()));
+  if (uint64_t(w) * uint64_t(h) > kMaxComparePixels)
+    throw Error(ErrorKind::InvalidFile,
+                fmt::format("{}: {}x{} pixels, more than the {} compare accepts", path, w, h, kMaxComparePixels));
+  std::unique_ptr<unsigned char, void (*)(void*)> data(
+      stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 4), stbi_image_free);
+  if (!data) throw Error(ErrorKind::InvalidFile, fmt::format("{}: cannot decode the PNG ({})", path, stbi_failure_reason()));
   Image img;
   img.width = uint32_t(w);
   img.height = uint32_t(h);
-  img.rgba.assign(data, data + size_t(w) * h * 4);
-  stbi_image_free(data);
+  img.rgba.assign(data.get(), data.get() + size_t(w) * h * 4);
   return img;
 }
 
 int runCompare(const std::string& a, const std::string& b, int tolerance, const std::string& diffPath) {
+  core::OutputSet outputs("--diff", {a, b});
+  if (!diffPath.empty()) outputs.check(diffPath);
   Image ia = loadPng(a), ib = loadPng(b);
   if (ia.width != ib.width || ia.height != ib.height)
     throw Error(ErrorKind::InvalidArgument, fmt::format("{} is {}x{} but {} is {}x{}", a, ia.width,
@@ -43,7 +93,7 @@ int runCompare(const std::string& a, const std::string& b, int tolerance, const 
   }
   std::cout << fmt::format("max channel difference {}/255; {} of {} pixels over {}/255\n", maxDiff, over,
                            size_t(ia.width) * ia.height, tolerance);
-  if (!diffPath.empty()) writePng(diff, diffPath);
+  if (!diffPath.empty()) writeOutputs(outputs, {diffPath}, {core::encodePng(diff, diffPath)});
   return over == 0 ? kExitOk : kExitFailure;
 }
 

@@ -19,8 +19,7 @@ int main(int argc, char** argv) {
   cli::addBenchCommand(app, bench);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
   CLI::App* compare = app.add_subcommand("compare", "compare two PNGs channel by channel");
-  std::string compareA, compareB, compareDiff;
-  int compareTolerance = 2;
+  std::string compareA, compareB, compareDiff, compareTolerance = "2";
   compare->add_option("a", compareA, "first PNG")->required();
   compare->add_option("b", compareB, "second PNG")->required();
   compare->add_option("--tolerance", compareTolerance, "largest allowed difference per channel (of 255)")
@@ -42,7 +41,9 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
     if (app.got_subcommand("bench")) return cli::runBench(bench);
-    if (compare->parsed()) return cli::runCompare(compareA, compareB, compareTolerance, compareDiff);
+    if (compare->parsed())
+      return cli::runCompare(compareA, compareB, int(cli::parseCount("--tolerance", compareTolerance, 255)),
+                             compareDiff);
   } catch (const cli::RuntimeFailure& e) {
     std::cerr << "unilight: error: " << e.what() << "\n";
     return cli::kExitFailure;
