@@ -61,6 +61,63 @@ std::string stbReason() {
 
 uint8_t unorm8(float v) { return uint8_t(std::clamp(std::lround(v * 255.0f), 0l, 255l)); }
 
+bool isStartOfFrame(uint8_t marker) {
+  return marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+}
+
+// Why a JPEG would not decode completely, or an empty string. stb_image reads zeros past the end
+// of the data without an error, so a frame header with no scan (17 bytes) or a scan far too short
+// for the frame decodes to grey, and a 16000x16000 header costs half a minute. Walked here: SOI,
+// segments that fit in the data, a frame (SOF) before the first scan (SOS), entropy-coded data
+// after each scan header, and EOI. Every 8x8 block of the frame's full-resolution component
+// codes its DC coefficient in at least one bit (baseline and progressive alike), which bounds the
+// scan bytes from below.
+std::string jpegIncompleteReason(std::span<const uint8_t> b, uint32_t width, uint32_t height) {
+  size_t i = 2;  // after SOI (checked by isJpeg)
+  bool frame = false;
+  uint64_t scans = 0, entropyBytes = 0;
+  while (i < b.size()) {
+    if (b[i] != 0xFF) return fmt::format("expected a JPEG marker at byte {}", i);
+    while (i + 1 < b.size() && b[i + 1] == 0xFF) ++i;  // fill bytes
+    if (i + 1 >= b.size()) break;
+    const uint8_t marker = b[i + 1];
+    const size_t at = i;
+    i += 2;
+    if (marker == 0xD9) {  // EOI
+      if (!frame) return "the JPEG has no frame header (SOF)";
+      if (scans == 0) return "the JPEG has no scan (SOS): no image data";
+      const uint64_t blocks = (uint64_t(width) + 7) / 8 * ((uint64_t(height) + 7) / 8);
+      if (entropyBytes < blocks / 8)
+        return fmt::format("the JPEG's scan data is {} bytes; a {}x{} image needs at least {}", entropyBytes, width,
+                           height, blocks / 8);
+      return {};
+    }
+    if ((marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) continue;  // RSTn, TEM: no length
+    if (i + 2 > b.size()) break;
+    const size_t length = size_t(b[i]) << 8 | b[i + 1];
+    if (length < 2 || i + length > b.size())
+      return fmt::format("JPEG segment 0xFF{:02X} at byte {} runs past the end of the data", marker, at);
+    i += length;
+    if (isStartOfFrame(marker)) frame = true;
+    if (marker != 0xDA) continue;
+    if (!frame) return fmt::format("JPEG scan at byte {} comes before any frame header", at);
+    ++scans;
+    // Entropy-coded data runs to the next marker other than a stuffed 0xFF00 or a restart.
+    while (i < b.size()) {
+      if (b[i] != 0xFF) {
+        ++entropyBytes;
+        ++i;
+      } else if (i + 1 < b.size() && (b[i + 1] == 0x00 || (b[i + 1] >= 0xD0 && b[i + 1] <= 0xD7))) {
+        entropyBytes += b[i + 1] == 0x00;
+        i += 2;
+      } else {
+        break;
+      }
+    }
+  }
+  return scans == 0 ? "the JPEG has no scan (SOS): no image data" : "the JPEG data ends without an EOI marker (truncated)";
+}
+
 }  // namespace
 
 uint64_t mipChainBytes(uint32_t width, uint32_t height) {
@@ -138,6 +195,10 @@ Texture decodeTexture(std::span<const uint8_t> encoded, TextureKind kind, uint32
   if (needed > bytesLeft)
     fail(fmt::format("decoding the {}x{} image with mips needs {} bytes, more than the {} left of "
                      "the texture memory limit", width, height, needed, bytesLeft));
+  if (isJpeg(encoded)) {
+    std::string incomplete = jpegIncompleteReason(encoded, uint32_t(width), uint32_t(height));
+    if (!incomplete.empty()) fail(incomplete);
+  }
   int decodedWidth = 0, decodedHeight = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(bytes, length, &decodedWidth, &decodedHeight, &channels, 4), stbi_image_free);
