@@ -63,6 +63,12 @@ inline constexpr uint64_t kMaxLightsFileBytes = 512ull << 20;
 // Loads a lights file (docs/lights-file.md): {"lights": [{"position": [x, y, z], ...}, ...]}.
 // Missing fields take PointLight's defaults; unknown keys, wrong types, more than kMaxLights lights
 // and lights that fail validateLight are errors naming the file and the light.
+// The file is parsed as a stream (never as one JSON tree) and the count is checked as each light
+// starts, so memory stays proportional to the lights kept.
 LightSet loadLightsFile(const std::string& path);
+
+// The same parser for bytes already in memory (the fuzz target's entry point); `name` stands for
+// the file in error messages.
+LightSet loadLightsFromMemory(std::span<const uint8_t> bytes, const std::string& name);
 
 }  // namespace unilight

@@ -9,6 +9,7 @@ add_executable(unilight_loader_tests
   gltf_loader_test.cpp
   gltf_malformed_test.cpp
   hostile_images_test.cpp
+  hostile_json_test.cpp
   lights_file_test.cpp
   tangents_test.cpp
   textures_test.cpp

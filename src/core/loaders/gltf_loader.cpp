@@ -856,8 +856,13 @@ Scene loadGltfSceneFromMemory(std::span<const uint8_t> bytes, const std::string&
   bool binary = format == GltfFormat::Binary ||
                 (format == GltfFormat::Detect && bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF"));
   std::span<const uint8_t> json = bytes;
-  if (binary) json = splitGlb(bytes, name).json;
-  checkJsonNesting(json, name);
+  if (binary) {
+    json = splitGlb(bytes, name).json;
+    // The spec pads the JSON chunk with spaces; tolerate writers that pad with NULs.
+    for (int pad = 0; pad < 3 && !json.empty() && json.back() == 0; ++pad) json = json.first(json.size() - 1);
+  }
+  checkJsonText(json, name);
+  checkGltfJsonBudget(json, name);
   prevalidateGltfJson(json, name, !baseDir.empty());
   tinygltf::Model model = parseWithTinygltf(bytes, binary, name, baseDir, options, warnings);
   return buildScene(model, name, options, warnings);

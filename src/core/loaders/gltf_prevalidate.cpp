@@ -1,5 +1,6 @@
 #include "core/loaders/gltf_prevalidate.h"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -92,6 +93,78 @@ void checkJsonNesting(std::span<const uint8_t> json, const std::string& fileName
       --depth;
     }
   }
+}
+
+void checkJsonText(std::span<const uint8_t> json, const std::string& fileName) {
+  const auto nul = std::find(json.begin(), json.end(), uint8_t(0));
+  if (nul != json.end())
+    failFile(fileName, fmt::format("byte {} of the JSON is a NUL byte; JSON text has none (the text may be "
+                                   "followed by garbage)", nul - json.begin()));
+  checkJsonNesting(json, fileName);
+}
+
+namespace {
+
+class BudgetSax : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  explicit BudgetSax(const std::string& fileName) : fileName_(fileName) {}
+
+  bool null() override { return count(false); }
+  bool boolean(bool) override { return count(false); }
+  bool number_integer(number_integer_t) override { return count(false); }
+  bool number_unsigned(number_unsigned_t) override { return count(false); }
+  bool number_float(number_float_t, const string_t&) override { return count(false); }
+  bool string(string_t&) override { return count(false); }
+  bool binary(binary_t&) override { return count(false); }
+  bool start_object(std::size_t) override { return count(true); }
+  bool start_array(std::size_t) override { return count(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Kind here = open_.empty() ? Kind::Plain : open_.back();
+    if (here == Kind::Plain && (k == "extras" || k == "extensions"))
+      next_ = k == "extras" ? Kind::Unread : Kind::Extensions;
+    else if (here == Kind::Extensions)
+      next_ = k == "KHR_lights_punctual" ? Kind::Plain : Kind::Unread;
+    return count(false, /*isKey=*/true);
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    failFile(fileName_, fmt::format("invalid JSON: {}", e.what()));
+  }
+
+ private:
+  // Plain: read by the loader. Extensions: an "extensions" object, whose members are Unread
+  // except KHR_lights_punctual. Unread: inside "extras" or an extension the loader ignores.
+  enum class Kind : uint8_t { Plain, Extensions, Unread };
+
+  bool count(bool opens, bool isKey = false) {
+    Kind here = open_.empty() ? Kind::Plain : open_.back();
+    Kind kind = isKey ? here : next_ != Kind::Plain ? next_ : here == Kind::Extensions ? Kind::Plain : here;
+    if (!isKey) next_ = Kind::Plain;
+    if (++values_ > kMaxGltfJsonValues)
+      failFile(fileName_, fmt::format("the JSON holds more than {} values and keys, the limit", kMaxGltfJsonValues));
+    if (kind == Kind::Unread && ++unread_ > kMaxGltfExtraValues)
+      failFile(fileName_, fmt::format("\"extras\" and unsupported extensions hold more than {} JSON values and "
+                                      "keys, the limit (the loader reads none of them)", kMaxGltfExtraValues));
+    if (opens) open_.push_back(kind);
+    return true;
+  }
+  bool close() {
+    if (!open_.empty()) open_.pop_back();
+    return true;
+  }
+
+  const std::string& fileName_;
+  std::vector<Kind> open_;
+  Kind next_ = Kind::Plain;
+  uint64_t values_ = 0, unread_ = 0;
+};
+
+}  // namespace
+
+void checkGltfJsonBudget(std::span<const uint8_t> json, const std::string& fileName) {
+  BudgetSax sax(fileName);
+  nlohmann::json::sax_parse(json.begin(), json.end(), &sax);
 }
 
 namespace {

@@ -25,6 +25,22 @@ inline constexpr size_t kMaxJsonDepth = 64;
 // Throws Error(InvalidFile) if the JSON nests deeper than kMaxJsonDepth.
 void checkJsonNesting(std::span<const uint8_t> json, const std::string& fileName);
 
+// Throws Error(InvalidFile) if the JSON text holds a NUL byte (nlohmann's parser ends the input
+// there and would accept whatever garbage follows) or nests deeper than kMaxJsonDepth.
+void checkJsonText(std::span<const uint8_t> json, const std::string& fileName);
+
+// What one glTF's JSON may cost before any tree is built (counted by a SAX pass that builds
+// nothing): every value and key becomes a node in our tree and in tinygltf's; "extras" and the
+// extensions unilight does not read are converted by tinygltf into trees of its own, so a file
+// of ten million `{}` in "extras" would cost a gigabyte and be thrown away.
+inline constexpr uint64_t kMaxGltfJsonValues = 8u << 20;
+inline constexpr uint64_t kMaxGltfExtraValues = 1u << 20;
+
+// Throws Error(InvalidFile) naming the file and the limit when the JSON has more values (keys
+// included) than kMaxGltfJsonValues, or more than kMaxGltfExtraValues inside "extras" and
+// extensions other than KHR_lights_punctual; also for invalid JSON.
+void checkGltfJsonBudget(std::span<const uint8_t> json, const std::string& fileName);
+
 // Parses the JSON (nlohmann) and checks, before tinygltf sees it: every buffer and image URI is a
 // supported data: URI or a relative path inside the scene folder (no external URI at all when
 // allowExternalFiles is false), and every buffer view lies inside its buffer. Throws

@@ -94,28 +94,181 @@ PointLight parseLight(const Json& value, size_t index, const std::string& path) 
   return light;
 }
 
+// The file is read as a stream of SAX events, never as one tree: the top object and the
+// "lights" array are walked by state, and each light alone is built as a small tree (at most
+// kMaxValuesPerLight values) for parseLight. So a file of a million `{}` costs a million lights,
+// not a gigabyte of JSON nodes, and the count limit stops the parse at light kMaxLights + 1.
+class LightsSax : public nlohmann::json_sax<Json> {
+ public:
+  // A fully specified light has 25 values (docs/lights-file.md); room for some slack, not a tree.
+  static constexpr size_t kMaxValuesPerLight = 64;
+
+  explicit LightsSax(const std::string& path) : path_(path) {}
+  std::vector<PointLight> take() { return std::move(lights_); }
+
+  bool null() override { return value(Json(nullptr)); }
+  bool boolean(bool v) override { return value(Json(v)); }
+  bool number_integer(number_integer_t v) override { return value(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return value(Json(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return value(Json(v)); }
+  bool string(string_t& v) override { return value(Json(std::move(v))); }
+  bool binary(binary_t&) override { return value(Json::binary({})); }
+  bool start_object(std::size_t) override { return start(Json::object()); }
+  bool start_array(std::size_t) override { return start(Json::array()); }
+  bool end_object() override { return end(); }
+  bool end_array() override { return end(); }
+
+  bool key(string_t& k) override {
+    if (state_ == State::TopObject) {
+      if (k != "lights")
+        failFile(path_, fmt::format("top level: unknown key {} (expected one of: lights)", quoteForMessage(k, 80)));
+      if (sawLights_) failFile(path_, "\"lights\" appears twice");
+      sawLights_ = true;
+      state_ = State::LightsValue;
+    } else {
+      pendingKey_ = std::move(k);
+    }
+    return true;
+  }
+
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    failFile(path_, fmt::format("invalid JSON: {}", e.what()));
+  }
+
+  void finish() {
+    if (state_ != State::Done) failFile(path_, "invalid JSON: the document ends early");
+    if (!sawLights_) failFile(path_, "no \"lights\" array");
+  }
+
+ private:
+  enum class State { Top, TopObject, LightsValue, LightsArray, InLight, AfterLights, Done };
+
+  static const char* typeName(const Json& v) { return typeOf(v); }
+
+  // A light (or whatever stands where one should) begins: index checked against the limit.
+  void beginLight() {
+    if (lights_.size() >= kMaxLights)
+      failFile(path_, fmt::format("at least {} lights; at most {} are supported", lights_.size() + 1, kMaxLights));
+    light_ = Json();
+    stack_.clear();
+    values_ = 0;
+  }
+
+  void countValue() {
+    if (++values_ > kMaxValuesPerLight)
+      failFile(path_, fmt::format("lights[{}]: more than {} JSON values; a light has at most 25", lights_.size(),
+                                  kMaxValuesPerLight));
+  }
+
+  // Adds v to the light being built; returns where it went (for containers pushed on the stack).
+  Json* place(Json v) {
+    countValue();
+    if (stack_.empty()) {
+      light_ = std::move(v);
+      return &light_;
+    }
+    Json& parent = *stack_.back();
+    if (parent.is_array()) {
+      parent.push_back(std::move(v));
+      return &parent.back();
+    }
+    Json& slot = parent[pendingKey_];
+    slot = std::move(v);
+    return &slot;
+  }
+
+  void completeLight() {
+    lights_.push_back(parseLight(light_, lights_.size(), path_));
+    light_ = Json();
+  }
+
+  bool value(Json v) {
+    switch (state_) {
+      case State::Top:
+        failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeName(v)));
+      case State::LightsValue:
+        failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeName(v)));
+      case State::LightsArray:
+        beginLight();
+        place(std::move(v));
+        completeLight();
+        return true;
+      case State::InLight:
+        place(std::move(v));
+        return true;
+      default:
+        failFile(path_, "invalid JSON");  // unreachable: the parser reports syntax errors
+    }
+  }
+
+  bool start(Json container) {
+    switch (state_) {
+      case State::Top:
+        if (!container.is_object())
+          failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeName(container)));
+        state_ = State::TopObject;
+        return true;
+      case State::LightsValue:
+        if (!container.is_array())
+          failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeName(container)));
+        state_ = State::LightsArray;
+        return true;
+      case State::LightsArray:
+        beginLight();
+        stack_.push_back(place(std::move(container)));
+        state_ = State::InLight;
+        return true;
+      case State::InLight:
+        stack_.push_back(place(std::move(container)));
+        return true;
+      default:
+        failFile(path_, "invalid JSON");
+    }
+  }
+
+  bool end() {
+    switch (state_) {
+      case State::TopObject:
+        state_ = State::Done;
+        return true;
+      case State::LightsArray:
+        state_ = State::TopObject;
+        return true;
+      case State::InLight:
+        stack_.pop_back();
+        if (stack_.empty()) {
+          completeLight();
+          state_ = State::LightsArray;
+        }
+        return true;
+      default:
+        failFile(path_, "invalid JSON");
+    }
+  }
+
+  const std::string& path_;
+  State state_ = State::Top;
+  bool sawLights_ = false;
+  std::vector<PointLight> lights_;
+  Json light_;
+  std::vector<Json*> stack_;
+  std::string pendingKey_;
+  size_t values_ = 0;
+};
+
 }  // namespace
+
+LightSet loadLightsFromMemory(std::span<const uint8_t> bytes, const std::string& name) {
+  loaders::checkJsonText(bytes, name);
+  LightsSax sax(name);
+  Json::sax_parse(bytes.begin(), bytes.end(), &sax);
+  sax.finish();
+  return LightSet(sax.take());
+}
 
 LightSet loadLightsFile(const std::string& path) {
   std::vector<uint8_t> bytes = loaders::readWholeFile(path, kMaxLightsFileBytes);
-  loaders::checkJsonNesting(bytes, path);
-  Json doc;
-  try {
-    doc = Json::parse(bytes.begin(), bytes.end());
-  } catch (const Json::exception& e) {
-    failFile(path, fmt::format("invalid JSON: {}", e.what()));
-  }
-  if (!doc.is_object()) failFile(path, fmt::format("expected a JSON object at the top, got {}", typeOf(doc)));
-  rejectUnknownKeys(doc, {"lights"}, path, "top level");
-  auto lights = doc.find("lights");
-  if (lights == doc.end()) failFile(path, "no \"lights\" array");
-  if (!lights->is_array()) failFile(path, fmt::format("\"lights\": expected an array, got {}", typeOf(*lights)));
-  if (lights->size() > kMaxLights)
-    failFile(path, fmt::format("{} lights; at most {} are supported", lights->size(), kMaxLights));
-  std::vector<PointLight> parsed;
-  parsed.reserve(lights->size());
-  for (size_t i = 0; i < lights->size(); ++i) parsed.push_back(parseLight((*lights)[i], i, path));
-  return LightSet(std::move(parsed));
+  return loadLightsFromMemory(bytes, path);
 }
 
 }  // namespace unilight
