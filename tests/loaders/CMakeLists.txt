@@ -8,6 +8,7 @@ add_executable(unilight_loader_tests
   gltf_assets_test.cpp
   gltf_loader_test.cpp
   gltf_malformed_test.cpp
+  hostile_gltf_test.cpp
   hostile_images_test.cpp
   hostile_json_test.cpp
   lights_file_test.cpp

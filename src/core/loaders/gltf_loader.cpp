@@ -617,6 +617,10 @@ class TextureCache {
     if (index < 0 || size_t(index) >= model_.textures.size())
       failFile(fileName_, fmt::format("{}: texture {} does not exist ({} textures)", where, index,
                                       model_.textures.size()));
+    const int sampler = model_.textures[size_t(index)].sampler;  // -1: none (repeat, linear)
+    if (sampler < -1 || sampler >= int(model_.samplers.size()))
+      failFile(fileName_, fmt::format("{}: texture {}: sampler {} does not exist ({} samplers)", where, index,
+                                      sampler, model_.samplers.size()));
     int image = model_.textures[size_t(index)].source;
     if (image < 0 || size_t(image) >= model_.images.size())
       failFile(fileName_, fmt::format("{}: texture {} has no image (source {}; {} images)", where, index,

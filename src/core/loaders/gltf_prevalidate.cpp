@@ -214,6 +214,18 @@ void prevalidateGltfJson(std::span<const uint8_t> json, const std::string& fileN
     failFile(fileName, fmt::format("invalid JSON: {}", e.what()));
   }
   if (!doc.is_object()) failFile(fileName, "the JSON's top level is not an object");
+  // tinygltf skips a value of the wrong type here, so a required extension given as a string
+  // would be ignored and the file drawn without it.
+  for (const char* key : {"extensionsRequired", "extensionsUsed"}) {
+    auto list = doc.find(key);
+    if (list == doc.end()) continue;
+    if (!list->is_array())
+      failFile(fileName, fmt::format("{} must be an array of extension names, not {}", key, list->type_name()));
+    for (size_t i = 0; i < list->size(); ++i)
+      if (!(*list)[i].is_string())
+        failFile(fileName, fmt::format("{}[{}] must be a string (an extension name), not {}", key, i,
+                                       (*list)[i].type_name()));
+  }
 
   std::vector<std::optional<uint64_t>> bufferBytes;
   if (auto buffers = doc.find("buffers"); buffers != doc.end() && buffers->is_array()) {
