@@ -110,6 +110,23 @@ TEST(HostileOutput, CompareDiffThatIsAnInputIsRefused) {
   EXPECT_EQ(readFile(a), before) << "compare wrote its diff over its input";
 }
 
+// ---- 10. terminal escapes from a file ------------------------------------------------------------
+
+TEST(HostileOutput, NoTerminalControlFromASceneReachesStderr) {
+  ScratchDir dir;
+  // The buffer's URI sets the terminal title (ESC ] 0 ; ... BEL) and names no file.
+  std::string scene = kTriangleGltf;
+  const std::string dataUri = "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAAAAAAIC/";
+  scene.replace(scene.find(dataUri), dataUri.size(), "\\u001b]0;pwned\\u0007.bin");
+  writeFile(dir / "escape.gltf", scene);
+  const CliResult r = runCli(with(renderArgs(), {"--scene", (dir / "escape.gltf").string(), "--out",
+                                                  (dir / "out.png").string()}));
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << "ESC reached stderr";
+  EXPECT_EQ(r.err.find('\x07'), std::string::npos) << "BEL reached stderr";
+  EXPECT_NE(r.err.find("pwned"), std::string::npos) << r.err;
+}
+
 // ---- 9. compare's inputs and values -------------------------------------------------------------
 
 TEST(HostileOutput, CompareRefusesANegativeToleranceAFifoAndABmpNamedPng) {

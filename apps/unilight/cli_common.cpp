@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "core/loaders/loader_util.h"
+
 #if __has_include("unilight/loaders.h")
 #include "unilight/loaders.h"
 #define UNILIGHT_HAVE_LOADERS 1
@@ -153,7 +155,7 @@ LoadedScene loadScene(const SceneOptions& o) {
     GltfLoadOptions lo;
     lo.warnings = &warnings;
     s.scene = loadGltfScene(o.scenePath, lo);
-    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : warnings) std::cerr << "warning: " << loaders::printableText(w) << "\n";
 #else
     throw Error(ErrorKind::Unsupported, "--scene: this build has no glTF loader");
 #endif

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli_common.h"
+#include "core/loaders/loader_util.h"
 #include "bench_command.h"
 #include "render_command.h"
 
@@ -45,13 +46,13 @@ int main(int argc, char** argv) {
       return cli::runCompare(compareA, compareB, int(cli::parseCount("--tolerance", compareTolerance, 255)),
                              compareDiff);
   } catch (const cli::RuntimeFailure& e) {
-    std::cerr << "unilight: error: " << e.what() << "\n";
+    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
     return cli::kExitFailure;
   } catch (const Error& e) {
-    std::cerr << "unilight: error: " << e.what() << "\n";
+    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
     return cli::exitCodeFor(e);
   } catch (const std::exception& e) {
-    std::cerr << "unilight: error: " << e.what() << "\n";
+    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
     return cli::kExitFailure;
   }
   return 0;

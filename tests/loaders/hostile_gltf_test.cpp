@@ -51,5 +51,48 @@ TEST(HostileGltf, TextureNamingAMissingSamplerIsRefused) {
   EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "good")));
 }
 
+// ---- 10. terminal escapes -----------------------------------------------------------------------
+
+// A byte a terminal acts on: C0 controls, DEL, and C1 controls (raw, or UTF-8 encoded U+0080..9F).
+bool hasTerminalControl(const std::string& text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) return true;
+    if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) < 0xa0) return true;
+    if (c >= 0x80 && c < 0xa0 && (i == 0 || static_cast<unsigned char>(text[i - 1]) < 0x80)) return true;
+  }
+  return false;
+}
+
+// ESC ] 0 ; title BEL sets the terminal's title; the URI names no file, so tinygltf's messages
+// ("File not found : <uri>") quote it.
+const std::string kTitleEscape = "\x1b]0;pwned\x07\xc2\x9b2J.bin";
+
+TEST(HostileGltf, MessagesQuotingAUriCarryNoTerminalControls) {
+  TempDir dir;
+  GltfBuilder b = GltfBuilder::triangle();
+  std::string path = dir.write("escape.gltf", b.gltfText(kTitleEscape));
+  std::vector<std::string> warnings;
+  try {
+    loadGltfScene(path, {.warnings = &warnings});
+    ADD_FAILURE() << "a missing buffer loaded";
+  } catch (const Error& e) {
+    EXPECT_FALSE(hasTerminalControl(e.what())) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\\x1b"), std::string::npos) << "the escape is not shown: " << e.what();
+  }
+  // An image is optional to tinygltf: its failure is a warning, and the texture then an error.
+  warnings.clear();
+  b = texturedTriangle(kTitleEscape + ".png");
+  path = b.writeGltf(dir, "image");
+  try {
+    loadGltfScene(path, {.warnings = &warnings});
+    ADD_FAILURE() << "a missing image loaded";
+  } catch (const Error& e) {
+    EXPECT_FALSE(hasTerminalControl(e.what())) << e.what();
+  }
+  ASSERT_FALSE(warnings.empty());
+  for (const std::string& w : warnings) EXPECT_FALSE(hasTerminalControl(w)) << w;
+}
+
 }  // namespace
 }  // namespace unilight

@@ -127,19 +127,18 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
-// tinygltf's message on one line, and short: it may quote a URI from the file, of any length.
+// tinygltf's message on one line, short and printable: it quotes URIs and names from the file,
+// of any length and with any bytes (a terminal escape in a URI would reach the user's terminal).
 std::string oneLine(std::string text) {
   constexpr size_t kMaxChars = 400;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  std::string out;
+  std::string joined;
   for (char c : text) {
-    if (out.size() >= kMaxChars) {
-      out += "...";
-      break;
-    }
-    if (c == '\n') out += "; ";
-    else out += c;
+    if (c == '\n') joined += "; ";
+    else joined += c;
   }
+  std::string out = printableText(joined.substr(0, kMaxChars));
+  if (joined.size() > kMaxChars) out += "...";
   return out;
 }
 

@@ -14,6 +14,11 @@ namespace unilight::loaders {
 // Throws Error(ErrorKind::InvalidFile, "<fileName>: <what>").
 [[noreturn]] void failFile(const std::string& fileName, const std::string& what);
 
+// Text for a terminal: every byte a terminal would act on (C0 controls including newline, DEL,
+// C1 controls raw or UTF-8 encoded, invalid UTF-8) written as \xNN, and so is each character of
+// alsoEscape; valid UTF-8 text passes unchanged.
+std::string printableText(std::string_view text, std::string_view alsoEscape = {});
+
 // Untrusted text (a URI, a name) for an error message: quoted, control bytes escaped, cut to
 // maxChars so that a megabyte-long URI does not become a megabyte-long message.
 std::string quoteForMessage(std::string_view text, size_t maxChars = 200);
