@@ -1,5 +1,13 @@
 // glTF files made by a hostile hand (issue 8): what was too lenient, messages that quoted raw
 // terminal escapes, scenes too large for a float camera, and the check-then-open race.
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "expect_error.h"
@@ -49,6 +57,57 @@ TEST(HostileGltf, TextureNamingAMissingSamplerIsRefused) {
   b.json["samplers"] = {nlohmann::json::object()};
   b.json["textures"][0]["sampler"] = 0;
   EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "good")));
+}
+
+// ---- 5. the check-then-open race ------------------------------------------------------------------
+
+// While scenes load, another thread swaps the scene's buffer between a file inside the folder
+// and a symlink to a file outside it (each swap one atomic rename). A load may succeed with the
+// inside buffer or refuse the symlink; it must never read the outside one. On 3b1970a, which
+// checked the path and then opened it again by name, some loads read the outside buffer.
+TEST(HostileGltf, SwappingABufferForASymlinkNeverReadsOutsideTheFolder) {
+  TempDir outside, dir;
+  const glm::vec3 normals[] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  const glm::vec2 uvs[] = {{0, 1}, {1, 1}, {0, 0}};
+  const uint32_t indices[] = {0, 1, 2};
+  const glm::vec3 near[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const glm::vec3 far[] = {{0, 0, 0}, {1000, 0, 0}, {0, 1000, 0}};  // the secret: bounds give it away
+  GltfBuilder inside, secret;
+  inside.addRootNode(inside.addMesh(near, normals, uvs, indices));
+  secret.addRootNode(secret.addMesh(far, normals, uvs, indices));
+  ASSERT_EQ(inside.bin.size(), secret.bin.size());
+  const std::string secretPath = outside.write("secret.bin", secret.bin);
+  dir.write("inside.bin", inside.bin);
+  dir.write("geom.bin", inside.bin);
+  const std::string scene = dir.write("scene.gltf", inside.gltfText("geom.bin"));
+  const auto at = [&](const char* name) { return (dir.path() / name).string(); };
+
+  std::atomic<bool> stop{false};
+  std::thread swapper([&] {
+    while (!stop.load()) {
+      ::link(at("inside.bin").c_str(), at("r.tmp").c_str());
+      std::rename(at("r.tmp").c_str(), at("geom.bin").c_str());
+      ::symlink(secretPath.c_str(), at("s.tmp").c_str());
+      std::rename(at("s.tmp").c_str(), at("geom.bin").c_str());
+    }
+  });
+  int loaded = 0, refused = 0, leaked = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  for (int i = 0; i < 4000 && std::chrono::steady_clock::now() < end; ++i) {
+    try {
+      Scene s = loadGltfScene(scene);
+      if (s.bounds.max.x > 10.0f) ++leaked;
+      else ++loaded;
+    } catch (const Error&) {
+      ++refused;
+    }
+  }
+  stop = true;
+  swapper.join();
+  std::printf("    %d loads read the inside buffer, %d were refused, %d read outside the folder\n", loaded,
+              refused, leaked);
+  EXPECT_EQ(leaked, 0) << leaked << " of " << loaded + refused + leaked << " loads read the file outside the folder";
+  EXPECT_GT(loaded + refused, 0);
 }
 
 // ---- 10. terminal escapes -----------------------------------------------------------------------

@@ -72,26 +72,38 @@ class Warnings {
 // ---- 2. tinygltf with guarded file access ------------------------------------------------------
 
 // The state behind tinygltf's filesystem callbacks. tinygltf looks a URI up as
-// "<folder>/<uri>" and then as "./<uri>"; only the first can be the scene's file, and when it
-// resolves outside the folder (a symlink) that is an error, not a missing file.
+// "<folder>/<uri>" and then as "./<uri>"; only the first can be the scene's file. Each file is
+// opened once, beneath the folder's descriptor, when tinygltf asks whether it exists; the bytes
+// read from that descriptor are what ReadWholeFile then returns, so no path is checked and opened
+// again by name. A path that would resolve outside the folder is an error, not a missing file.
 struct GuardedFs {
   SceneFolder folder;
   uint64_t maxFileBytes = 0;
   std::string refused;  // the first path in the folder refused because it resolves outside it
+  std::map<std::string, SceneFolder::Read> opened;  // by the path tinygltf asked for
 };
 
-bool guardedPath(GuardedFs& guard, const std::string& path) {
+// The part of `path` below the folder, or nullopt when tinygltf built it from another search path.
+std::optional<std::string> relativeToFolder(const GuardedFs& guard, const std::string& path) {
   const std::string prefix = guard.folder.root().string() + "/";
-  if (guard.folder.empty() || path.rfind(prefix, 0) != 0) return false;  // "./<uri>": never ours
-  if (guard.folder.contains(path)) return true;
-  if (guard.refused.empty()) guard.refused = path;
-  return false;
+  if (guard.folder.empty() || path.rfind(prefix, 0) != 0) return std::nullopt;  // "./<uri>": never ours
+  return path.substr(prefix.size());
+}
+
+SceneFolder::Read& openOnce(GuardedFs& guard, const std::string& path, const std::string& relative) {
+  auto it = guard.opened.find(path);
+  if (it == guard.opened.end()) it = guard.opened.emplace(path, guard.folder.readBeneath(relative, guard.maxFileBytes)).first;
+  if (it->second.status == SceneFolder::Status::Outside && guard.refused.empty()) guard.refused = path;
+  return it->second;
 }
 
 bool guardedFileExists(const std::string& path, void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  std::error_code ec;
-  return guardedPath(*guard, path) && fs::is_regular_file(path, ec);
+  std::optional<std::string> relative = relativeToFolder(*guard, path);
+  if (!relative) return false;
+  SceneFolder::Status status = openOnce(*guard, path, *relative).status;
+  // A file that exists but cannot be used is "found", so that ReadWholeFile reports why.
+  return status == SceneFolder::Status::Ok || status == SceneFolder::Status::Failed;
 }
 
 std::string identityExpandFilePath(const std::string& path, void*) { return path; }
@@ -99,16 +111,20 @@ std::string identityExpandFilePath(const std::string& path, void*) { return path
 bool guardedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                           void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  if (!guardedPath(*guard, path)) {
+  std::optional<std::string> relative = relativeToFolder(*guard, path);
+  if (!relative) {
     if (err) *err = "outside the scene folder";
     return false;
   }
-  try {
-    *out = readWholeFile(path, guard->maxFileBytes);
-  } catch (const Error& e) {
-    if (err) *err = e.what();
+  SceneFolder::Read& read = openOnce(*guard, path, *relative);
+  if (read.status != SceneFolder::Status::Ok) {
+    if (err) *err = read.status == SceneFolder::Status::Failed ? read.error : "cannot be opened inside the scene folder";
     return false;
   }
+  // Handed over, not copied: a second request for the same file (two images, one file) opens it
+  // again, beneath the folder and checked the same way.
+  *out = std::move(read.bytes);
+  guard->opened.erase(path);
   return true;
 }
 
@@ -145,7 +161,7 @@ std::string oneLine(std::string text) {
 tinygltf::Model parseWithTinygltf(std::span<const uint8_t> bytes, bool binary, const std::string& fileName,
                                   const std::string& baseDir, const GltfLoadOptions& options,
                                   Warnings& warnings) {
-  GuardedFs guard{baseDir.empty() ? SceneFolder() : SceneFolder(baseDir), options.maxFileBytes, {}};
+  GuardedFs guard{baseDir.empty() ? SceneFolder() : SceneFolder(baseDir), options.maxFileBytes, {}, {}};
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks({&guardedFileExists, &identityExpandFilePath, &guardedReadWholeFile,
                        &refuseWriteWholeFile, &guard});
