@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "core/loaders/loader_util.h"
+
 #if __has_include("unilight/loaders.h")
 #include "unilight/loaders.h"
 #define UNILIGHT_HAVE_LOADERS 1
@@ -125,6 +127,24 @@ LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count) {
   return lights;
 }
 
+std::vector<std::string> inputFiles(const SceneOptions& o) {
+  std::vector<std::string> files;
+  for (const std::string& f : {o.scenePath, o.lightsFile})
+    if (!f.empty()) files.push_back(f);
+  return files;
+}
+
+void writeOutputs(core::OutputSet& outputs, const std::vector<std::string>& paths,
+                  const std::vector<std::vector<uint8_t>>& files) {
+  try {
+    outputs.createMissingFolders(true);
+    for (size_t i = 0; i < paths.size(); ++i) outputs.add(paths[i], files[i]);
+    outputs.commit();
+  } catch (const Error& e) {
+    throw RuntimeFailure(e.what());
+  }
+}
+
 LoadedScene loadScene(const SceneOptions& o) {
   LoadedScene s;
   if (o.scenePath.empty()) {
@@ -135,7 +155,7 @@ LoadedScene loadScene(const SceneOptions& o) {
     GltfLoadOptions lo;
     lo.warnings = &warnings;
     s.scene = loadGltfScene(o.scenePath, lo);
-    for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : warnings) std::cerr << "warning: " << loaders::printableText(w) << "\n";
 #else
     throw Error(ErrorKind::Unsupported, "--scene: this build has no glTF loader");
 #endif
