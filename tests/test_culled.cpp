@@ -9,6 +9,7 @@
 #include "core/culling_reference.h"
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
+#include "independent_camera.h"
 
 namespace unilight::test {
 namespace {
@@ -146,6 +147,27 @@ struct CullingView {
   double maxListFraction;  // mean lights per pixel / light count must stay below this
 };
 
+// Eight lights of 1 m resting on the floor (y = 0) where the view's rays through a spread of
+// pixels meet it, so that each of the first light indices reaches pixels (a culler that drops
+// any one of them changes the image), then `rest`.
+LightSet withLightsInView(const Camera& camera, const LightSet& rest) {
+  const IndependentCamera cam(camera, kW, kH);
+  std::vector<PointLight> v;
+  for (int k = 0; k < 8; ++k) {
+    const std::optional<glm::dvec3> p =
+        cam.pixelOnPlane(uint32_t(kW * (0.1 + 0.1 * k)), uint32_t(kH * (0.6 + 0.05 * (k % 4))), glm::dvec3(0, 1, 0), 0.0);
+    if (!p) throw std::runtime_error("a floor light's pixel sees no floor");
+    PointLight l;
+    l.position = glm::vec3(*p) + glm::vec3(0.0f, 0.2f, 0.0f);
+    l.range = 1.0f;
+    l.intensity = 0.4f;
+    l.color = glm::vec3(0.3f + 0.1f * float(k % 3), 1.0f - 0.1f * float(k), 0.5f);
+    v.push_back(l);
+  }
+  v.insert(v.end(), rest.lights().begin(), rest.lights().end());
+  return LightSet(v);
+}
+
 std::vector<CullingView> cullingViews(const Scene& scene) {
   std::vector<CullingView> views;
   const Camera own = *scene.camera;
@@ -166,13 +188,15 @@ std::vector<CullingView> cullingViews(const Scene& scene) {
       LightSet::procedural({.count = 1400, .seed = 24, .radius = 1.2f}, scene.bounds.min, scene.bounds.max);
   cluster.insert(cluster.end(), sparse.lights().begin(), sparse.lights().end());
   views.push_back({"own camera, 2,000 lights of 0.6 m", own,
-                   LightSet::procedural({.count = 2000, .seed = 21, .radius = 0.6f}, scene.bounds.min, scene.bounds.max),
+                   withLightsInView(own, LightSet::procedural({.count = 2000, .seed = 21, .radius = 0.6f},
+                                                              scene.bounds.min, scene.bounds.max)),
                    0.05});
   // 5,000 lights: past one coarse segment (UL_COARSE_SEGMENT = 4,096), merged in order per tile.
   views.push_back({"low camera, 5,000 lights of 0.5 m", low,
-                   LightSet::procedural({.count = 5000, .seed = 22, .radius = 0.5f}, scene.bounds.min, scene.bounds.max),
+                   withLightsInView(low, LightSet::procedural({.count = 5000, .seed = 22, .radius = 0.5f},
+                                                              scene.bounds.min, scene.bounds.max)),
                    0.05});
-  views.push_back({"inside a cluster of 600 lights", inCluster, LightSet(cluster), 0.05});
+  views.push_back({"inside a cluster of 600 lights", inCluster, withLightsInView(inCluster, LightSet(cluster)), 0.05});
   return views;
 }
 

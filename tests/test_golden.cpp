@@ -31,18 +31,22 @@ struct Tolerance {
   int maxDiff = 0;
   double outlierFraction = 0.0;
   int outlierMaxDiff = 0;
+  // Outliers must also show what the golden shows at a neighbouring pixel, within
+  // kCoverageTieTolerance (gpu_test_util.h): a coverage tie, not a wrong colour.
+  bool outliersFromNeighbours = false;
 };
 
 // Exact techniques (the fixed-function raster and the same equation per fragment, lights summed
 // in index order): no drift at all. deferred lights from a G-buffer in compute: 1/255 for a change
 // in packing or rounding. visibility rebuilds P from the pixel ray (its README): 1/255, and 2/255
 // at 0.5% of pixels. visibility-compute adds its own raster, whose coverage ties may pick the
-// other surface: 1/255, and any amount at 0.1% of pixels. The light-count view is integers: exact.
+// other surface: 1/255, and at 0.1% of pixels any amount, if the pixel shows what the golden
+// shows at a neighbouring pixel. The light-count view is integers: exact.
 Tolerance litTolerance(const std::string& technique) {
   static const std::map<std::string, Tolerance> kTolerances = {
       {"deferred", {1, 0.0, 1}},
       {"visibility", {1, 0.005, 2}},
-      {"visibility-compute", {1, 0.001, 255}},
+      {"visibility-compute", {1, 0.001, 255, true}},
   };
   auto it = kTolerances.find(technique);
   return it == kTolerances.end() ? Tolerance{} : it->second;
@@ -101,17 +105,21 @@ void expectMatchesGolden(const std::string& name, const Image& actual, Tolerance
   const size_t pixels = size_t(actual.width) * actual.height;
   const size_t outliers = pixelsOver(*golden, actual, tol.maxDiff);
   const size_t allowedOutliers = size_t(tol.outlierFraction * double(pixels));
-  const bool ok = outliers <= allowedOutliers && worst <= std::max(tol.maxDiff, tol.outlierMaxDiff);
+  uint32_t nx = 0, ny = 0;
+  const int neighbourhood = tol.outliersFromNeighbours ? worstNeighbourhoodDifference(*golden, actual, &nx, &ny) : 0;
+  const bool ok = outliers <= allowedOutliers && worst <= std::max(tol.maxDiff, tol.outlierMaxDiff) &&
+                  neighbourhood <= kCoverageTieTolerance;
   if (ok) return;
   const fs::path actualPath = fs::absolute(name + ".actual.png"), diffPath = fs::absolute(name + ".diff.png");
   writePng(actual, actualPath.string());
   writePng(diffImage(*golden, actual), diffPath.string());
   ADD_FAILURE() << fmt::format(
       "{} differs from its golden {}: up to {}/255 (at {}, {}: golden {}, actual {}); {} of {} pixels over {}/255 "
-      "(allowed {}, up to {}/255)\n  actual: {}\n  diff:   {}\n  (after a reviewed change: make update-goldens)",
+      "(allowed {}, up to {}/255); worst pixel against the golden's 3x3 neighbourhood {}/255 at ({}, {})\n"
+      "  actual: {}\n  diff:   {}\n  (after a reviewed change: make update-goldens)",
       name, goldenPath.string(), worst, wx, wy, str(glm::u8vec3(pixelAt(*golden, wx, wy))),
       str(glm::u8vec3(pixelAt(actual, wx, wy))), outliers, pixels, tol.maxDiff, allowedOutliers,
-      tol.outlierMaxDiff, actualPath.string(), diffPath.string());
+      tol.outlierMaxDiff, neighbourhood, nx, ny, actualPath.string(), diffPath.string());
 }
 
 class GoldenTest : public GpuTest {
