@@ -84,7 +84,9 @@ inline CliResult runCli(const std::vector<std::string>& args) {
     ::dup2(o, 1);
     ::dup2(e, 2);
     std::vector<char*> argv;
-    static char program[] = UNILIGHT_CLI_PATH;
+    // UNILIGHT_CLI overrides the built path (tests/device/run-gpu-suite.sh runs a copied build).
+    static char builtPath[] = UNILIGHT_CLI_PATH;
+    char* program = std::getenv("UNILIGHT_CLI") ? std::getenv("UNILIGHT_CLI") : builtPath;
     argv.push_back(program);
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "core/culling_reference.h"
+#include "gpu/device.h"
 #include "gpu_test_util.h"
 #include "techniques/renderer.h"
 
@@ -386,6 +387,44 @@ TEST_P(CullingListsTest, SkyTilesAndLongDepthRanges) {
     EXPECT_GT(emptyTiles, 0u) << "the view must have empty tiles";
   }
   expectListsMatchReference(c);
+}
+
+// The lists' ordered compaction (ordered_append.glsl: subgroup ballots and prefix sums) at this
+// device's subgroup size: light counts just under and over one and two subgroups, one fine step
+// (UL_CULL_WORKGROUP) and one coarse step (UL_COARSE_WORKGROUP x UL_CULL_ITEMS), each a mix of
+// lights every list holds (100 m) and short floor lights that pass the coarse test but few fine
+// tiles, so that steps end part-full and subgroups pass part of their lights.
+// Lavapipe runs this at 8; tests/device/run-gpu-suite.sh at the GPU's size (32 on the H100).
+TEST_P(CullingListsTest, CompactionAtTheDeviceSubgroupSize) {
+  const uint32_t s = gpu::Device(EngineOptions{}).subgroupSize();
+  RecordProperty("subgroup_size", int(s));
+  std::printf("device subgroup size: %u\n", s);
+  ASSERT_GE(s, 4u);
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const Camera cam = *scene.camera;
+  const CameraMatrices m = cameraMatrices(cam, scene.bounds, kW, kH);
+  constexpr uint32_t kCoarseStep = UL_COARSE_WORKGROUP * UL_CULL_ITEMS;
+  for (uint32_t n : {s - 1, s + 1, 2 * s + 1, uint32_t(UL_CULL_WORKGROUP) - 1, uint32_t(UL_CULL_WORKGROUP) + 1,
+                     kCoarseStep - 1, kCoarseStep + 1, 1031u}) {
+    SCOPED_TRACE(::testing::Message() << n << " lights, subgroup size " << s);
+    std::vector<PointLight> v;
+    for (uint32_t i = 0; i < n; ++i) {
+      if (i % 3 == 1) {
+        const std::optional<glm::dvec3> floor = unprojectToPlaneY(m, (i * 37) % kW + 0.5, kH / 2 + (i * 17) % (kH / 2) + 0.5);
+        v.push_back(staticLight(floor ? glm::vec3(*floor) + glm::vec3(0, 0.1f, 0) : worldAt(cam, kW / 2, kH / 2, 12.0),
+                                0.3f));
+      } else {
+        const glm::vec3 t = glm::vec3((i * 7) % 11, (i * 3) % 5, (i * 5) % 13) / glm::vec3(11, 5, 13);
+        v.push_back(staticLight(glm::mix(scene.bounds.min, scene.bounds.max, t), 100.0f));
+      }
+    }
+    const Capture c = renderAndCapture(scene, cam, LightSet(v));
+    expectListsMatchReference(c);
+    size_t full = 0;  // lists that hold every 100 m light: the long, part-full steps were checked
+    const size_t big = n - (n + 1) / 3;
+    for (const auto& list : c.culling.lists) full += list.size() >= big;
+    EXPECT_GT(full, 0u);
+  }
 }
 
 // Every technique that culls on the GPU (tiled, clustered, deferred, visibility, ...): the culled

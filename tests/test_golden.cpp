@@ -190,7 +190,8 @@ class GoldenScene : public GoldenTest, public ::testing::WithParamInterface<Scen
 
 TEST_P(GoldenScene, Lit) {
   const SceneCase& c = GetParam();
-  const fs::path data(UNILIGHT_ASSETS_DIR);
+  // UNILIGHT_ASSETS_DIR in the environment overrides the built path (a copied build: tests/device/).
+  const fs::path data(std::getenv("UNILIGHT_ASSETS_DIR") ? std::getenv("UNILIGHT_ASSETS_DIR") : UNILIGHT_ASSETS_DIR);
   Scene scene;
   Camera camera;
   std::vector<PointLight> v;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <numeric>
@@ -25,7 +26,9 @@ namespace {
 
 
 std::string assetPath(const char* relative) {
-  return (std::filesystem::path(UNILIGHT_ASSETS_DIR) / relative).string();
+  // UNILIGHT_ASSETS_DIR in the environment overrides the built path (a copied build: tests/device/).
+  const char* dir = std::getenv("UNILIGHT_ASSETS_DIR");
+  return (std::filesystem::path(dir ? dir : UNILIGHT_ASSETS_DIR) / relative).string();
 }
 
 #define REQUIRE_ASSET(path) \
