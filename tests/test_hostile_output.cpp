@@ -242,5 +242,105 @@ TEST(HostileOutput, AFailedWriteIsARuntimeFailureAndLeavesNothing) {
   EXPECT_TRUE(listDirectory(dir.path()).empty()) << "left behind: " << joined(listDirectory(dir.path()));
 }
 
+// ---- smaller ones: messages that name the value, exit codes, the lights file --------------------
+
+struct OptionMessage {
+  std::vector<std::string> args;
+  std::string expected;  // in stderr
+};
+
+TEST(HostileOptions, EachBadValueHasItsOwnMessageNamingTheOption) {
+  ScratchDir dir;
+  const std::vector<OptionMessage> cases = {
+      {{"--ambient", "-1"}, "--ambient -1: must be >= 0"},
+      {{"--exposure", "0"}, "--exposure 0: must be > 0"},
+      {{"--exposure", "1e-40"}, "--exposure 1e-40: too close to 0 for a float"},
+      {{"--exposure", "1e39"}, "--exposure 1e39: too large for a float"},
+      {{"--radius", "nan"}, "--radius nan: must be finite"},
+      {{"--intensity", "bright"}, "--intensity bright: expected a number"},
+  };
+  std::vector<std::string> messages;
+  for (const OptionMessage& c : cases) {
+    SCOPED_TRACE(c.expected);
+    std::vector<std::string> args = renderArgs();
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    args.insert(args.end(), {"--out", (dir / "o.png").string()});
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    messages.push_back(r.err);
+  }
+  EXPECT_NE(messages[0], messages[1]) << "--ambient -1 and --exposure 0 share one message";
+  EXPECT_TRUE(listDirectory(dir.path()).empty());
+}
+
+// lavapipe's largest storage buffer is 128 MiB: at 4 bytes a pixel, 8192x4096 fits and 8193x4096
+// does not. The error names --size, the value and the device's limit.
+TEST(HostileOptions, ASizeBeyondTheDeviceNamesTheSizeAndTheLimit) {
+  ScratchDir dir;
+  const CliResult r = runCli({"render", "--size", "8193x4096", "--frames", "1", "--lights", "1", "--technique",
+                              "unified", "--out", (dir / "o.png").string()});
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("--size 8193x4096"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("device's largest"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDirectory(dir.path()).empty());
+}
+
+// VK_LAYER_PATH replaces the loader's layer search: pointing it at an empty folder uninstalls
+// the validation layer for the child. That is a broken installation, not bad input: exit 1.
+TEST(HostileOptions, AMissingValidationLayerIsARuntimeFailure) {
+  ScratchDir dir, noLayers;
+  const char* old = std::getenv("VK_LAYER_PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("VK_LAYER_PATH", noLayers.path().c_str(), 1);
+  const CliResult r = runCli(with(renderArgs(), {"--out", (dir / "o.png").string()}));
+  if (old) ::setenv("VK_LAYER_PATH", saved.c_str(), 1);
+  else ::unsetenv("VK_LAYER_PATH");
+  EXPECT_EQ(r.exitCode, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("VK_LAYER_KHRONOS_validation"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDirectory(dir.path()).empty());
+}
+
+// The triangle with one KHR_lights_punctual point light of its own.
+std::string triangleWithALight() {
+  std::string scene = kTriangleGltf;
+  scene.replace(scene.find("\"nodes\": [{\"mesh\": 0}]"), std::string("\"nodes\": [{\"mesh\": 0}]").size(),
+                "\"nodes\": [{\"mesh\": 0}, {\"translation\": [0.2, 1, -0.2], \"extensions\": "
+                "{\"KHR_lights_punctual\": {\"light\": 0}}}], "
+                "\"extensions\": {\"KHR_lights_punctual\": {\"lights\": [{\"type\": \"point\", \"intensity\": 5}]}}, "
+                "\"extensionsUsed\": [\"KHR_lights_punctual\"]");
+  scene.replace(scene.find("\"scenes\": [{\"nodes\": [0]}]"), std::string("\"scenes\": [{\"nodes\": [0]}]").size(),
+                "\"scenes\": [{\"nodes\": [0, 1]}]");
+  return scene;
+}
+
+// --lights-file replaces the procedural lights, keeps the scene's own, says so in the banner, and
+// refuses the options that only shape procedural lights (they used to be ignored silently).
+TEST(HostileOptions, LightsFileKeepsTheScenesLightsAndRefusesProceduralOptions) {
+  ScratchDir dir;
+  const fs::path lights = dir / "lights.json";
+  writeFile(lights, R"({"lights": [{"position": [0, 1, 0]}, {"position": [0.5, 1, 0]}]})");
+  const fs::path scene = dir / "lit.gltf";
+  writeFile(scene, triangleWithALight());
+  CliResult r = runCli(with(renderArgs(), {"--scene", scene.string(), "--lights-file", lights.string(), "--out",
+                                           (dir / "o.png").string()}));
+  // renderArgs() passes --lights 4: refused with the file.
+  EXPECT_EQ(r.exitCode, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("cannot be combined with --lights"), std::string::npos) << r.err;
+  for (const char* option : {"--radius", "--intensity", "--attenuation", "--seed"}) {
+    r = runCli({"render", "--size", "16x16", "--frames", "1", "--lights-file", lights.string(), option,
+                std::string(option) == "--attenuation" ? "1,0,0" : "2", "--out", (dir / "o.png").string()});
+    EXPECT_EQ(r.exitCode, kExitBadInput) << option << ": " << r.err;
+    EXPECT_NE(r.err.find(std::string("cannot be combined with ") + option), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(listDirectory(dir.path()) == (std::vector<std::string>{"lights.json", "lit.gltf"}));
+
+  r = runCli({"render", "--validation", "--size", "16x16", "--frames", "1", "--technique", "unified", "--scene",
+              scene.string(), "--lights-file", lights.string(), "--out", (dir / "o.png").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("3 lights"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lights: 2 from " + lights.string() + " + 1 from the scene"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace unilight::test

@@ -17,15 +17,6 @@
 namespace unilight::cli {
 namespace {
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 struct Point {
   std::string technique, mode;
   uint32_t width = 0, height = 0;
@@ -104,56 +95,71 @@ std::string svgChart(const std::vector<Point>& points, const std::string& mode, 
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
   CLI::App* cmd = app.add_subcommand("bench", "sweep techniques x light counts x resolutions; JSON, CSV and SVG charts");
-  cmd->add_option("--techniques", o.techniques, "comma-separated techniques, or all")->default_str(o.techniques);
-  cmd->add_option("--light-counts", o.lightCounts, "comma-separated light counts")->default_str(o.lightCounts);
-  cmd->add_option("--sizes", o.sizes, "comma-separated WIDTHxHEIGHT")->default_str(o.sizes);
-  cmd->add_option("--modes", o.modes, "fixed, coverage or both (comma-separated)")->default_str(o.modes);
-  cmd->add_option("--frames", o.framesText, "timed frames per point (median reported)")->default_str(o.framesText);
-  cmd->add_option("--warmup", o.warmupText, "untimed frames before each point")->default_str(o.warmupText);
+  addTyped(*cmd, "--techniques", o.techniques, [](const std::string& t) {
+    if (t == "all") return techniqueNames();
+    auto known = techniqueNames();
+    std::vector<std::string> list = splitList(t);
+    for (const auto& name : list)
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw Error(ErrorKind::InvalidArgument, fmt::format("--techniques: unknown technique '{}'", name));
+    return list;
+  }, "comma-separated techniques, or all", "all");
+  addTyped(*cmd, "--light-counts", o.lightCounts, [](const std::string& t) {
+    std::vector<uint64_t> counts;
+    for (const auto& c : splitList(t)) counts.push_back(parseCount("--light-counts", c, kMaxLights));
+    return counts;
+  }, "comma-separated light counts", "1,10,100,1000,10000,100000,1000000");
+  addTyped(*cmd, "--sizes", o.sizes, [](const std::string& t) {
+    std::vector<std::pair<uint32_t, uint32_t>> sizes;
+    for (const auto& s : splitList(t)) sizes.push_back(parseSize("--sizes", s));
+    return sizes;
+  }, "comma-separated WIDTHxHEIGHT", "1920x1080");
+  addTyped(*cmd, "--modes", o.modes, [](const std::string& t) {
+    std::vector<std::string> modes = splitList(t);
+    for (const auto& m : modes)
+      if (m != "fixed" && m != "coverage")
+        throw Error(ErrorKind::InvalidArgument, fmt::format("--modes: '{}' is neither fixed nor coverage", m));
+    return modes;
+  }, "fixed, coverage or both (comma-separated)", "fixed,coverage");
+  addTyped(*cmd, "--frames", o.frames, [](const std::string& t) {
+    uint64_t frames = parseCount("--frames", t, 100000);
+    if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
+    return frames;
+  }, "timed frames per point (median reported)", "50");
+  addTyped(*cmd, "--warmup", o.warmup, [](const std::string& t) { return parseCount("--warmup", t, 1000); },
+           "untimed frames before each point", "5");
   cmd->add_option("--out-dir", o.outDir, "where bench.json, bench.csv and the charts go")->default_str(o.outDir);
-  cmd->add_option("--reference-lights", o.referenceLightsText, "fixed mode: the count at which the coverage holds")
-      ->default_str(o.referenceLightsText);
-  cmd->add_option("--coverage", o.referenceCoverageText, "lights touching a surface point (fixed: at the reference count)")
-      ->default_str(o.referenceCoverageText);
-  cmd->add_option("--max-brute-force-lights", o.maxBruteForceText,
-                  "skip vertex, normalmap and unified above this many lights (they evaluate every light everywhere)")
-      ->default_str(o.maxBruteForceText);
+  addTyped(*cmd, "--reference-lights", o.referenceLights,
+           [](const std::string& t) { return std::max<uint64_t>(1, parseCount("--reference-lights", t, kMaxLights)); },
+           "fixed mode: the count at which the coverage holds", "100000");
+  addTyped(*cmd, "--coverage", o.coverage, [](const std::string& t) { return parsePositive("--coverage", t); },
+           "lights touching a surface point (fixed: at the reference count)", "64");
+  addTyped(*cmd, "--max-brute-force-lights", o.maxBruteForce,
+           [](const std::string& t) { return parseCount("--max-brute-force-lights", t, kMaxLights); },
+           "skip vertex, normalmap and unified above this many lights (they evaluate every light everywhere)", "10000");
   cmd->add_flag("--quick", o.quick, "a small sweep for lavapipe: 256x144, 1..10000 lights, 10 frames, brute force to 1000 lights");
   addSceneOptions(*cmd, o.scene);
 }
 
 int runBench(BenchOptions o) {
   if (o.quick) {
-    o.lightCounts = "1,100,1000,10000";
-    o.sizes = "256x144";
-    o.framesText = "10";
-    o.warmupText = "1";
-    o.maxBruteForceText = "1000";
+    o.lightCounts = {1, 100, 1000, 10000};
+    o.sizes = {{256, 144}};
+    o.frames = 10;
+    o.warmup = 1;
+    o.maxBruteForce = 1000;
   }
-  const uint64_t frames = parseCount("--frames", o.framesText, 100000);
-  const uint64_t warmup = parseCount("--warmup", o.warmupText, 1000);
-  if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
-  const double coverage = parseFloat("--coverage", o.referenceCoverageText);
-  if (!(coverage > 0)) throw Error(ErrorKind::InvalidArgument, "--coverage must be > 0");
-  const uint64_t maxBruteForce = parseCount("--max-brute-force-lights", o.maxBruteForceText, kMaxLights);
-  const uint64_t referenceLights = std::max<uint64_t>(1, parseCount("--reference-lights", o.referenceLightsText, kMaxLights));
-  std::vector<std::string> techniques = o.techniques == "all" ? techniqueNames() : splitList(o.techniques);
-  auto known = techniqueNames();
-  for (const auto& t : techniques)
-    if (std::find(known.begin(), known.end(), t) == known.end())
-      throw Error(ErrorKind::InvalidArgument, fmt::format("--techniques: unknown technique '{}'", t));
-  std::vector<uint64_t> counts;
-  for (const auto& c : splitList(o.lightCounts)) counts.push_back(parseCount("--light-counts", c, kMaxLights));
-  std::vector<std::pair<uint32_t, uint32_t>> sizes;
-  for (const auto& s : splitList(o.sizes)) {
-    uint32_t w, h;
-    parseSize(s, &w, &h);
-    sizes.push_back({w, h});
-  }
-  std::vector<std::string> modes = splitList(o.modes);
-  for (const auto& m : modes)
-    if (m != "fixed" && m != "coverage")
-      throw Error(ErrorKind::InvalidArgument, fmt::format("--modes: '{}' is neither fixed nor coverage", m));
+  if (!o.scene.lightsFile.empty())
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("--lights-file {}: bench sweeps procedural light counts and radii; it takes no lights file",
+                            o.scene.lightsFile));
+  const uint64_t frames = o.frames, warmup = o.warmup, maxBruteForce = o.maxBruteForce;
+  const uint64_t referenceLights = o.referenceLights;
+  const double coverage = o.coverage;
+  const std::vector<std::string>& techniques = o.techniques;
+  const std::vector<uint64_t>& counts = o.lightCounts;
+  const std::vector<std::pair<uint32_t, uint32_t>>& sizes = o.sizes;
+  const std::vector<std::string>& modes = o.modes;
 
   // bench.json, bench.csv and one chart per mode and size, checked before the sweep and written
   // (all or none) before it and after every point, so a sweep cut short still leaves its results.
@@ -166,9 +172,9 @@ int runBench(BenchOptions o) {
     for (const std::string& path : outPaths) check.check(path);
   }
   SceneOptions sceneOptions = o.scene;
-  sceneOptions.lightsText = "0";
+  sceneOptions.procedural.count = 0;
   LoadedScene loaded = loadScene(sceneOptions);
-  Engine engine(EngineOptions{o.scene.device, o.scene.validation});
+  Engine engine = openEngine(o.scene);
   const DeviceInfo& dev = engine.device();
   std::cerr << fmt::format("device: {} ({}, {}, Vulkan {})\n", dev.name, dev.type, dev.driver, dev.apiVersion);
   const float fixedRadius = radiusForCoverage(coverage, referenceLights, loaded.scene.bounds);
@@ -181,7 +187,7 @@ int runBench(BenchOptions o) {
     RendererOptions ro;
     ro.technique = "deferred";
     std::tie(ro.width, ro.height) = sizes.front();
-    LightSet all = makeLights(o.scene, loaded.scene, n);
+    LightSet all = makeLights(o.scene, loaded.scene, n, o.scene.procedural.radius);
     std::vector<PointLight> unbounded(all.lights().begin(), all.lights().end());
     for (PointLight& l : unbounded) l.range = 1e6f;
     LightSet calib(std::move(unbounded));
@@ -252,13 +258,11 @@ int runBench(BenchOptions o) {
           p.radius = mode == "fixed" ? fixedRadius : radiusForCoverage(coverage, n, loaded.scene.bounds);
           progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, tech, w, h, n));
           std::string key = fmt::format("{}/{}x{}/{}", tech, w, h, mode);
-          SceneOptions so = o.scene;
-          so.radiusText = fmt::format("{}", p.radius);
           try {
             if (!techniqueIsCulled(tech) && n > maxBruteForce)
               throw Error(ErrorKind::InvalidArgument, fmt::format("skipped: brute force above {} lights", maxBruteForce));
             if (tooSlow[key]) throw Error(ErrorKind::InvalidArgument, "skipped: the previous count took over 2 s a frame");
-            LightSet lights = makeLights(so, loaded.scene, n);
+            LightSet lights = makeLights(o.scene, loaded.scene, n, p.radius);
             RendererOptions ro;
             ro.technique = tech;
             ro.width = w;

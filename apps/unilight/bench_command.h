@@ -6,18 +6,19 @@
 
 namespace unilight::cli {
 
+// `unilight bench`, parsed and checked (see cli_common.h).
 struct BenchOptions {
   SceneOptions scene;
-  std::string techniques = "all";
-  std::string lightCounts = "1,10,100,1000,10000,100000,1000000";
-  std::string sizes = "1920x1080";
-  std::string modes = "fixed,coverage";
-  std::string framesText = "50";
-  std::string warmupText = "5";
+  std::vector<std::string> techniques = techniqueNames();
+  std::vector<uint64_t> lightCounts = {1, 10, 100, 1000, 10000, 100000, 1000000};
+  std::vector<std::pair<uint32_t, uint32_t>> sizes = {{1920, 1080}};
+  std::vector<std::string> modes = {"fixed", "coverage"};
+  uint64_t frames = 50;
+  uint64_t warmup = 5;
   std::string outDir = "out/bench";
-  std::string referenceLightsText = "100000";
-  std::string referenceCoverageText = "64";
-  std::string maxBruteForceText = "10000";
+  uint64_t referenceLights = 100000;
+  float coverage = 64.0f;
+  uint64_t maxBruteForce = 10000;
   bool quick = false;
 };
 

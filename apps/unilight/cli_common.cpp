@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <regex>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -20,111 +22,132 @@ namespace unilight::cli {
 
 int exitCodeFor(const Error& e) { return e.kind() == ErrorKind::Vulkan ? kExitFailure : kExitBadInput; }
 
+namespace {
+Error badValue(const std::string& option, const std::string& text, const std::string& what) {
+  return Error(ErrorKind::InvalidArgument, fmt::format("{} {}: {}", option, text, what));
+}
+}  // namespace
+
 uint64_t parseCount(const std::string& option, const std::string& text, uint64_t max) {
   static const std::regex digits("[0-9]+");
-  if (!std::regex_match(text, digits))
-    throw Error(ErrorKind::InvalidArgument,
-                fmt::format("{} {}: expected a whole number from 0 to {}", option, text, max));
+  if (!std::regex_match(text, digits)) throw badValue(option, text, fmt::format("expected a whole number from 0 to {}", max));
   errno = 0;
   unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno == ERANGE || v > max)
-    throw Error(ErrorKind::InvalidArgument, fmt::format("{} {}: at most {} is supported", option, text, max));
+  if (errno == ERANGE || v > max) throw badValue(option, text, fmt::format("at most {} is supported", max));
   return v;
 }
 
-void parseSize(const std::string& text, uint32_t* width, uint32_t* height) {
+std::pair<uint32_t, uint32_t> parseSize(const std::string& option, const std::string& text) {
   static const std::regex size("([0-9]{1,9})x([0-9]{1,9})");
   std::smatch m;
-  if (!std::regex_match(text, m, size))
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 1280x720", text));
+  if (!std::regex_match(text, m, size)) throw badValue(option, text, "expected WIDTHxHEIGHT, e.g. 1280x720");
   uint64_t w = std::stoull(m[1]), h = std::stoull(m[2]);
-  if (w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error(ErrorKind::InvalidArgument,
-                fmt::format("--size {}: each side must be from 1 to 16384 pixels", text));
-  *width = uint32_t(w);
-  *height = uint32_t(h);
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw badValue(option, text, "each side must be from 1 to 16384 pixels");
+  return {uint32_t(w), uint32_t(h)};
 }
 
 float parseFloat(const std::string& option, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-    throw Error(ErrorKind::InvalidArgument, fmt::format("{} {}: expected a finite number", option, text));
+  if (text.empty() || end != text.c_str() + text.size()) throw badValue(option, text, "expected a number");
+  if (errno == ERANGE) {  // strtof's overflow is infinite, its underflow denormal or 0
+    if (std::fabs(v) < 1.0f)
+      throw badValue(option, text, fmt::format("too close to 0 for a float (the smallest normal float is {:g})",
+                                               std::numeric_limits<float>::min()));
+    throw badValue(option, text, fmt::format("too large for a float (at most {:g})", std::numeric_limits<float>::max()));
+  }
+  if (!std::isfinite(v)) throw badValue(option, text, "must be finite");
   return v;
 }
 
-namespace {
+float parseNonNegative(const std::string& option, const std::string& text) {
+  float v = parseFloat(option, text);
+  if (v < 0.0f) throw badValue(option, text, "must be >= 0");
+  return v;
+}
+
+float parsePositive(const std::string& option, const std::string& text) {
+  float v = parseFloat(option, text);
+  if (!(v > 0.0f)) throw badValue(option, text, "must be > 0");
+  return v;
+}
+
 glm::vec3 parseVec3(const std::string& option, const std::string& text) {
   glm::vec3 v;
   size_t start = 0;
   for (int i = 0; i < 3; ++i) {
     size_t comma = text.find(',', start);
-    if ((i < 2) != (comma != std::string::npos))
-      throw Error(ErrorKind::InvalidArgument, fmt::format("{} {}: expected x,y,z", option, text));
-    v[i] = parseFloat(option, text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if ((i < 2) != (comma != std::string::npos)) throw badValue(option, text, "expected x,y,z");
+    std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      v[i] = parseFloat(option, part);
+    } catch (const Error& e) {
+      throw badValue(option, text, fmt::format("component {} ({}): {}", i + 1, part, std::string(e.what()).substr(option.size() + part.size() + 3)));
+    }
     start = comma + 1;
   }
   return v;
 }
-}  // namespace
 
-Camera parseCamera(const std::string& text) {
+Camera parseCamera(const std::string& option, const std::string& text) {
   // x,y,z:tx,ty,tz:fov
   size_t a = text.find(':'), b = text.find(':', a == std::string::npos ? 0 : a + 1);
-  if (a == std::string::npos || b == std::string::npos)
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--camera {}: expected x,y,z:tx,ty,tz:fov", text));
+  if (a == std::string::npos || b == std::string::npos) throw badValue(option, text, "expected x,y,z:tx,ty,tz:fov");
   Camera c;
-  c.position = parseVec3("--camera", text.substr(0, a));
-  c.target = parseVec3("--camera", text.substr(a + 1, b - a - 1));
-  c.fovYDegrees = parseFloat("--camera", text.substr(b + 1));
-  if (!(c.fovYDegrees > 0.5f && c.fovYDegrees < 179.0f))
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--camera {}: fov must be in (0.5, 179) degrees", text));
+  c.position = parseVec3(option, text.substr(0, a));
+  c.target = parseVec3(option, text.substr(a + 1, b - a - 1));
+  c.fovYDegrees = parseFloat(option, text.substr(b + 1));
+  if (!(c.fovYDegrees > 0.5f && c.fovYDegrees < 179.0f)) throw badValue(option, text, "fov must be in (0.5, 179) degrees");
   return c;
 }
 
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
+  ProceduralLightOptions& p = o.procedural;
+  auto given = [&o](const char* name) {
+    return [&o, name](auto parse) {
+      return [&o, name, parse](const std::string& text) {
+        o.proceduralOptionsGiven.push_back(name);
+        return parse(text);
+      };
+    };
+  };
   cmd.add_option("--scene", o.scenePath, "glTF 2.0 scene (.gltf or .glb); default: the built-in courtyard");
-  cmd.add_option("--lights", o.lightsText, "number of procedural point lights (0 .. 1048576)")->default_str("64");
-  cmd.add_option("--lights-file", o.lightsFile, "JSON light set (docs/lights-file.md) instead of procedural lights");
-  cmd.add_option("--seed", o.seed, "seed of the procedural lights' placement and colours")->default_str("1");
-  cmd.add_option("--radius", o.radiusText, "explicit range of every procedural light in metres (0: derived from attenuation)")
-      ->default_str("0");
-  cmd.add_option("--intensity", o.intensityText, "intensity of every procedural light (0: chosen from the count)")
-      ->default_str("0");
-  cmd.add_option("--attenuation", o.attenuationText, "A0,A1,A2 of att = 1/(A0 + A1 d + A2 d^2)")->default_str("0,1,0");
-  cmd.add_flag("--static-lights", o.staticLights, "do not animate the procedural lights");
-  cmd.add_option("--camera", o.cameraText, "camera as x,y,z:tx,ty,tz:fov (default: the scene's own or one framing it)");
+  addTyped(cmd, "--lights", p.count, given("--lights")([](const std::string& t) { return parseCount("--lights", t, kMaxLights); }),
+           "number of procedural point lights (0 .. 1048576)", "64");
+  cmd.add_option("--lights-file", o.lightsFile,
+                 "JSON light set (docs/lights-file.md) instead of procedural lights; the scene's own lights are kept");
+  addTyped(cmd, "--seed", p.seed,
+           given("--seed")([](const std::string& t) { return uint32_t(parseCount("--seed", t, 0xFFFFFFFFu)); }),
+           "seed of the procedural lights' placement and colours", "1");
+  addTyped(cmd, "--radius", p.radius, given("--radius")([](const std::string& t) { return parseNonNegative("--radius", t); }),
+           "explicit range of every procedural light in metres (0: derived from attenuation)", "0");
+  addTyped(cmd, "--intensity", p.intensity,
+           given("--intensity")([](const std::string& t) { return parseNonNegative("--intensity", t); }),
+           "intensity of every procedural light (0: chosen from the count)", "0");
+  addTyped(cmd, "--attenuation", p.attenuation, given("--attenuation")([](const std::string& t) {
+             glm::vec3 a = parseVec3("--attenuation", t);
+             if (a.x < 0 || a.y < 0 || a.z < 0 || (a.x == 0 && a.y == 0 && a.z == 0))
+               throw badValue("--attenuation", t, "A0, A1, A2 must be >= 0 and not all 0");
+             return a;
+           }),
+           "A0,A1,A2 of att = 1/(A0 + A1 d + A2 d^2)", "0,1,0");
+  cmd.add_flag_callback("--static-lights", [&p] { p.animate = false; },
+                        "do not animate the lights (procedural, or the file's motions)");
+  addTyped(cmd, "--camera", o.camera, [](const std::string& t) { return parseCamera("--camera", t); },
+           "camera as x,y,z:tx,ty,tz:fov (default: the scene's own or one framing it)", "");
   cmd.add_option("--device", o.device, "Vulkan device: index or part of the name (see 'unilight devices')");
   cmd.add_flag("--validation", o.validation, "enable the Khronos validation layer; any message fails the run (exit 3)");
   cmd.add_flag("-v,--verbose", o.verbose, "print memory use and per-pass details");
-}
-
-LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count) {
-  if (!o.lightsFile.empty()) {
-#ifdef UNILIGHT_HAVE_LOADERS
-    return loadLightsFile(o.lightsFile);
-#else
-    throw Error(ErrorKind::Unsupported, "--lights-file: this build has no light-file loader");
-#endif
-  }
-  ProceduralLightOptions p;
-  p.count = count;
-  p.seed = o.seed;
-  p.radius = parseFloat("--radius", o.radiusText);
-  if (p.radius < 0.0f) throw Error(ErrorKind::InvalidArgument, fmt::format("--radius {}: must be >= 0", o.radiusText));
-  p.intensity = parseFloat("--intensity", o.intensityText);
-  if (p.intensity < 0.0f)
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--intensity {}: must be >= 0", o.intensityText));
-  p.attenuation = parseVec3("--attenuation", o.attenuationText);
-  if (p.attenuation.x < 0 || p.attenuation.y < 0 || p.attenuation.z < 0 ||
-      (p.attenuation.x == 0 && p.attenuation.y == 0 && p.attenuation.z == 0))
-    throw Error(ErrorKind::InvalidArgument,
-                fmt::format("--attenuation {}: A0, A1, A2 must be >= 0 and not all 0", o.attenuationText));
-  p.animate = !o.staticLights;
-  LightSet lights = LightSet::procedural(p, scene.bounds.min, scene.bounds.max);
-  for (const PointLight& l : scene.lights.lights()) lights.add(l);
-  return lights;
 }
 
 std::vector<std::string> inputFiles(const SceneOptions& o) {
@@ -145,7 +168,46 @@ void writeOutputs(core::OutputSet& outputs, const std::vector<std::string>& path
   }
 }
 
+LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, float radius) {
+  std::vector<PointLight> lights;
+  if (!o.lightsFile.empty()) {
+#ifdef UNILIGHT_HAVE_LOADERS
+    LightSet file = loadLightsFile(o.lightsFile);
+    lights.assign(file.lights().begin(), file.lights().end());
+    if (!o.procedural.animate)
+      for (PointLight& l : lights) l.motion = {};
+#else
+    throw Error(ErrorKind::Unsupported, "--lights-file: this build has no light-file loader");
+#endif
+  } else {
+    ProceduralLightOptions p = o.procedural;
+    p.count = count;
+    p.radius = radius;
+    LightSet procedural = LightSet::procedural(p, scene.bounds.min, scene.bounds.max);
+    lights.assign(procedural.lights().begin(), procedural.lights().end());
+  }
+  lights.insert(lights.end(), scene.lights.lights().begin(), scene.lights.lights().end());
+  if (lights.size() > kMaxLights)
+    throw Error(ErrorKind::InvalidArgument, fmt::format("{} lights with the scene's own {}; at most {} are supported",
+                                                        lights.size(), scene.lights.size(), kMaxLights));
+  return LightSet(std::move(lights));
+}
+
+std::string describeLights(const SceneOptions& o, const Scene& scene, const LightSet& lights) {
+  const size_t own = scene.lights.size();
+  std::string first = !o.lightsFile.empty()
+                          ? fmt::format("{} from {}{}", lights.size() - own, o.lightsFile,
+                                        o.procedural.animate ? "" : " (motion off)")
+                          : fmt::format("{} procedural (seed {})", lights.size() - own, o.procedural.seed);
+  return own == 0 ? first : fmt::format("{} + {} from the scene", first, own);
+}
+
 LoadedScene loadScene(const SceneOptions& o) {
+  if (!o.lightsFile.empty() && !o.proceduralOptionsGiven.empty())
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("--lights-file {} cannot be combined with {}: the file gives every light's position, "
+                            "colour, intensity and range (docs/lights-file.md)",
+                            o.lightsFile, o.proceduralOptionsGiven.front()));
   LoadedScene s;
   if (o.scenePath.empty()) {
     s.scene = makeCourtyardScene();
@@ -160,12 +222,21 @@ LoadedScene loadScene(const SceneOptions& o) {
     throw Error(ErrorKind::Unsupported, "--scene: this build has no glTF loader");
 #endif
   }
-  uint64_t count = parseCount("--lights", o.lightsText, kMaxLights);
-  s.lights = makeLights(o, s.scene, count);
-  s.camera = !o.cameraText.empty() ? parseCamera(o.cameraText)
-             : s.scene.camera     ? *s.scene.camera
-                                  : frameBounds(s.scene.bounds);
+  s.lights = makeLights(o, s.scene, o.procedural.count, o.procedural.radius);
+  s.lightsDescription = describeLights(o, s.scene, s.lights);
+  s.camera = o.camera ? *o.camera : s.scene.camera ? *s.scene.camera : frameBounds(s.scene.bounds);
   return s;
+}
+
+Engine openEngine(const SceneOptions& o) {
+  try {
+    return Engine(EngineOptions{o.device, o.validation});
+  } catch (const Error& e) {
+    // The library's Unsupported here is the installation's fault (no validation layer, no
+    // driver, a device without a needed feature), not the user's input.
+    if (e.kind() == ErrorKind::Unsupported) throw RuntimeFailure(e.what());
+    throw;
+  }
 }
 
 Summary summarize(std::vector<double> v) {

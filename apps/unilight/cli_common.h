@@ -1,10 +1,16 @@
-// Pieces the CLI's subcommands share: strict parsing of user values, exit codes, the scene and
-// light options, and the timing summary.
+// Pieces the CLI's subcommands share: strict parsing of user values into typed options, exit
+// codes, the scene and light options, outputs, and the timing summary.
+//
+// Every option is parsed once, while CLI11 reads the command line, into the type its users need
+// (uint64_t, float, glm::vec3, Camera, ViewMode); a bad value throws Error(InvalidArgument)
+// naming the option and the value, and nothing downstream parses text again.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,8 +20,9 @@
 
 namespace unilight::cli {
 
-// Exit codes: 0 success, 1 a runtime failure (Vulkan), 2 bad input (a value, a file, a request
-// that does not fit the device), 3 validation-layer messages were reported.
+// Exit codes: 0 success, 1 a runtime failure (Vulkan, a write that fails, a missing validation
+// layer), 2 bad input (a value, a file, a request that does not fit the device), 3 validation-layer
+// messages were reported.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
@@ -30,25 +37,41 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-uint64_t parseCount(const std::string& option, const std::string& text, uint64_t max);
-void parseSize(const std::string& text, uint32_t* width, uint32_t* height);
-float parseFloat(const std::string& option, const std::string& text);
-Camera parseCamera(const std::string& text);
+// ---- values ------------------------------------------------------------------------------------
 
-// Options that select a scene, its lights and the device, shared by render and bench.
+uint64_t parseCount(const std::string& option, const std::string& text, uint64_t max);
+std::pair<uint32_t, uint32_t> parseSize(const std::string& option, const std::string& text);
+// A finite float; "1e-40" (below float's normal range) and "1e39" are refused as such.
+float parseFloat(const std::string& option, const std::string& text);
+float parseNonNegative(const std::string& option, const std::string& text);  // >= 0
+float parsePositive(const std::string& option, const std::string& text);     // > 0
+glm::vec3 parseVec3(const std::string& option, const std::string& text);
+Camera parseCamera(const std::string& option, const std::string& text);
+std::vector<std::string> splitList(const std::string& text);
+
+// Binds a typed option: CLI11 hands the text to parse (which throws Error naming the option).
+template <typename T, typename Parse>
+CLI::Option* addTyped(CLI::App& cmd, const std::string& names, T& target, Parse parse, const std::string& help,
+                      const std::string& defaultText) {
+  CLI::Option* option = cmd.add_option_function<std::string>(
+      names, [&target, parse](const std::string& text) { target = parse(text); }, help);
+  if (!defaultText.empty()) option->default_str(defaultText);
+  return option;
+}
+
+// ---- the scene and its lights, shared by render and bench ---------------------------------------
+
 struct SceneOptions {
-  std::string scenePath;        // empty: the built-in courtyard
-  std::string lightsFile;
-  std::string lightsText = "64";
-  std::string radiusText = "0";
-  std::string intensityText = "0";
-  std::string attenuationText = "0,1,0";
-  std::string cameraText;
-  uint32_t seed = 1;
-  bool staticLights = false;
+  std::string scenePath;                // empty: the built-in courtyard
+  std::string lightsFile;               // the lights instead of the procedural ones
+  ProceduralLightOptions procedural;    // count, seed, radius, intensity, attenuation, animate
+  std::optional<Camera> camera;         // default: the scene's own, or one framing it
   std::string device;
   bool validation = false;
   bool verbose = false;
+  // Options that shape the procedural lights, by name, when given on the command line: a
+  // lights file cannot be combined with them.
+  std::vector<std::string> proceduralOptionsGiven;
 };
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
 
@@ -59,22 +82,38 @@ struct LoadedScene {
   Scene scene;
   LightSet lights;
   Camera camera;
+  std::string lightsDescription;  // what the lights are, for the banner
 };
 LoadedScene loadScene(const SceneOptions& o);
-// Lights for a scene: the procedural set of --lights/--seed/--radius, or the file's.
-LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count);
 
-struct Summary {
-  double median = 0, min = 0, max = 0;
-};
-Summary summarize(std::vector<double> values);
+// The lights of a run: the file's (--lights-file), or the procedural set of `count` lights of
+// `radius` (the rest from o.procedural), and in both cases the scene's own lights after them.
+LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, float radius);
+// "64 procedural (seed 1) + 2 from the scene", "12 from lights.json", ...
+std::string describeLights(const SceneOptions& o, const Scene& scene, const LightSet& lights);
+
+// The engine for a run. A missing validation layer, driver or device feature is a runtime
+// failure (exit 1), not bad input.
+Engine openEngine(const SceneOptions& o);
+
+// ---- outputs -------------------------------------------------------------------------------------
 
 // Writes files[i] to paths[i] through `outputs`, all or none; a failure is a RuntimeFailure
 // naming the file.
 void writeOutputs(core::OutputSet& outputs, const std::vector<std::string>& paths,
                   const std::vector<std::vector<uint8_t>>& files);
 
-int runCompare(const std::string& a, const std::string& b, int tolerance, const std::string& diffPath);
+struct Summary {
+  double median = 0, min = 0, max = 0;
+};
+Summary summarize(std::vector<double> values);
+
+struct CompareOptions {
+  std::string a, b, diff;
+  int tolerance = 2;
+};
+void addCompareCommand(CLI::App& app, CompareOptions& o);
+int runCompare(const CompareOptions& o);
 
 // Prints validation messages; returns true if there were any.
 bool reportValidation(const Engine& engine);

@@ -70,7 +70,18 @@ Image loadPng(const std::string& path) {
   return img;
 }
 
-int runCompare(const std::string& a, const std::string& b, int tolerance, const std::string& diffPath) {
+void addCompareCommand(CLI::App& app, CompareOptions& o) {
+  CLI::App* cmd = app.add_subcommand("compare", "compare two PNGs channel by channel");
+  cmd->add_option("a", o.a, "first PNG")->required();
+  cmd->add_option("b", o.b, "second PNG")->required();
+  addTyped(*cmd, "--tolerance", o.tolerance, [](const std::string& t) { return int(parseCount("--tolerance", t, 255)); },
+           "largest allowed difference per channel (0..255)", "2");
+  cmd->add_option("--diff", o.diff, "write |a - b| x 16 as a PNG");
+}
+
+int runCompare(const CompareOptions& o) {
+  const std::string &a = o.a, &b = o.b, &diffPath = o.diff;
+  const int tolerance = o.tolerance;
   core::OutputSet outputs("--diff", {a, b});
   if (!diffPath.empty()) outputs.check(diffPath);
   Image ia = loadPng(a), ib = loadPng(b);

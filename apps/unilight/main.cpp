@@ -1,14 +1,21 @@
-// unilight: the command-line client of the unilight library (render, bench, devices).
+// unilight: the command-line client of the unilight library (render, bench, compare, devices).
 #include <iostream>
 
 #include <fmt/format.h>
 
+#include "bench_command.h"
 #include "cli_common.h"
 #include "core/loaders/loader_util.h"
-#include "bench_command.h"
 #include "render_command.h"
 
 using namespace unilight;
+
+namespace {
+int fail(const std::string& message, int code) {
+  std::cerr << "unilight: error: " << loaders::printableText(message) << "\n";
+  return code;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"unilight: per-pixel lighting of a scene by any number of dynamic point lights, on Vulkan"};
@@ -19,20 +26,16 @@ int main(int argc, char** argv) {
   cli::BenchOptions bench;
   cli::addBenchCommand(app, bench);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
-  CLI::App* compare = app.add_subcommand("compare", "compare two PNGs channel by channel");
-  std::string compareA, compareB, compareDiff, compareTolerance = "2";
-  compare->add_option("a", compareA, "first PNG")->required();
-  compare->add_option("b", compareB, "second PNG")->required();
-  compare->add_option("--tolerance", compareTolerance, "largest allowed difference per channel (of 255)")
-      ->default_str("2");
-  compare->add_option("--diff", compareDiff, "write |a - b| x 16 as a PNG");
+  cli::CompareOptions compare;
+  cli::addCompareCommand(app, compare);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : cli::kExitBadInput;
-  }
-  try {
+    // Options are parsed into their types while CLI11 reads them: a bad value throws Error here.
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      int code = app.exit(e);
+      return code == 0 ? 0 : cli::kExitBadInput;
+    }
     if (devices->parsed()) {
       for (const DeviceInfo& d : Engine::enumerateDevices())
         std::cout << fmt::format("{}: {} ({}, {}, Vulkan {}, {} MiB device-local, timestamps: {})\n", d.index,
@@ -42,18 +45,13 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
     if (app.got_subcommand("bench")) return cli::runBench(bench);
-    if (compare->parsed())
-      return cli::runCompare(compareA, compareB, int(cli::parseCount("--tolerance", compareTolerance, 255)),
-                             compareDiff);
+    if (app.got_subcommand("compare")) return cli::runCompare(compare);
   } catch (const cli::RuntimeFailure& e) {
-    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
-    return cli::kExitFailure;
+    return fail(e.what(), cli::kExitFailure);
   } catch (const Error& e) {
-    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
-    return cli::exitCodeFor(e);
+    return fail(e.what(), cli::exitCodeFor(e));
   } catch (const std::exception& e) {
-    std::cerr << "unilight: error: " << loaders::printableText(e.what()) << "\n";
-    return cli::kExitFailure;
+    return fail(e.what(), cli::kExitFailure);
   }
   return 0;
 }

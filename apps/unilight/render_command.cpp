@@ -26,50 +26,81 @@ std::string withSuffix(const std::string& path, const std::string& suffix) {
 
 }  // namespace
 
+namespace {
+
+std::string checkedTechnique(const std::string& text) {
+  auto names = techniqueNames();
+  if (text == "auto" || text == "all" || std::find(names.begin(), names.end(), text) != names.end()) return text;
+  std::string known = "auto, all";
+  for (const auto& n : names) known += ", " + n;
+  throw Error(ErrorKind::InvalidArgument, fmt::format("--technique {}: unknown technique (known: {})", text, known));
+}
+
+}  // namespace
+
 void addRenderCommand(CLI::App& app, RenderOptions& o) {
   CLI::App* cmd = app.add_subcommand("render", "render the scene and write the last frame as PNG");
   std::string names = "auto|all";
   for (const auto& n : techniqueNames()) names += "|" + n;
-  cmd->add_option("-t,--technique", o.technique, "technique: " + names)->default_str(o.technique);
-  cmd->add_option("--size", o.sizeText, "image size WIDTHxHEIGHT")->default_str(o.sizeText);
-  cmd->add_option("--frames", o.framesText, "frames to render (lights move every frame)")->default_str(o.framesText);
+  addTyped(*cmd, "-t,--technique", o.technique, checkedTechnique, "technique: " + names, o.technique);
+  cmd->add_option_function<std::string>(
+         "--size", [&o](const std::string& t) { std::tie(o.width, o.height) = parseSize("--size", t); },
+         "image size WIDTHxHEIGHT")
+      ->default_str("1280x720");
+  addTyped(*cmd, "--frames", o.frames, [](const std::string& t) {
+    uint64_t frames = parseCount("--frames", t, 100000);
+    if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
+    return frames;
+  }, "frames to render (lights move every frame)", "10");
   cmd->add_option("-o,--out", o.out, "output PNG (with --technique all: the sheet; one PNG per technique beside it)")
       ->default_str(o.out);
-  cmd->add_option("--view", o.view, "lit | light-count (heat map of lights evaluated per pixel)")->default_str("lit");
+  addTyped(*cmd, "--view", o.view, [](const std::string& t) {
+    if (t == "lit") return ViewMode::Lit;
+    if (t == "light-count") return ViewMode::LightCount;
+    throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", t));
+  }, "lit | light-count (heat map of lights evaluated per pixel)", "lit");
   cmd->add_flag("--specular", o.specular, "add Blinn-Phong specular (off by default, as in the article)");
-  cmd->add_option("--ambient", o.ambientText, "ambient term added to every surface")->default_str("0");
-  cmd->add_option("--exposure", o.exposureText, "exposure applied before display encoding")->default_str("1");
-  cmd->add_option("--lights-per-pass", o.lightsPerPass, "normalmap: K lights per pass (1..8)")->default_str("4");
+  addTyped(*cmd, "--ambient", o.ambient, [](const std::string& t) { return parseNonNegative("--ambient", t); },
+           "ambient term added to every surface (>= 0)", "0");
+  addTyped(*cmd, "--exposure", o.exposure, [](const std::string& t) { return parsePositive("--exposure", t); },
+           "exposure applied before display encoding (> 0)", "1");
+  addTyped(*cmd, "--lights-per-pass", o.lightsPerPass,
+           [](const std::string& t) { return uint32_t(parseCount("--lights-per-pass", t, 0xFFFFFFFFu)); },
+           "normalmap: K lights per pass (1..8)", "4");
   addSceneOptions(*cmd, o.scene);
 }
 
+namespace {
+
+// A renderer, or an error that says which option asked too much of the device.
+std::unique_ptr<Renderer> createRenderer(Engine& engine, const Scene& scene, const RendererOptions& ro) {
+  try {
+    return engine.createRenderer(scene, ro);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::OutOfMemory) throw;
+    throw Error(ErrorKind::OutOfMemory, fmt::format("--size {}x{}: too large for this device: {}", ro.width, ro.height,
+                                                    e.what()));
+  }
+}
+
+}  // namespace
+
 int runRender(const RenderOptions& o) {
   RendererOptions ro;
-  parseSize(o.sizeText, &ro.width, &ro.height);
-  const uint64_t frames = parseCount("--frames", o.framesText, 100000);
-  if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
+  ro.width = o.width;
+  ro.height = o.height;
+  const uint64_t frames = o.frames;
   ro.specular = o.specular;
-  ro.ambient = parseFloat("--ambient", o.ambientText);
-  ro.exposure = parseFloat("--exposure", o.exposureText);
+  ro.ambient = o.ambient;
+  ro.exposure = o.exposure;
   ro.lightsPerPass = o.lightsPerPass;
-  if (o.view == "light-count") ro.view = ViewMode::LightCount;
-  else if (o.view != "lit")
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", o.view));
+  ro.view = o.view;
 
   std::vector<std::string> techniques;
   if (o.technique == "all") {
     for (const auto& n : techniqueNames())
       if (ro.view == ViewMode::Lit || techniqueIsCulled(n)) techniques.push_back(n);
-  } else if (o.technique == "auto") {
-    techniques.push_back("auto");
   } else {
-    auto names = techniqueNames();
-    if (std::find(names.begin(), names.end(), o.technique) == names.end()) {
-      std::string known = "auto, all";
-      for (const auto& n : names) known += ", " + n;
-      throw Error(ErrorKind::InvalidArgument,
-                  fmt::format("--technique {}: unknown technique (known: {})", o.technique, known));
-    }
     techniques.push_back(o.technique);
   }
   if (o.out.empty()) throw Error(ErrorKind::InvalidArgument, "--out: empty path");
@@ -83,12 +114,13 @@ int runRender(const RenderOptions& o) {
   for (const std::string& path : outPaths) outputs.check(path);
 
   LoadedScene loaded = loadScene(o.scene);
-  Engine engine(EngineOptions{o.scene.device, o.scene.validation});
+  Engine engine = openEngine(o.scene);
   const DeviceInfo& dev = engine.device();
   std::cout << fmt::format("device: {} ({}, {}, Vulkan {})\n", dev.name, dev.type, dev.driver, dev.apiVersion);
   std::cout << fmt::format("scene: {} ({} triangles, {} draws), {} lights, {}x{}, {} frames\n",
                            loaded.scene.name, loaded.scene.indices.size() / 3, loaded.scene.draws.size(),
                            loaded.lights.size(), ro.width, ro.height, frames);
+  std::cout << fmt::format("lights: {}\n", loaded.lightsDescription);
 
   std::vector<Image> images;
   std::vector<std::string> labels;
@@ -100,14 +132,14 @@ int runRender(const RenderOptions& o) {
     ro.technique = name;
     std::unique_ptr<Renderer> renderer;
     try {
-      renderer = engine.createRenderer(loaded.scene, ro);
+      renderer = createRenderer(engine, loaded.scene, ro);
     } catch (const Error& e) {
       // auto's pick may not take this scene or device (visibility: at most 24 textures;
       // visibility-compute: 64-bit atomics): fall back.
       if (o.technique != "auto" || e.kind() != ErrorKind::Unsupported) throw;
       std::cout << fmt::format("--technique auto: {} cannot take this scene ({}); using deferred\n", name, e.what());
       ro.technique = name = "deferred";
-      renderer = engine.createRenderer(loaded.scene, ro);
+      renderer = createRenderer(engine, loaded.scene, ro);
     }
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs, detailMs;

@@ -6,16 +6,17 @@
 
 namespace unilight::cli {
 
+// `unilight render`, parsed and checked (see cli_common.h).
 struct RenderOptions {
   SceneOptions scene;
-  std::string technique = "auto";
-  std::string sizeText = "1280x720";
-  std::string framesText = "10";
+  std::string technique = "auto";  // auto, all, or a technique name
+  uint32_t width = 1280, height = 720;
+  uint64_t frames = 10;
   std::string out = "out/unilight.png";
-  std::string view = "lit";
+  ViewMode view = ViewMode::Lit;
   bool specular = false;
-  std::string ambientText = "0";
-  std::string exposureText = "1";
+  float ambient = 0.0f;
+  float exposure = 1.0f;
   uint32_t lightsPerPass = 4;
 };
 
