@@ -59,6 +59,22 @@ TEST(HostileGltf, TextureNamingAMissingSamplerIsRefused) {
   EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "good")));
 }
 
+// ---- scenes too large for a float camera ----------------------------------------------------------
+
+TEST(HostileGltf, SceneBoundsBeyondWhatAFloatCameraSurvivesAreRefused) {
+  TempDir dir;
+  for (double scale : {1e30, 1e20}) {
+    SCOPED_TRACE(scale);
+    GltfBuilder b = GltfBuilder::triangle();
+    b.json["nodes"][0]["scale"] = {scale, scale, scale};
+    std::string path = b.writeGltf(dir, "huge");
+    EXPECT_UNILIGHT_ERROR(loadGltfScene(path), kInvalid, {path, "bounds", "1e+18"});
+  }
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["nodes"][0]["scale"] = {1e15, 1e15, 1e15};
+  EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "large")));
+}
+
 // ---- 5. the check-then-open race ------------------------------------------------------------------
 
 // While scenes load, another thread swaps the scene's buffer between a file inside the folder

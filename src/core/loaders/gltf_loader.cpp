@@ -798,6 +798,19 @@ std::string sceneNameOf(const std::string& fileName) {
   return stem.empty() ? fileName : stem;
 }
 
+// Coordinates a float camera survives: the automatic camera and the renderer square distances
+// (1e18^2 = 1e36 < FLT_MAX = 3.4e38), and procedural lights are placed inside the bounds.
+constexpr float kMaxSceneCoordinate = 1e18f;
+
+void checkSceneExtent(const Aabb& bounds, const std::string& what, const std::string& fileName) {
+  for (int c = 0; c < 3; ++c)
+    if (!(std::fabs(bounds.min[c]) <= kMaxSceneCoordinate && std::fabs(bounds.max[c]) <= kMaxSceneCoordinate))
+      failFile(fileName, fmt::format("{} ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g}) reach beyond +-{:g}, more than a "
+                                     "float camera and its lighting survive; scale the scene down",
+                                     what, bounds.min.x, bounds.min.y, bounds.min.z, bounds.max.x, bounds.max.y,
+                                     bounds.max.z, kMaxSceneCoordinate));
+}
+
 Scene buildScene(const tinygltf::Model& model, const std::string& fileName, const GltfLoadOptions& options,
                  Warnings& warnings) {
   checkAssetAndExtensions(model, fileName);
@@ -858,8 +871,13 @@ Scene buildScene(const tinygltf::Model& model, const std::string& fileName, cons
     slots.triangles[slot] = {};
   }
   for (const DrawChunk& draw : scene.draws) scene.bounds.extend(draw.bounds);
+  checkSceneExtent(scene.bounds, "the scene's bounds", fileName);
   scene.camera = firstPerspectiveCamera(model, nodes, scene.bounds, fileName, warnings);
   scene.lights = punctualLights(model, nodes, fileName, warnings);
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const glm::vec3 p = scene.lights[i].position;
+    checkSceneExtent(Aabb{p, p}, fmt::format("point light {}", i), fileName);
+  }
   return scene;
 }
 
