@@ -464,14 +464,7 @@ TEST(GltfMalformed, ExternalUriFromMemoryWithoutAFolder) {
 
 // ---- textures ------------------------------------------------------------------------------------
 
-GltfBuilder texturedTriangle(const std::string& imageUri) {
-  GltfBuilder b = GltfBuilder::triangle();
-  b.json["images"] = {{{"uri", imageUri}}};
-  b.json["textures"] = {{{"source", 0}}};
-  b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  b.json["meshes"][0]["primitives"][0]["material"] = 0;
-  return b;
-}
+using testing::texturedTriangle;
 
 TEST(GltfMalformed, MissingTexture) {
   TempDir dir;

@@ -21,14 +21,7 @@ using testing::GltfBuilder;
 using testing::TempDir;
 constexpr ErrorKind kInvalid = ErrorKind::InvalidFile;
 
-GltfBuilder texturedTriangle(const std::string& imageUri) {
-  GltfBuilder b = GltfBuilder::triangle();
-  b.json["images"] = {{{"uri", imageUri}}};
-  b.json["textures"] = {{{"source", 0}}};
-  b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  b.json["meshes"][0]["primitives"][0]["material"] = 0;
-  return b;
-}
+using testing::texturedTriangle;
 
 // ---- too lenient ---------------------------------------------------------------------------------
 

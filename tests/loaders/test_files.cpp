@@ -115,6 +115,15 @@ GltfBuilder GltfBuilder::triangle() {
   return b;
 }
 
+GltfBuilder texturedTriangle(const std::string& imageUri) {
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["images"] = {{{"uri", imageUri}}};
+  b.json["textures"] = {{{"source", 0}}};
+  b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  b.json["meshes"][0]["primitives"][0]["material"] = 0;
+  return b;
+}
+
 std::string GltfBuilder::gltfText(const std::string& binName) const {
   nlohmann::json out = json;
   out["buffers"][0]["uri"] = binName.empty() ? "data:application/octet-stream;base64," + base64(bin) : binName;

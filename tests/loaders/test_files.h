@@ -58,6 +58,9 @@ struct GltfBuilder {
   std::string writeGlb(const TempDir& dir, const std::string& name = "scene") const;
 };
 
+// The triangle with material 0 whose base colour texture is one image at imageUri.
+GltfBuilder texturedTriangle(const std::string& imageUri);
+
 // A GLB container around arbitrary JSON text and BIN bytes (padded as the spec requires).
 std::vector<uint8_t> makeGlb(const std::string& json, std::span<const uint8_t> bin);
 
