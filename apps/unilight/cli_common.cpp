@@ -46,18 +46,28 @@ std::pair<uint32_t, uint32_t> parseSize(const std::string& option, const std::st
   return {uint32_t(w), uint32_t(h)};
 }
 
-float parseFloat(const std::string& option, const std::string& text) {
+namespace {
+// Why text is not a usable float (an empty string if it is); the value goes to *out.
+std::string floatProblem(const std::string& text, float* out) {
   char* end = nullptr;
   errno = 0;
-  float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) throw badValue(option, text, "expected a number");
+  *out = std::strtof(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return "expected a number";
   if (errno == ERANGE) {  // strtof's overflow is infinite, its underflow denormal or 0
-    if (std::fabs(v) < 1.0f)
-      throw badValue(option, text, fmt::format("too close to 0 for a float (the smallest normal float is {:g})",
-                                               std::numeric_limits<float>::min()));
-    throw badValue(option, text, fmt::format("too large for a float (at most {:g})", std::numeric_limits<float>::max()));
+    if (std::fabs(*out) < 1.0f)
+      return fmt::format("too close to 0 for a float (the smallest normal float is {:g})",
+                         std::numeric_limits<float>::min());
+    return fmt::format("too large for a float (at most {:g})", std::numeric_limits<float>::max());
   }
-  if (!std::isfinite(v)) throw badValue(option, text, "must be finite");
+  if (!std::isfinite(*out)) return "must be finite";
+  return {};
+}
+}  // namespace
+
+float parseFloat(const std::string& option, const std::string& text) {
+  float v = 0.0f;
+  std::string problem = floatProblem(text, &v);
+  if (!problem.empty()) throw badValue(option, text, problem);
   return v;
 }
 
@@ -80,11 +90,8 @@ glm::vec3 parseVec3(const std::string& option, const std::string& text) {
     size_t comma = text.find(',', start);
     if ((i < 2) != (comma != std::string::npos)) throw badValue(option, text, "expected x,y,z");
     std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    try {
-      v[i] = parseFloat(option, part);
-    } catch (const Error& e) {
-      throw badValue(option, text, fmt::format("component {} ({}): {}", i + 1, part, std::string(e.what()).substr(option.size() + part.size() + 3)));
-    }
+    std::string problem = floatProblem(part, &v[i]);
+    if (!problem.empty()) throw badValue(option, text, fmt::format("component {} ({}): {}", i + 1, part, problem));
     start = comma + 1;
   }
   return v;

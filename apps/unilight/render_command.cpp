@@ -24,16 +24,23 @@ std::string withSuffix(const std::string& path, const std::string& suffix) {
   return (p.parent_path() / (p.stem().string() + "-" + suffix + p.extension().string())).string();
 }
 
-}  // namespace
-
-namespace {
-
 std::string checkedTechnique(const std::string& text) {
   auto names = techniqueNames();
   if (text == "auto" || text == "all" || std::find(names.begin(), names.end(), text) != names.end()) return text;
   std::string known = "auto, all";
   for (const auto& n : names) known += ", " + n;
   throw Error(ErrorKind::InvalidArgument, fmt::format("--technique {}: unknown technique (known: {})", text, known));
+}
+
+// A renderer, or an error that says which option asked too much of the device.
+std::unique_ptr<Renderer> createRenderer(Engine& engine, const Scene& scene, const RendererOptions& ro) {
+  try {
+    return engine.createRenderer(scene, ro);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::OutOfMemory) throw;
+    throw Error(ErrorKind::OutOfMemory, fmt::format("--size {}x{}: too large for this device: {}", ro.width,
+                                                    ro.height, e.what()));
+  }
 }
 
 }  // namespace
@@ -69,21 +76,6 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
            "normalmap: K lights per pass (1..8)", "4");
   addSceneOptions(*cmd, o.scene);
 }
-
-namespace {
-
-// A renderer, or an error that says which option asked too much of the device.
-std::unique_ptr<Renderer> createRenderer(Engine& engine, const Scene& scene, const RendererOptions& ro) {
-  try {
-    return engine.createRenderer(scene, ro);
-  } catch (const Error& e) {
-    if (e.kind() != ErrorKind::OutOfMemory) throw;
-    throw Error(ErrorKind::OutOfMemory, fmt::format("--size {}x{}: too large for this device: {}", ro.width, ro.height,
-                                                    e.what()));
-  }
-}
-
-}  // namespace
 
 int runRender(const RenderOptions& o) {
   RendererOptions ro;
