@@ -47,8 +47,6 @@ std::vector<uint8_t> readRegularFile(const std::string& path) {
   return bytes;
 }
 
-}  // namespace
-
 Image loadPng(const std::string& path) {
   std::vector<uint8_t> bytes = readRegularFile(path);
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -69,6 +67,8 @@ Image loadPng(const std::string& path) {
   img.rgba.assign(data.get(), data.get() + size_t(w) * h * 4);
   return img;
 }
+
+}  // namespace
 
 void addCompareCommand(CLI::App& app, CompareOptions& o) {
   CLI::App* cmd = app.add_subcommand("compare", "compare two PNGs channel by channel");

@@ -194,7 +194,9 @@ void OutputSet::add(const std::string& path, const std::vector<uint8_t>& bytes) 
     installHandlerOnce();
     // mkstemp: O_EXCL with a fresh name, never an existing entry or a link.
     fd = ::mkstemp(staged.temporary.data());
-    if (fd >= 0) staged.slot = registerLive(staged.temporary);
+    // Absolute, so the handler finds it whatever the working directory is by then.
+    std::error_code ec;
+    if (fd >= 0) staged.slot = registerLive(fs::absolute(staged.temporary, ec).string());
   }
   if (fd < 0) fail(fmt::format("cannot create a temporary file in its folder: {}", std::strerror(errno)));
   staged_.push_back(staged);
