@@ -2,6 +2,8 @@
 // never writes over its own input, names the option when a target cannot be used (exit 2),
 // reports a failed write as a runtime failure (exit 1) and leaves either every output or none,
 // and no temporary, behind.
+#include <sched.h>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -240,6 +242,27 @@ TEST(HostileOutput, AFailedWriteIsARuntimeFailureAndLeavesNothing) {
   EXPECT_EQ(r.exitCode, kExitFailure) << r.err;
   EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   EXPECT_TRUE(listDirectory(dir.path()).empty()) << "left behind: " << joined(listDirectory(dir.path()));
+}
+
+// A real full disk: a 4 KiB tmpfs, mounted in a mount namespace of this test process only (the
+// CLI it starts inherits it). Needs root; skipped elsewhere.
+TEST(HostileOutput, AFullDiskIsARuntimeFailureAndLeavesNothing) {
+  if (::geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
+  if (::unshare(CLONE_NEWNS) != 0 || ::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0)
+    GTEST_SKIP() << "no private mount namespace here";
+  ScratchDir dir;
+  const fs::path disk = dir / "disk";
+  fs::create_directory(disk);
+  if (::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=4k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const fs::path out = disk / "frame.png";
+  const CliResult r = runCli({"render", "--size", "128x96", "--frames", "1", "--lights", "8", "--technique",
+                              "unified", "--out", out.string()});
+  const std::vector<std::string> left = listDirectory(disk);
+  ::umount(disk.c_str());
+  EXPECT_EQ(r.exitCode, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_TRUE(left.empty()) << "left behind: " << joined(left);
 }
 
 // ---- smaller ones: messages that name the value, exit codes, the lights file --------------------
