@@ -1,9 +1,12 @@
 // The lights file: {"lights": [{"position": [x, y, z], ...}, ...]}, documented in
 // docs/lights-file.md. Strict: unknown keys and wrong types are errors, so a typo ("colour") is
-// reported rather than silently left at its default.
+// reported rather than silently left at its default. Streamed (LightsSax below): memory follows
+// the lights kept, not the size of the JSON.
 #include <array>
 #include <initializer_list>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -141,9 +144,7 @@ class LightsSax : public nlohmann::json_sax<Json> {
   }
 
  private:
-  enum class State { Top, TopObject, LightsValue, LightsArray, InLight, AfterLights, Done };
-
-  static const char* typeName(const Json& v) { return typeOf(v); }
+  enum class State { Top, TopObject, LightsValue, LightsArray, InLight, Done };
 
   // A light (or whatever stands where one should) begins: index checked against the limit.
   void beginLight() {
@@ -185,9 +186,9 @@ class LightsSax : public nlohmann::json_sax<Json> {
   bool value(Json v) {
     switch (state_) {
       case State::Top:
-        failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeName(v)));
+        failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeOf(v)));
       case State::LightsValue:
-        failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeName(v)));
+        failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeOf(v)));
       case State::LightsArray:
         beginLight();
         place(std::move(v));
@@ -205,12 +206,12 @@ class LightsSax : public nlohmann::json_sax<Json> {
     switch (state_) {
       case State::Top:
         if (!container.is_object())
-          failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeName(container)));
+          failFile(path_, fmt::format("expected a JSON object at the top, got {}", typeOf(container)));
         state_ = State::TopObject;
         return true;
       case State::LightsValue:
         if (!container.is_array())
-          failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeName(container)));
+          failFile(path_, fmt::format("\"lights\": expected an array, got {}", typeOf(container)));
         state_ = State::LightsArray;
         return true;
       case State::LightsArray:
