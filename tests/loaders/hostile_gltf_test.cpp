@@ -21,14 +21,7 @@ using testing::GltfBuilder;
 using testing::TempDir;
 constexpr ErrorKind kInvalid = ErrorKind::InvalidFile;
 
-GltfBuilder texturedTriangle(const std::string& imageUri) {
-  GltfBuilder b = GltfBuilder::triangle();
-  b.json["images"] = {{{"uri", imageUri}}};
-  b.json["textures"] = {{{"source", 0}}};
-  b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  b.json["meshes"][0]["primitives"][0]["material"] = 0;
-  return b;
-}
+using testing::texturedTriangle;
 
 // ---- too lenient ---------------------------------------------------------------------------------
 
@@ -57,6 +50,22 @@ TEST(HostileGltf, TextureNamingAMissingSamplerIsRefused) {
   b.json["samplers"] = {nlohmann::json::object()};
   b.json["textures"][0]["sampler"] = 0;
   EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "good")));
+}
+
+// ---- scenes too large for a float camera ----------------------------------------------------------
+
+TEST(HostileGltf, SceneBoundsBeyondWhatAFloatCameraSurvivesAreRefused) {
+  TempDir dir;
+  for (double scale : {1e30, 1e20}) {
+    SCOPED_TRACE(scale);
+    GltfBuilder b = GltfBuilder::triangle();
+    b.json["nodes"][0]["scale"] = {scale, scale, scale};
+    std::string path = b.writeGltf(dir, "huge");
+    EXPECT_UNILIGHT_ERROR(loadGltfScene(path), kInvalid, {path, "bounds", "1e+18"});
+  }
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["nodes"][0]["scale"] = {1e15, 1e15, 1e15};
+  EXPECT_NO_THROW(loadGltfScene(b.writeGltf(dir, "large")));
 }
 
 // ---- 5. the check-then-open race ------------------------------------------------------------------
