@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "core/image_ops.h"
+#include "core/output_file.h"
 
 namespace unilight::cli {
 namespace {
@@ -24,72 +24,108 @@ std::string withSuffix(const std::string& path, const std::string& suffix) {
   return (p.parent_path() / (p.stem().string() + "-" + suffix + p.extension().string())).string();
 }
 
+std::string checkedTechnique(const std::string& text) {
+  auto names = techniqueNames();
+  if (text == "auto" || text == "all" || std::find(names.begin(), names.end(), text) != names.end()) return text;
+  std::string known = "auto, all";
+  for (const auto& n : names) known += ", " + n;
+  throw Error(ErrorKind::InvalidArgument, fmt::format("--technique {}: unknown technique (known: {})", text, known));
+}
+
+// A renderer, or an error that says which option asked too much of the device.
+std::unique_ptr<Renderer> createRenderer(Engine& engine, const Scene& scene, const RendererOptions& ro) {
+  try {
+    return engine.createRenderer(scene, ro);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::OutOfMemory) throw;
+    throw Error(ErrorKind::OutOfMemory, fmt::format("--size {}x{}: too large for this device: {}", ro.width,
+                                                    ro.height, e.what()));
+  }
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, RenderOptions& o) {
   CLI::App* cmd = app.add_subcommand("render", "render the scene and write the last frame as PNG");
   std::string names = "auto|all";
-  for (Technique t : allTechniques()) names += "|" + std::string(techniqueName(t));
-  cmd->add_option("-t,--technique", o.technique, "technique: " + names)->default_str(o.technique);
-  cmd->add_option("--size", o.sizeText, "image size WIDTHxHEIGHT")->default_str(o.sizeText);
-  cmd->add_option("--frames", o.framesText, "frames to render (lights move every frame)")->default_str(o.framesText);
+  for (const auto& n : techniqueNames()) names += "|" + n;
+  addTyped(*cmd, "-t,--technique", o.technique, checkedTechnique, "technique: " + names, o.technique);
+  cmd->add_option_function<std::string>(
+         "--size", [&o](const std::string& t) { std::tie(o.width, o.height) = parseSize("--size", t); },
+         "image size WIDTHxHEIGHT")
+      ->default_str("1280x720");
+  addTyped(*cmd, "--frames", o.frames, [](const std::string& t) {
+    uint64_t frames = parseCount("--frames", t, 100000);
+    if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
+    return frames;
+  }, "frames to render (lights move every frame)", "10");
   cmd->add_option("-o,--out", o.out, "output PNG (with --technique all: the sheet; one PNG per technique beside it)")
       ->default_str(o.out);
-  cmd->add_option("--view", o.view, "lit | light-count (heat map of lights evaluated per pixel)")->default_str("lit");
+  addTyped(*cmd, "--view", o.view, [](const std::string& t) {
+    if (t == "lit") return ViewMode::Lit;
+    if (t == "light-count") return ViewMode::LightCount;
+    throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", t));
+  }, "lit | light-count (heat map of lights evaluated per pixel)", "lit");
   cmd->add_flag("--specular", o.specular, "add Blinn-Phong specular (off by default, as in the article)");
-  cmd->add_option("--ambient", o.ambientText, "ambient term added to every surface")->default_str("0");
-  cmd->add_option("--exposure", o.exposureText, "exposure applied before display encoding")->default_str("1");
-  cmd->add_option("--lights-per-pass", o.lightsPerPass, "normalmap: K lights per pass (1..8)")->default_str("4");
+  addTyped(*cmd, "--ambient", o.ambient, [](const std::string& t) { return parseNonNegative("--ambient", t); },
+           "ambient term added to every surface (>= 0)", "0");
+  addTyped(*cmd, "--exposure", o.exposure, [](const std::string& t) { return parsePositive("--exposure", t); },
+           "exposure applied before display encoding (> 0)", "1");
+  addTyped(*cmd, "--lights-per-pass", o.lightsPerPass,
+           [](const std::string& t) { return uint32_t(parseCount("--lights-per-pass", t, 0xFFFFFFFFu)); },
+           "normalmap: K lights per pass (1..8)", "4");
   addSceneOptions(*cmd, o.scene);
 }
 
 int runRender(const RenderOptions& o) {
   RendererOptions ro;
-  parseSize(o.sizeText, &ro.width, &ro.height);
-  const uint64_t frames = parseCount("--frames", o.framesText, 100000);
-  if (frames < 1) throw Error(ErrorKind::InvalidArgument, "--frames 0: at least one frame is needed");
+  ro.width = o.width;
+  ro.height = o.height;
+  const uint64_t frames = o.frames;
   ro.specular = o.specular;
-  ro.ambient = parseFloat("--ambient", o.ambientText);
-  ro.exposure = parseFloat("--exposure", o.exposureText);
+  ro.ambient = o.ambient;
+  ro.exposure = o.exposure;
   ro.lightsPerPass = o.lightsPerPass;
-  if (o.view == "light-count") ro.view = ViewMode::LightCount;
-  else if (o.view != "lit")
-    throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", o.view));
+  ro.view = o.view;
 
-  std::vector<Technique> techniques;
+  std::vector<std::string> techniques;
   if (o.technique == "all") {
-    for (Technique t : allTechniques())
-      if (ro.view == ViewMode::Lit || techniqueIsCulled(t)) techniques.push_back(t);
-  } else if (std::optional<Technique> t = parseTechnique(o.technique)) {
-    techniques.push_back(*t);
+    for (const auto& n : techniqueNames())
+      if (ro.view == ViewMode::Lit || techniqueIsCulled(n)) techniques.push_back(n);
   } else {
-    std::string known = "auto, all";
-    for (Technique k : allTechniques()) known += ", " + std::string(techniqueName(k));
-    throw Error(ErrorKind::InvalidArgument,
-                fmt::format("--technique {}: unknown technique (known: {})", o.technique, known));
+    techniques.push_back(o.technique);
   }
   if (o.out.empty()) throw Error(ErrorKind::InvalidArgument, "--out: empty path");
+  // Every file this run writes, checked before any work: the sheet and, with several techniques,
+  // one PNG each beside it.
+  core::OutputSet outputs("--out", inputFiles(o.scene));
+  std::vector<std::string> outPaths;
+  if (techniques.size() > 1)
+    for (const std::string& name : techniques) outPaths.push_back(withSuffix(o.out, name));
+  outPaths.push_back(o.out);
+  for (const std::string& path : outPaths) outputs.check(path);
 
   LoadedScene loaded = loadScene(o.scene);
-  Engine engine(EngineOptions{o.scene.device, o.scene.validation});
+  Engine engine = openEngine(o.scene);
   const DeviceInfo& dev = engine.device();
   std::cout << fmt::format("device: {} ({}, {}, Vulkan {})\n", dev.name, dev.type, dev.driver, dev.apiVersion);
   std::cout << fmt::format("scene: {} ({} triangles, {} draws), {} lights, {}x{}, {} frames\n",
                            loaded.scene.name, loaded.scene.indices.size() / 3, loaded.scene.draws.size(),
                            loaded.lights.size(), ro.width, ro.height, frames);
+  std::cout << fmt::format("lights: {}\n", loaded.lightsDescription);
 
   std::vector<Image> images;
   std::vector<std::string> labels;
-  for (Technique technique : techniques) {
-    if (technique == Technique::Auto) {
-      // The library's policy (Engine::resolveAuto, docs/library.md): measured fastest on this kind
-      // of device, or deferred where the device or scene cannot take that.
-      technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
-      std::cout << fmt::format("--technique auto: {}\n", techniqueName(technique));
+  for (std::string name : techniques) {
+    ro.technique = techniqueOf(name);
+    if (ro.technique == Technique::Auto) {
+      // The library's policy (Engine::resolveAuto, docs/library.md): the fastest measured on this
+      // kind of device, or deferred where the device or scene cannot take that.
+      ro.technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
+      name = techniqueName(ro.technique);
+      std::cout << fmt::format("--technique auto: {}\n", name);
     }
-    const std::string name(techniqueName(technique));
-    ro.technique = technique;
-    std::unique_ptr<Renderer> renderer = engine.createRenderer(loaded.scene, ro);
+    std::unique_ptr<Renderer> renderer = createRenderer(engine, loaded.scene, ro);
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs, detailMs;
     TimingClock clock = TimingClock::WallClock;
@@ -129,20 +165,17 @@ int runRender(const RenderOptions& o) {
   }
   if (reportValidation(engine)) return kExitValidation;
 
-  std::filesystem::path outPath(o.out);
-  if (outPath.has_parent_path()) std::filesystem::create_directories(outPath.parent_path());
-  if (techniques.size() == 1) {
-    writePng(images[0], o.out);
-    std::cout << "wrote " << o.out << "\n";
+  // All or nothing: every PNG is written to a temporary first, then all are renamed.
+  std::vector<std::vector<uint8_t>> pngs;
+  if (images.size() > 1) {
+    for (const Image& image : images) pngs.push_back(core::encodePng(image, o.out));
+    pngs.push_back(core::encodePng(core::composeSheet(images, labels), o.out));
   } else {
-    for (size_t i = 0; i < images.size(); ++i) {
-      std::string path = withSuffix(o.out, labels[i]);
-      writePng(images[i], path);
-      std::cout << "wrote " << path << "\n";
-    }
-    writePng(core::composeSheet(images, labels), o.out);
-    std::cout << "wrote " << o.out << " (side-by-side sheet)\n";
+    pngs.push_back(core::encodePng(images[0], o.out));
   }
+  writeOutputs(outputs, outPaths, pngs);
+  for (size_t i = 0; i < outPaths.size(); ++i)
+    std::cout << "wrote " << outPaths[i] << (i + 1 == outPaths.size() && images.size() > 1 ? " (side-by-side sheet)\n" : "\n");
   return kExitOk;
 }
 

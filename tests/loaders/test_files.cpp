@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <stb_image_write.h>
 
 namespace unilight::testing {
@@ -27,6 +29,15 @@ std::string TempDir::write(const std::string& name, std::span<const uint8_t> byt
   fs::create_directories(file.parent_path());
   std::ofstream out(file, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  // UNILIGHT_DUMP_TEST_FILES=DIR keeps a copy of every file a test writes (the fuzz corpora are
+  // grown from them: fuzz/README.md).
+  if (const char* dump = std::getenv("UNILIGHT_DUMP_TEST_FILES")) {
+    static int counter = 0;
+    const fs::path copy = fs::path(dump) / (std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
+                                            fs::path(name).filename().string());
+    std::ofstream(copy, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                std::streamsize(bytes.size()));
+  }
   return file.string();
 }
 
@@ -112,6 +123,15 @@ GltfBuilder GltfBuilder::triangle() {
   const glm::vec2 uvs[] = {{0, 1}, {1, 1}, {0, 0}};
   const uint32_t indices[] = {0, 1, 2};
   b.addRootNode(b.addMesh(positions, normals, uvs, indices));
+  return b;
+}
+
+GltfBuilder texturedTriangle(const std::string& imageUri) {
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["images"] = {{{"uri", imageUri}}};
+  b.json["textures"] = {{{"source", 0}}};
+  b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  b.json["meshes"][0]["primitives"][0]["material"] = 0;
   return b;
 }
 

@@ -72,26 +72,38 @@ class Warnings {
 // ---- 2. tinygltf with guarded file access ------------------------------------------------------
 
 // The state behind tinygltf's filesystem callbacks. tinygltf looks a URI up as
-// "<folder>/<uri>" and then as "./<uri>"; only the first can be the scene's file, and when it
-// resolves outside the folder (a symlink) that is an error, not a missing file.
+// "<folder>/<uri>" and then as "./<uri>"; only the first can be the scene's file. Each file is
+// opened once, beneath the folder's descriptor, when tinygltf asks whether it exists; the bytes
+// read from that descriptor are what ReadWholeFile then returns, so no path is checked and opened
+// again by name. A path that would resolve outside the folder is an error, not a missing file.
 struct GuardedFs {
   SceneFolder folder;
   uint64_t maxFileBytes = 0;
   std::string refused;  // the first path in the folder refused because it resolves outside it
+  std::map<std::string, SceneFolder::Read> opened;  // by the path tinygltf asked for
 };
 
-bool guardedPath(GuardedFs& guard, const std::string& path) {
+// The part of `path` below the folder, or nullopt when tinygltf built it from another search path.
+std::optional<std::string> relativeToFolder(const GuardedFs& guard, const std::string& path) {
   const std::string prefix = guard.folder.root().string() + "/";
-  if (guard.folder.empty() || path.rfind(prefix, 0) != 0) return false;  // "./<uri>": never ours
-  if (guard.folder.contains(path)) return true;
-  if (guard.refused.empty()) guard.refused = path;
-  return false;
+  if (guard.folder.empty() || path.rfind(prefix, 0) != 0) return std::nullopt;  // "./<uri>": never ours
+  return path.substr(prefix.size());
+}
+
+SceneFolder::Read& openOnce(GuardedFs& guard, const std::string& path, const std::string& relative) {
+  auto it = guard.opened.find(path);
+  if (it == guard.opened.end()) it = guard.opened.emplace(path, guard.folder.readBeneath(relative, guard.maxFileBytes)).first;
+  if (it->second.status == SceneFolder::Status::Outside && guard.refused.empty()) guard.refused = path;
+  return it->second;
 }
 
 bool guardedFileExists(const std::string& path, void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  std::error_code ec;
-  return guardedPath(*guard, path) && fs::is_regular_file(path, ec);
+  std::optional<std::string> relative = relativeToFolder(*guard, path);
+  if (!relative) return false;
+  SceneFolder::Status status = openOnce(*guard, path, *relative).status;
+  // A file that exists but cannot be used is "found", so that ReadWholeFile reports why.
+  return status == SceneFolder::Status::Ok || status == SceneFolder::Status::Failed;
 }
 
 std::string identityExpandFilePath(const std::string& path, void*) { return path; }
@@ -99,16 +111,20 @@ std::string identityExpandFilePath(const std::string& path, void*) { return path
 bool guardedReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                           void* user) {
   auto* guard = static_cast<GuardedFs*>(user);
-  if (!guardedPath(*guard, path)) {
+  std::optional<std::string> relative = relativeToFolder(*guard, path);
+  if (!relative) {
     if (err) *err = "outside the scene folder";
     return false;
   }
-  try {
-    *out = readWholeFile(path, guard->maxFileBytes);
-  } catch (const Error& e) {
-    if (err) *err = e.what();
+  SceneFolder::Read& read = openOnce(*guard, path, *relative);
+  if (read.status != SceneFolder::Status::Ok) {
+    if (err) *err = read.status == SceneFolder::Status::Failed ? read.error : "cannot be opened inside the scene folder";
     return false;
   }
+  // Handed over, not copied: a second request for the same file (two images, one file) opens it
+  // again, beneath the folder and checked the same way.
+  *out = std::move(read.bytes);
+  guard->opened.erase(path);
   return true;
 }
 
@@ -127,26 +143,25 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
-// tinygltf's message on one line, and short: it may quote a URI from the file, of any length.
+// tinygltf's message on one line, short and printable: it quotes URIs and names from the file,
+// of any length and with any bytes (a terminal escape in a URI would reach the user's terminal).
 std::string oneLine(std::string text) {
   constexpr size_t kMaxChars = 400;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  std::string out;
+  std::string joined;
   for (char c : text) {
-    if (out.size() >= kMaxChars) {
-      out += "...";
-      break;
-    }
-    if (c == '\n') out += "; ";
-    else out += c;
+    if (c == '\n') joined += "; ";
+    else joined += c;
   }
+  std::string out = printableText(joined.substr(0, kMaxChars));
+  if (joined.size() > kMaxChars) out += "...";
   return out;
 }
 
 tinygltf::Model parseWithTinygltf(std::span<const uint8_t> bytes, bool binary, const std::string& fileName,
                                   const std::string& baseDir, const GltfLoadOptions& options,
                                   Warnings& warnings) {
-  GuardedFs guard{baseDir.empty() ? SceneFolder() : SceneFolder(baseDir), options.maxFileBytes, {}};
+  GuardedFs guard{baseDir.empty() ? SceneFolder() : SceneFolder(baseDir), options.maxFileBytes, {}, {}};
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks({&guardedFileExists, &identityExpandFilePath, &guardedReadWholeFile,
                        &refuseWriteWholeFile, &guard});
@@ -617,6 +632,10 @@ class TextureCache {
     if (index < 0 || size_t(index) >= model_.textures.size())
       failFile(fileName_, fmt::format("{}: texture {} does not exist ({} textures)", where, index,
                                       model_.textures.size()));
+    const int sampler = model_.textures[size_t(index)].sampler;  // -1: none (repeat, linear)
+    if (sampler < -1 || sampler >= int(model_.samplers.size()))
+      failFile(fileName_, fmt::format("{}: texture {}: sampler {} does not exist ({} samplers)", where, index,
+                                      sampler, model_.samplers.size()));
     int image = model_.textures[size_t(index)].source;
     if (image < 0 || size_t(image) >= model_.images.size())
       failFile(fileName_, fmt::format("{}: texture {} has no image (source {}; {} images)", where, index,
@@ -779,6 +798,19 @@ std::string sceneNameOf(const std::string& fileName) {
   return stem.empty() ? fileName : stem;
 }
 
+// Coordinates a float camera survives: the automatic camera and the renderer square distances
+// (1e18^2 = 1e36 < FLT_MAX = 3.4e38), and procedural lights are placed inside the bounds.
+constexpr float kMaxSceneCoordinate = 1e18f;
+
+void checkSceneExtent(const Aabb& bounds, const std::string& what, const std::string& fileName) {
+  for (int c = 0; c < 3; ++c)
+    if (!(std::fabs(bounds.min[c]) <= kMaxSceneCoordinate && std::fabs(bounds.max[c]) <= kMaxSceneCoordinate))
+      failFile(fileName, fmt::format("{} ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g}) reach beyond +-{:g}, more than a "
+                                     "float camera and its lighting survive; scale the scene down",
+                                     what, bounds.min.x, bounds.min.y, bounds.min.z, bounds.max.x, bounds.max.y,
+                                     bounds.max.z, kMaxSceneCoordinate));
+}
+
 Scene buildScene(const tinygltf::Model& model, const std::string& fileName, const GltfLoadOptions& options,
                  Warnings& warnings) {
   checkAssetAndExtensions(model, fileName);
@@ -839,8 +871,13 @@ Scene buildScene(const tinygltf::Model& model, const std::string& fileName, cons
     slots.triangles[slot] = {};
   }
   for (const DrawChunk& draw : scene.draws) scene.bounds.extend(draw.bounds);
+  checkSceneExtent(scene.bounds, "the scene's bounds", fileName);
   scene.camera = firstPerspectiveCamera(model, nodes, scene.bounds, fileName, warnings);
   scene.lights = punctualLights(model, nodes, fileName, warnings);
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const glm::vec3 p = scene.lights[i].position;
+    checkSceneExtent(Aabb{p, p}, fmt::format("point light {}", i), fileName);
+  }
   return scene;
 }
 
@@ -856,8 +893,13 @@ Scene loadGltfSceneFromMemory(std::span<const uint8_t> bytes, const std::string&
   bool binary = format == GltfFormat::Binary ||
                 (format == GltfFormat::Detect && bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF"));
   std::span<const uint8_t> json = bytes;
-  if (binary) json = splitGlb(bytes, name).json;
-  checkJsonNesting(json, name);
+  if (binary) {
+    json = splitGlb(bytes, name).json;
+    // The spec pads the JSON chunk with spaces; tolerate writers that pad with NULs.
+    for (int pad = 0; pad < 3 && !json.empty() && json.back() == 0; ++pad) json = json.first(json.size() - 1);
+  }
+  checkJsonText(json, name);
+  checkGltfJsonBudget(json, name);
   prevalidateGltfJson(json, name, !baseDir.empty());
   tinygltf::Model model = parseWithTinygltf(bytes, binary, name, baseDir, options, warnings);
   return buildScene(model, name, options, warnings);
