@@ -35,7 +35,8 @@ target_link_libraries(unilight_gpu PUBLIC unilight_core Vulkan::Vulkan)
 file(GLOB UNILIGHT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*/*.cpp"
-  "${CMAKE_CURRENT_SOURCE_DIR}/culling/*.cpp")
+  "${CMAKE_CURRENT_SOURCE_DIR}/culling/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/lights/*.cpp")
 add_library(unilight STATIC ${UNILIGHT_TECHNIQUE_SOURCES} engine.cpp)
 target_compile_definitions(unilight PRIVATE UNILIGHT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(unilight PUBLIC unilight_gpu unilight_loaders PRIVATE unilight_shaders)

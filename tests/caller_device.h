@@ -175,71 +175,20 @@ struct CallerDevice {
   // The caller's own copy of an image (in GENERAL, RGBA8) into a host-visible buffer: its command
   // buffer on the shared queue, right after renderFrame returned.
   std::vector<uint8_t> copyImage(const RenderTarget& target) {
-    const VkDeviceSize bytes = VkDeviceSize(target.width) * target.height * 4;
-    VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bci.size = bytes;
-    bci.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    VkBuffer buffer;
-    vkCreateBuffer(device, &bci, nullptr, &buffer);
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device, buffer, &req);
-    VkPhysicalDeviceMemoryProperties mem;
-    vkGetPhysicalDeviceMemoryProperties(physical, &mem);
-    uint32_t type = 0;
-    const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    while (!((req.memoryTypeBits >> type) & 1u) || (mem.memoryTypes[type].propertyFlags & want) != want) ++type;
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = type;
-    VkDeviceMemory memory;
-    vkAllocateMemory(device, &ai, nullptr, &memory);
-    vkBindBufferMemory(device, buffer, memory, 0);
-
-    VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    cai.commandPool = pool;
-    cai.commandBufferCount = 1;
-    VkCommandBuffer cmd;
-    vkAllocateCommandBuffers(device, &cai, &cmd);
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    vkBeginCommandBuffer(cmd, &bi);
-    // The contract (renderer.h): the resolve pass's compute store was the image's last write.
-    VkMemoryBarrier2 fromResolve{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    fromResolve.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    fromResolve.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    fromResolve.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    fromResolve.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    VkDependencyInfo before{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    before.memoryBarrierCount = 1;
-    before.pMemoryBarriers = &fromResolve;
-    vkCmdPipelineBarrier2(cmd, &before);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {target.width, target.height, 1};
-    vkCmdCopyImageToBuffer(cmd, target.image, target.layout, buffer, 1, &region);
-    VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &toHost;
-    vkCmdPipelineBarrier2(cmd, &dep);
-    vkEndCommandBuffer(cmd);
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &cmd;
-    vkQueueSubmit(queue, 1, &si, VK_NULL_HANDLE);
-    vkQueueWaitIdle(queue);
-    std::vector<uint8_t> pixels(bytes);
-    void* mapped = nullptr;
-    vkMapMemory(device, memory, 0, bytes, 0, &mapped);
-    std::memcpy(pixels.data(), mapped, bytes);
-    vkUnmapMemory(device, memory);
-    vkFreeCommandBuffers(device, pool, 1, &cmd);
-    vkDestroyBuffer(device, buffer, nullptr);
-    vkFreeMemory(device, memory, nullptr);
-    return pixels;
+    auto pixels = hostBuffer(VkDeviceSize(target.width) * target.height * 4);
+    submit([&](VkCommandBuffer cmd) {
+      // The contract (renderer.h): the resolve pass's compute store was the image's last write.
+      barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {target.width, target.height, 1};
+      vkCmdCopyImageToBuffer(cmd, target.image, target.layout, pixels->buffer, 1, &region);
+      barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+              VK_ACCESS_2_HOST_READ_BIT);
+    });
+    const auto* bytes = static_cast<const uint8_t*>(pixels->mapped);
+    return std::vector<uint8_t>(bytes, bytes + pixels->size);
   }
 };
 

@@ -132,6 +132,66 @@ TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometr
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
 }
 
+// GpuLights on the caller's device: a whole upload, then a range alone; the caller copies the
+// buffers out to check what the GPU holds.
+TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
+  CullerFixture f;
+  const Scene scene = makeCourtyardScene({.textureSize = 32});
+  LightSet a = LightSet::procedural({.count = 64, .seed = 1, .radius = 2.0f}, scene.bounds.min, scene.bounds.max);
+  std::vector<PointLight> edited(a.lights().begin(), a.lights().end());
+  for (size_t i = 10; i < 20; ++i) {
+    edited[i].position += glm::vec3(0.5f, 0.0f, 0.0f);
+    edited[i].color = glm::vec3(0.25f, 0.5f, 1.0f);
+  }
+  const LightSet b(edited);
+  GpuLights lights(f.engine, 16);
+  EXPECT_FALSE(lights.stage(a, 0.0)) << "64 lights fit the 1024 every buffer starts with";
+  const LightSet many = LightSet::procedural({.count = 1500, .seed = 2}, scene.bounds.min, scene.bounds.max);
+  EXPECT_TRUE(lights.stage(many, 0.0)) << "1500 lights do not fit 1024: the buffers grow";
+  EXPECT_FALSE(lights.stage(a, 0.0));
+  auto readBack = [&] {
+    auto positions = f.caller.hostBuffer(64 * 16), params = f.caller.hostBuffer(64 * 32);
+    f.caller.submit([&](VkCommandBuffer cmd) {
+      lights.recordUpload(cmd);
+      CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+      VkBufferCopy p{0, 0, positions->size}, c{0, 0, params->size};
+      vkCmdCopyBuffer(cmd, lights.positions(), positions->buffer, 1, &p);
+      vkCmdCopyBuffer(cmd, lights.params(), params->buffer, 1, &c);
+      CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    lights.uploadCompleted();
+    std::vector<glm::vec4> out(64 * 3);
+    std::memcpy(out.data(), positions->mapped, 64 * 16);
+    std::memcpy(out.data() + 64, params->mapped, 64 * 32);
+    return out;  // positions, then colour and attenuation pairs
+  };
+  const std::vector<glm::vec4> first = readBack();
+  EXPECT_EQ(lights.count(), 64u);
+  EXPECT_EQ(lights.revision(), a.revision());
+  for (size_t i = 0; i < 64; ++i) {
+    EXPECT_EQ(first[i], glm::vec4(a.positionAt(i, 0.0), effectiveRange(a[i]))) << i;
+    EXPECT_EQ(first[64 + 2 * i], glm::vec4(a[i].color * a[i].intensity, 0.0f)) << i;
+  }
+  lights.stageRange(b, 10, 10, 0.0);
+  const std::vector<glm::vec4> second = readBack();
+  for (size_t i = 0; i < 64; ++i) {
+    const LightSet& expected = i >= 10 && i < 20 ? b : a;
+    EXPECT_EQ(second[i], glm::vec4(expected.positionAt(i, 0.0), effectiveRange(expected[i]))) << i;
+    EXPECT_EQ(second[64 + 2 * i], glm::vec4(expected[i].color * expected[i].intensity, 0.0f)) << i;
+  }
+  EXPECT_EQ(lights.revision(), b.revision());
+  try {
+    lights.stageRange(b, 60, 10, 0.0);
+    ADD_FAILURE() << "a range past the lights was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
+  }
+  const std::vector<std::string> messages = f.caller.takeMessages();
+  EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
+}
+
 TEST(PublicLightCuller, BadInputIsNamed) {
   CullerFixture f;
   auto expectInvalid = [](auto&& call, const std::string& fragment) {

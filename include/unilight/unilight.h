@@ -4,6 +4,7 @@
 #include "unilight/device_context.h"
 #include "unilight/engine.h"
 #include "unilight/error.h"
+#include "unilight/gpu_lights.h"
 #include "unilight/image.h"
 #include "unilight/light_culler.h"
 #include "unilight/lights.h"

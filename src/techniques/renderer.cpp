@@ -84,7 +84,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.options = options_;
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.vertices = &vertices_;
-  ctx_.lightPositions = &lightPositions_;
+  ctx_.lightPositions = &lights_->positions;
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
   ctx_.materialSampler = materialSampler_.handle();
@@ -272,45 +272,17 @@ void TechniqueRenderer::createTargets() {
 }
 
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
-  if (count <= lightCapacity_ && lightPositions_) return;
-  size_t capacity = std::max<size_t>(1024, std::bit_ceil(count));
-  if (lightPositions_) device_.waitIdle();
-  lightPositions_ = gpu::Buffer(device_, capacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
-                                "light positions");
-  positionsStaging_ = gpu::Buffer(device_, capacity * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                  gpu::MemoryUse::Upload, "light positions staging");
-  lightParams_ = gpu::Buffer(device_, capacity * sizeof(gs::GpuLightParams), kStorage,
-                             gpu::MemoryUse::DeviceLocal, "light colours and attenuation");
-  paramsStaging_ = gpu::Buffer(device_, capacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                               gpu::MemoryUse::Upload, "light colours and attenuation staging");
-  lightCapacity_ = capacity;
-  paramsRevision_ = 0;  // new buffers: the next frame uploads everything
+  if (!lights_) lights_ = std::make_unique<GpuLights::Impl>(device_, count);
+  else if (!lights_->ensureCapacity(count)) return;
   if (globalSet_.set()) {
-    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lightPositions_.handle());
-    globalSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lightParams_.handle());
+    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
+    globalSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
   }
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
-  auto* positions = static_cast<glm::vec4*>(positionsStaging_.mapped());
-  const float threshold = options_.lightThreshold;
-  core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-      positions[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
-  });
-  // Colour and attenuation do not move: staged again only for a different light set.
-  paramsDirty_ = lights.revision() != paramsRevision_;
-  if (paramsDirty_) {
-    hostParams_.resize(lights.size());
-    core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
-      for (size_t i = begin; i < end; ++i)
-        hostParams_[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f),
-                          glm::vec4(lights[i].attenuation, 0.0f)};
-    });
-    std::memcpy(paramsStaging_.mapped(), hostParams_.data(), hostParams_.size() * sizeof(gs::GpuLightParams));
-    stagedRevision_ = lights.revision();  // recorded as uploaded only once the frame completes
-  }
-  ctx_.framePositions = positions;
+  lights_->stage(lights, t, options_.lightThreshold);
+  ctx_.framePositions = lights_->stagedPositions();
   ctx_.lightCount = uint32_t(lights.size());
 }
 
@@ -357,14 +329,7 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
-  if (ctx_.lightCount > 0) {
-    VkBufferCopy region{0, 0, ctx_.lightCount * sizeof(glm::vec4)};
-    vkCmdCopyBuffer(cmd, positionsStaging_.handle(), lightPositions_.handle(), 1, &region);
-    if (paramsDirty_) {
-      VkBufferCopy params{0, 0, ctx_.lightCount * sizeof(gs::GpuLightParams)};
-      vkCmdCopyBuffer(cmd, paramsStaging_.handle(), lightParams_.handle(), 1, &params);
-    }
-  }
+  lights_->recordCopies(cmd);  // the upload pass's own barriers order it
   if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
 }
 
@@ -419,7 +384,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }
-  if (paramsDirty_) paramsRevision_ = stagedRevision_;
+  lights_->uploadCompleted();
   stats.clock = recorder_->clock();
   stats.frameMs = 0.0;
   for (const PassTiming& p : stats.passes) stats.frameMs += p.ms;
@@ -454,7 +419,7 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   out.frame = ctx_.frame;
   out.lights.resize(ctx_.lightCount);
   for (uint32_t i = 0; i < ctx_.lightCount; ++i)
-    out.lights[i] = {ctx_.framePositions[i], hostParams_[i].color, hostParams_[i].attenuation};
+    out.lights[i] = {ctx_.framePositions[i], lights_->hostParams[i].color, lights_->hostParams[i].attenuation};
   size_t pixels = size_t(options_.width) * options_.height;
   const gpu::Buffer* visibility = technique_->visibilityBuffer();
   std::vector<uint8_t> bytes =
@@ -490,7 +455,8 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
       {"scene geometry", vertices_.size() + indices_.size()},
       {"textures", textureBytes},
       {"lights (device + staging)",
-       lightPositions_.size() + positionsStaging_.size() + lightParams_.size() + paramsStaging_.size()},
+       lights_->positions.size() + lights_->positionsStaging.size() + lights_->params.size() +
+           lights_->paramsStaging.size()},
       {"targets (HDR, depth, display, light counts)",
        hdr_.bytes() + depth_.bytes() + display_.bytes() + lightCount_.size()},
   };

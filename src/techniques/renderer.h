@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "gpu/frame_timer.h"
+#include "lights/gpu_lights_internal.h"
 #include "techniques/technique_culler.h"
 #include "techniques/technique.h"
 #include "techniques/testing.h"
@@ -41,7 +42,6 @@ class TechniqueRenderer : public Renderer {
   void ensureLightCapacity(size_t count);
   void updateFrameUniforms(const Camera& camera);
   void packLights(const LightSet& lights, double timeSeconds);
-  std::vector<gs::GpuLightParams> hostParams_;  // what paramsStaging_ holds (read by captureCulling)
   void recordUpload(VkCommandBuffer cmd);
   void recordResolve(VkCommandBuffer cmd);
 
@@ -55,12 +55,8 @@ class TechniqueRenderer : public Renderer {
   std::vector<gpu::Image> textures_;
   gpu::Sampler materialSampler_, pointSampler_;
   // Lights: positions + ranges (16 bytes) staged and copied every frame; colour and attenuation
-  // (32 bytes) copied only when the light set's revision changes.
-  gpu::Buffer lightPositions_, positionsStaging_, lightParams_, paramsStaging_;
-  size_t lightCapacity_ = 0;
-  uint64_t paramsRevision_ = 0;    // LightSet::revision() of the params on the GPU; 0: none
-  uint64_t stagedRevision_ = 0;    // ... of the params staged this frame (on the GPU once it completes)
-  bool paramsDirty_ = false;       // this frame copies the params
+  // (32 bytes) copied only when the light set's revision changes (the public GpuLights).
+  std::unique_ptr<GpuLights::Impl> lights_;
   gpu::Image hdr_, depth_, display_;
   gpu::Buffer lightCount_, dummy_;
   gpu::DescriptorSet globalSet_, resolveSet_;
