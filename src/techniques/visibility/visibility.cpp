@@ -5,7 +5,7 @@
 // whose graphics units are a small slice of the chip (the H100's: 2 of 66 TPCs) this leaves the
 // fragment stage almost nothing to do. visibility-compute goes further: the same technique with
 // the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
-// runs on the graphics units at all.
+// runs on the graphics units at all (its own file: visibility_compute/visibility_compute.cpp).
 #include <algorithm>
 #include <cstring>
 
@@ -13,6 +13,7 @@
 
 #include "embedded_shaders.h"
 #include "techniques/technique_culler.h"
+#include "techniques/visibility/visibility_technique.h"
 #include "techniques/visibility_compute/compute_rasterizer.h"
 
 namespace unilight::techniques {
@@ -132,7 +133,9 @@ class VisibilityTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createVisibilityTechnique() { return std::make_unique<VisibilityTechnique>(false); }
-std::unique_ptr<LightingTechnique> createVisibilityComputeTechnique() { return std::make_unique<VisibilityTechnique>(true); }
+std::unique_ptr<LightingTechnique> createVisibilityBufferTechnique(bool computeRaster) {
+  return std::make_unique<VisibilityTechnique>(computeRaster);
+}
+std::unique_ptr<LightingTechnique> createVisibilityTechnique() { return createVisibilityBufferTechnique(false); }
 
 }  // namespace unilight::techniques

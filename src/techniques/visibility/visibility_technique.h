@@ -1,0 +1,16 @@
+// The visibility technique's frame, shared with visibility-compute, which swaps its raster for the
+// compute rasterizer (visibility_compute/visibility_compute.cpp): culling, shading pass and
+// surface rebuild are the same code.
+#pragma once
+
+#include <memory>
+
+#include "techniques/technique.h"
+
+namespace unilight::techniques {
+
+// computeRaster: rasterize the visibility buffer in compute (64-bit atomics) instead of with the
+// graphics pipeline.
+std::unique_ptr<LightingTechnique> createVisibilityBufferTechnique(bool computeRaster);
+
+}  // namespace unilight::techniques

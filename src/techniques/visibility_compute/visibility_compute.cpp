@@ -1,0 +1,14 @@
+// visibility-compute — the visibility technique with the raster in compute too: one invocation per
+// triangle clips and snaps it and appends its 16x16-pixel blocks (raster_setup.comp), one
+// workgroup per block tests its pixels with exact integer edge functions and keeps the nearest
+// (depth << 32 | triangle + 1) with a 64-bit atomicMax (raster_blocks.comp). Tile depth for the
+// culler comes from that 64-bit buffer; culling, the surface rebuild and lighting are visibility's
+// (../visibility/visibility.cpp). No pass of the frame runs on the graphics units. Needs
+// shaderInt64 and shaderBufferInt64Atomics (Engine::unsupportedReason).
+#include "techniques/visibility/visibility_technique.h"
+
+namespace unilight::techniques {
+
+std::unique_ptr<LightingTechnique> createVisibilityComputeTechnique() { return createVisibilityBufferTechnique(true); }
+
+}  // namespace unilight::techniques
