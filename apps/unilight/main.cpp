@@ -6,6 +6,7 @@
 #include "cli_common.h"
 #include "bench_command.h"
 #include "render_command.h"
+#include "view/view_command.h"
 
 using namespace unilight;
 
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   cli::addRenderCommand(app, render);
   cli::BenchOptions bench;
   cli::addBenchCommand(app, bench);
+  cli::ViewOptions view;
+  cli::addViewCommand(app, view);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
   CLI::App* compare = app.add_subcommand("compare", "compare two PNGs channel by channel");
   std::string compareA, compareB, compareDiff;
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
     if (app.got_subcommand("bench")) return cli::runBench(bench);
+    if (app.got_subcommand("view")) return cli::runView(view);
     if (compare->parsed()) return cli::runCompare(compareA, compareB, compareTolerance, compareDiff);
   } catch (const Error& e) {
     std::cerr << "unilight: error: " << e.what() << "\n";
