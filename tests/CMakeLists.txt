@@ -41,3 +41,7 @@ target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${PROJECT_SO
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/loaders/CMakeLists.txt)
   add_subdirectory(loaders)
 endif()
+# The viewer under Xvfb (tests/viewer: its scripts).
+unilight_add_test(test_viewer test_viewer.cpp CLI)
+target_link_libraries(test_viewer PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_compile_definitions(test_viewer PRIVATE UNILIGHT_VIEWER_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/viewer")

@@ -29,6 +29,8 @@ std::string_view techniqueDescription(Technique t) {
   return descriptions[uint32_t(t)];
 }
 
+bool techniqueIsCulled(Technique t) { return t != Technique::Auto && unilight::techniqueIsCulled(std::string(techniqueName(t))); }
+
 DeviceRequirements::DeviceRequirements(VkPhysicalDevice) {
   f13_.synchronization2 = VK_TRUE;
   f13_.dynamicRendering = VK_TRUE;

@@ -23,6 +23,7 @@ std::string_view techniqueName(Technique);
 std::optional<Technique> parseTechnique(std::string_view);
 std::span<const Technique> allTechniques();
 std::string_view techniqueDescription(Technique);
+bool techniqueIsCulled(Technique);
 
 struct DeviceContext {
   VkInstance instance = VK_NULL_HANDLE;

@@ -126,7 +126,7 @@ void CameraController::update(double dt) {
 
 std::string CameraController::cameraArgument() const {
   const Camera& c = camera_;
-  return fmt::format("--camera {},{},{}:{},{},{}:{}", c.position.x, c.position.y, c.position.z, c.target.x, c.target.y,
+  return fmt::format("--camera={},{},{}:{},{},{}:{}", c.position.x, c.position.y, c.position.z, c.target.x, c.target.y,
                      c.target.z, c.fovYDegrees);
 }
 

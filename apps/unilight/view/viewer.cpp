@@ -826,7 +826,13 @@ void Viewer::uiView() {
   int view = rendererSettings_.view == ViewMode::LightCount ? 1 : 0;
   ImGui::RadioButton("lit", &view, 0);
   ImGui::SameLine();
+  // Only techniques that cull have per-pixel light lists to count.
+  const bool culled = techniqueIsCulled(renderer_->technique());
+  ImGui::BeginDisabled(!culled);
   ImGui::RadioButton("light-count heat map", &view, 1);
+  ImGui::EndDisabled();
+  if (!culled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s does not cull lights: no light lists to count", std::string(techniqueName(renderer_->technique())).c_str());
   rendererSettings_.view = view ? ViewMode::LightCount : ViewMode::Lit;
   if (appliedRenderer_.view == ViewMode::LightCount)
     ImGui::Text("lights per pixel: mean %.2f, max %u", lightCount_.mean, lightCount_.max);
