@@ -6,10 +6,10 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 PACKAGES = cmake g++ make pkg-config glslc libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers \
   libglm-dev libstb-dev libtinygltf-dev libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libglfw3-dev libimgui-dev xvfb
 UNILIGHT = $(BUILD)/apps/unilight/unilight
 
-.PHONY: deps build demo test bench-quick clean
+.PHONY: deps build demo test bench-quick view clean
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
@@ -34,6 +34,10 @@ test: build
 
 bench-quick: build
 	$(UNILIGHT) bench --quick --out-dir out/bench-quick
+
+# The interactive viewer on the built-in courtyard (needs a display).
+view: build
+	$(UNILIGHT) view --lights 2000 --radius 3
 
 clean:
 	rm -rf $(BUILD) out

@@ -85,11 +85,22 @@ Png loadPng(const fs::path& path) {
   return png;
 }
 
-// The largest channel difference of two same-sized images, or 256 when the sizes differ.
-int maxDifference(const Png& a, const Png& b) {
+// The largest channel difference of two same-sized images, or 256 when the sizes differ. With
+// skipLegend, the bottom-left corner where readback() draws the light-count legend on the host is
+// left out: the display image the viewer shows has no legend (the viewer draws its own in the UI).
+int maxDifference(const Png& a, const Png& b, bool skipLegend = false) {
   if (a.width != b.width || a.height != b.height) return 256;
+  const int scale = std::max(1, a.height / 180);
+  const int legendW = a.width / 3 + 16 * scale + 16, legendTop = a.height - 20 * scale;
   int worst = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (skipLegend && x < legendW && y >= legendTop) continue;
+      for (int c = 0; c < 4; ++c) {
+        size_t i = (size_t(y) * a.width + x) * 4 + c;
+        worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+      }
+    }
   return worst;
 }
 
@@ -170,8 +181,10 @@ TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
     EXPECT_NE(camera, "--camera=-15,3.4,17.5:3,1.6,-4:60") << "the scripted orbit and zoom did not move the camera";
 
     std::vector<std::string> render = {"render", "--frames", "1", "--out", (dir / ("render-" + name)).string()};
+    bool lightCountView = false;
     for (const auto& arg : event["expect_render"]) {
       std::string a = arg;
+      lightCountView |= a == "light-count";
       render.push_back(a == "$CAMERA" ? camera : a);
       // The viewer's own account of its state must name what the script asked for.
       if (a.rfind("--", 0) != 0 && a != "$CAMERA" && render.size() >= 2) {
@@ -181,7 +194,7 @@ TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
     }
     render.insert(render.end(), common.begin(), common.end());
     expectClean(runCli(render), "render for " + name);
-    EXPECT_LE(maxDifference(loadPng(dir / name), loadPng(dir / ("render-" + name))), 2);
+    EXPECT_LE(maxDifference(loadPng(dir / name), loadPng(dir / ("render-" + name)), lightCountView), 2);
     ++checked;
   }
   EXPECT_EQ(checked, 15);

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 #include <unilight/lights.h>
-#include "unilight_api.h"
+#include <unilight/unilight.h>
 
 #include <unilight/error.h>
 

@@ -9,13 +9,6 @@
 
 namespace unilight::cli {
 
-#if !__has_include(<unilight/technique.h>)
-using view::allTechniques;  // TEMPORARY: api_shim.h
-using view::parseTechnique;
-using view::Technique;
-using view::techniqueName;
-#endif
-
 void addViewCommand(CLI::App& app, ViewOptions& o) {
   CLI::App* cmd = app.add_subcommand("view", "open an interactive viewer window (GLFW + Dear ImGui)");
   std::string names = "auto";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -146,6 +147,8 @@ class Viewer {
   void applySetting(const std::string& name, const nlohmann::json& value);
   void handleInput(const InputEvent& e);
   void applyChanges();
+  Technique resolvedTechnique() const;
+  void drawLegend();
   void recreateRenderer();
   void openScene(const std::string& path);
   bool drawFrame();
@@ -299,7 +302,7 @@ void Viewer::fail(const std::string& message) {
 
 void Viewer::recreateRenderer() {
   RendererOptions ro;
-  ro.technique = rendererSettings_.technique;
+  ro.technique = resolvedTechnique();
   ro.width = rendererWidth_;
   ro.height = rendererHeight_;
   ro.specular = rendererSettings_.specular;
@@ -449,8 +452,14 @@ void Viewer::handleInput(const InputEvent& e) {
   }
 }
 
+// Auto is the library's pick for the light count: it may change as the count does.
+Technique Viewer::resolvedTechnique() const {
+  const Technique t = rendererSettings_.technique;
+  return t == Technique::Auto ? engine_->resolveAuto(lightSettings_.count, &scene_) : t;
+}
+
 void Viewer::applyChanges() {
-  if (!(rendererSettings_ == appliedRenderer_)) recreateRenderer();
+  if (!(rendererSettings_ == appliedRenderer_) || resolvedTechnique() != renderer_->technique()) recreateRenderer();
   if (!lightsFromFile_ && !(lightSettings_ == appliedLights_)) {
     lightBuilder_.request(lightOptions(sceneOptions_, lightSettings_), lightSettings_);
     appliedLights_ = lightSettings_;
@@ -523,6 +532,7 @@ bool Viewer::drawFrame() {
     lightCount_ = renderer_->lightCountStats();
 
   imgui_->beginFrame();
+  if (appliedRenderer_.view == ViewMode::LightCount) drawLegend();
   if (showUi_) buildUi();
 
   const bool finalCapture = !config_.screenshot.empty();
@@ -731,6 +741,31 @@ int Viewer::run() {
 }
 
 
+
+// The heat map's legend. The display image has none (readback() draws it on the host), so the
+// viewer draws it in the UI pass, where the host draws it: a bar along the bottom left, 0 to the
+// full scale, which is the light count rounded up to a power of two, at most 256.
+void Viewer::drawLegend() {
+  // The colour stops of the resolve shader's scale (shaders/common/heatmap.h), not in the public API.
+  static constexpr ImU32 kStops[7] = {IM_COL32(0, 0, 0, 255),     IM_COL32(0, 0, 255, 255),   IM_COL32(0, 255, 255, 255),
+                                      IM_COL32(0, 255, 0, 255),   IM_COL32(255, 255, 0, 255), IM_COL32(255, 0, 0, 255),
+                                      IM_COL32(255, 255, 255, 255)};
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float fontSize = ImGui::GetFontSize();
+  const float pad = 4.0f, barH = fontSize * 0.6f, barW = std::max(96.0f, size.x / 3.0f);
+  const float x0 = pad, y0 = size.y - pad - fontSize - barH - pad;
+  const uint32_t fullScale = std::bit_ceil(uint32_t(std::clamp<uint64_t>(lights_.size(), 1, 256)));
+  const std::string full = fmt::format("{}+ lights", fullScale);
+  const float textW = ImGui::CalcTextSize(full.c_str()).x;
+  draw->AddRectFilled(ImVec2(0, y0 - pad), ImVec2(x0 + std::max(barW, textW + 24.0f) + pad, size.y), IM_COL32(0, 0, 0, 255));
+  for (int i = 0; i < 6; ++i)
+    draw->AddRectFilledMultiColor(ImVec2(x0 + barW * float(i) / 6.0f, y0), ImVec2(x0 + barW * float(i + 1) / 6.0f, y0 + barH),
+                                  kStops[i], kStops[i + 1], kStops[i + 1], kStops[i]);
+  draw->AddText(ImVec2(x0, y0 + barH + 1), IM_COL32_WHITE, "0");
+  draw->AddText(ImVec2(x0 + std::max(barW, textW + 24.0f) - textW, y0 + barH + 1), IM_COL32_WHITE, full.c_str());
+}
+
 // ---- The UI: one panel, sections in the order a user tunes a frame ----
 
 void Viewer::buildUi() {
@@ -775,8 +810,8 @@ void Viewer::uiTechnique() {
       ImGui::BeginDisabled(reason.has_value());
       std::string name = label(t);
       if (t == Technique::Auto)
-        name += fmt::format(" ({} for {} lights)", techniqueName(engine_->resolveAuto(lights_.size(), &scene_)),
-                            lights_.size());
+        name += fmt::format(" ({} for {} lights)", techniqueName(engine_->resolveAuto(lightSettings_.count, &scene_)),
+                            lightSettings_.count);
       if (ImGui::Selectable(name.c_str(), t == current)) rendererSettings_.technique = t;
       ImGui::EndDisabled();
       if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
@@ -854,12 +889,14 @@ void Viewer::uiView() {
 }
 
 void Viewer::uiReadouts() {
-  ImGui::Text("frame %.2f ms (%s), CPU %.2f ms, loop %.2f ms", stats_.frameMs,
+  ImGui::TextWrapped("frame %.2f ms (%s), CPU %.2f ms, viewer loop %.2f ms", stats_.frameMs,
               stats_.clock == TimingClock::GpuTimestamps ? "GPU" : "wall clock", stats_.cpuMs, lastLoopMs_);
   const float width = ImGui::GetContentRegionAvail().x;
   auto plot = [&](const char* name, const History& h) {
     std::string overlay = fmt::format("{} {:.3f} ms", name, h.latest());
-    ImGui::PlotLines(fmt::format("##{}", name).c_str(), h.values.data(), int(kHistory), int(h.next), overlay.c_str(),
+    // Oldest first: the ring until it is full, then from its write position.
+    const int offset = h.count < kHistory ? 0 : int(h.next);
+    ImGui::PlotLines(fmt::format("##{}", name).c_str(), h.values.data(), int(h.count), offset, overlay.c_str(),
                      0.0f, std::max(h.max() * 1.1f, 0.01f), ImVec2(width, 36));
   };
   plot("frame", frameHistory_);
@@ -868,7 +905,7 @@ void Viewer::uiReadouts() {
   plot("viewer loop", loopHistory_);
   uint64_t total = 0;
   for (const auto& [what, bytes] : renderer_->memoryUsage()) total += bytes;
-  ImGui::Text("memory %.1f MiB, list growths %llu, %zu lights", double(total) / (1 << 20),
+  ImGui::TextWrapped("memory %.1f MiB, list growths %llu, %zu lights", double(total) / (1 << 20),
               static_cast<unsigned long long>(listGrowths_), lights_.size());
   if (ImGui::TreeNode("memory by use")) {
     for (const auto& [what, bytes] : renderer_->memoryUsage())

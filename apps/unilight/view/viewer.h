@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "unilight_api.h"
+#include <unilight/unilight.h>
 
 #include "../cli_common.h"
 #include "script.h"
