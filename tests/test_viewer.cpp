@@ -250,6 +250,9 @@ TEST_F(Viewer, BadInputIsExit2NamingIt) {
       {"[{\"frame\": 1, \"set\": {\"technique\": \"fast\"}}]", {}, "unknown technique 'fast'"},
       {"[{\"frame\": 0, \"resize\": [0, 10]}]", {}, "\"resize\""},
       {"[{\"frame\": 0, \"key\": \"F\", \"close\": true}]", {}, "exactly one action"},
+      // Checked when it runs: the viewer is up, the scene does not load, the run ends with exit 2.
+      {"[{\"frame\": 1, \"set\": {\"open\": \"no-such-scene.gltf\"}}]", {"--technique", "vertex", "--lights", "4"},
+       "open no-such-scene.gltf"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"view", "--size", "64x48"};

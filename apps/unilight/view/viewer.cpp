@@ -85,6 +85,12 @@ class LightBuilder {
  public:
   void request(cli::SceneOptions options, LightSettings settings) { pending_ = {std::move(options), settings}; }
   bool busy() const { return running_.valid() || pending_.has_value(); }
+  // Drops every request and waits for the one running: it reads the scene, which is about to change.
+  void cancel() {
+    pending_.reset();
+    if (running_.valid()) running_.wait();
+    running_ = {};
+  }
 
   // A finished set, if any; wait: block until every request is built (scripted runs).
   std::optional<LightSet> poll(const Scene& scene, bool wait, std::string* error) {
@@ -334,6 +340,7 @@ void Viewer::openScene(const std::string& path) {
     cli::LoadedScene loaded = cli::loadScene(lightOptions(options, lightSettings_));
     vkCheck(vkWaitForFences(context_.device(), 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     renderer_.reset();
+    lightBuilder_.cancel();
     scene_ = std::move(loaded.scene);
     lights_ = std::move(loaded.lights);
     sceneOptions_ = options;
