@@ -149,8 +149,8 @@ TEST_F(Viewer, MatchesRender) {
   EXPECT_LE(maxDifference(loadPng(dir / "S.png"), loadPng(dir / "R.png")), 2);
 }
 
-// tests/viewer/whole_ui.json: every technique, 1 and 100,000 lights, the heat map, two resizes and
-// a minimize, a mouse orbit and a zoom. Every screenshot is rendered again headless from the state
+// tests/viewer/whole_ui.json: every technique, 1 and 100,000 lights, the heat map, two resizes, a
+// minimize, a vsync toggle, a mouse orbit, a zoom and a step of flight. Every screenshot is rendered again headless from the state
 // the script asked for (its expect_render) at the camera the viewer reports, and must match.
 TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
   const fs::path scriptPath = fs::path(UNILIGHT_VIEWER_SCRIPTS) / "whole_ui.json";
@@ -164,7 +164,7 @@ TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
   EXPECT_NE(r.out.find("view: 42 frames presented"), std::string::npos) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"((\d+) swapchain recreations)"))) << r.out;
-  EXPECT_GE(std::stoi(m[1]), 2) << "two resizes";
+  EXPECT_GE(std::stoi(m[1]), 3) << "two resizes and a vsync toggle";
 
   const std::map<std::string, std::string> written = screenshotsWritten(r.out);
   std::ifstream in(scriptPath);
