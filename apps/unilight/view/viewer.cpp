@@ -137,10 +137,55 @@ std::string lightArguments(const LightSettings& s, bool staticLights) {
                      staticLights ? " --static-lights" : "");
 }
 
+// The viewer's own per-frame objects: one command buffer, the acquire semaphore and the fence of
+// the one frame in flight.
+struct FrameObjects {
+  explicit FrameObjects(const VulkanContext& context) : device(context.device()) {
+    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pci.queueFamilyIndex = context.queueFamily();
+    try {
+      vkCheck(vkCreateCommandPool(device, &pci, nullptr, &pool), "vkCreateCommandPool (viewer)");
+      VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+      ai.commandPool = pool;
+      ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+      ai.commandBufferCount = 1;
+      vkCheck(vkAllocateCommandBuffers(device, &ai, &cmd), "vkAllocateCommandBuffers (viewer)");
+      VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+      vkCheck(vkCreateSemaphore(device, &sci, nullptr, &acquired), "vkCreateSemaphore (viewer)");
+      VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+      fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first frame waits on no earlier one
+      vkCheck(vkCreateFence(device, &fci, nullptr, &frameDone), "vkCreateFence (viewer)");
+    } catch (...) {
+      release();
+      throw;
+    }
+  }
+  ~FrameObjects() { release(); }
+  FrameObjects(const FrameObjects&) = delete;
+  FrameObjects& operator=(const FrameObjects&) = delete;
+  void release() {
+    vkDeviceWaitIdle(device);
+    if (frameDone) vkDestroyFence(device, frameDone, nullptr);
+    if (acquired) vkDestroySemaphore(device, acquired, nullptr);
+    if (pool) vkDestroyCommandPool(device, pool, nullptr);
+    frameDone = VK_NULL_HANDLE;
+    acquired = VK_NULL_HANDLE;
+    pool = VK_NULL_HANDLE;
+  }
+  // The last submitted frame is done (or none was submitted).
+  void waitForFrame() const { vkCheck(vkWaitForFences(device, 1, &frameDone, VK_TRUE, UINT64_MAX), "vkWaitForFences"); }
+
+  VkDevice device;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkSemaphore acquired = VK_NULL_HANDLE;
+  VkFence frameDone = VK_NULL_HANDLE;
+};
+
 class Viewer {
  public:
   explicit Viewer(const ViewerConfig& config);
-  ~Viewer();
   int run();
 
  private:
@@ -177,18 +222,16 @@ class Viewer {
   LightSet lights_;
   bool lightsFromFile_ = false;
 
-  // Declared in creation order: destroyed renderer first, window last.
+  // Destroyed in reverse: frame_ first (it waits for the device to be idle, so that nothing below
+  // goes while a frame still reads it), the engine before the device it borrows, the window last.
   Window window_;
   VulkanContext context_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Swapchain> swapchain_;
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<Renderer> renderer_;
-  VkCommandPool commandPool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkSemaphore acquired_ = VK_NULL_HANDLE;
-  VkFence frameDone_ = VK_NULL_HANDLE;
   HostBuffer sceneCapture_, uiCapture_;
+  std::unique_ptr<FrameObjects> frame_;
   VkExtent2D captureExtent_{};
   bool haveFinalCapture_ = false;
 
@@ -246,20 +289,7 @@ Viewer::Viewer(const ViewerConfig& config)
   swapchain_ = std::make_unique<Swapchain>(context_, std::max(w, 1u), std::max(h, 1u), config.vsync);
   imgui_ = std::make_unique<ImGuiLayer>(context_, window_.handle(), *swapchain_);
 
-  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pci.queueFamilyIndex = context_.queueFamily();
-  vkCheck(vkCreateCommandPool(context_.device(), &pci, nullptr, &commandPool_), "vkCreateCommandPool (viewer)");
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ai.commandPool = commandPool_;
-  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ai.commandBufferCount = 1;
-  vkCheck(vkAllocateCommandBuffers(context_.device(), &ai, &cmd_), "vkAllocateCommandBuffers (viewer)");
-  VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  vkCheck(vkCreateSemaphore(context_.device(), &sci, nullptr, &acquired_), "vkCreateSemaphore (viewer)");
-  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  vkCheck(vkCreateFence(context_.device(), &fci, nullptr, &frameDone_), "vkCreateFence (viewer)");
+  frame_ = std::make_unique<FrameObjects>(context_);
 
   camera_.reset(config.loaded.camera, scene_.bounds);
   rendererSettings_ = {config.technique, config.view, config.specular, config.exposure, config.lightsPerPass};
@@ -268,8 +298,7 @@ Viewer::Viewer(const ViewerConfig& config)
   lightSettings_.radius = cli::parseFloat("--radius", config.scene.radiusText);
   lightSettings_.intensity = cli::parseFloat("--intensity", config.scene.intensityText);
   {
-    cli::SceneOptions probe = config.scene;  // makeLights checked the text already; read back the numbers
-    const std::string& a = probe.attenuationText;
+    const std::string& a = config.scene.attenuationText;  // loadScene checked its form: A0,A1,A2
     size_t c1 = a.find(','), c2 = a.find(',', c1 + 1);
     lightSettings_.attenuation = {cli::parseFloat("--attenuation", a.substr(0, c1)),
                                   cli::parseFloat("--attenuation", a.substr(c1 + 1, c2 - c1 - 1)),
@@ -283,20 +312,6 @@ Viewer::Viewer(const ViewerConfig& config)
   rendererHeight_ = swapchain_->extent().height;
   recreateRenderer();
   if (!renderer_) throw Error(ErrorKind::Unsupported, status_);
-}
-
-Viewer::~Viewer() {
-  VkDevice device = context_.device();
-  if (device) vkDeviceWaitIdle(device);
-  renderer_.reset();
-  if (frameDone_) vkDestroyFence(device, frameDone_, nullptr);
-  if (acquired_) vkDestroySemaphore(device, acquired_, nullptr);
-  if (commandPool_) vkDestroyCommandPool(device, commandPool_, nullptr);
-  sceneCapture_ = HostBuffer();
-  uiCapture_ = HostBuffer();
-  imgui_.reset();
-  swapchain_.reset();
-  engine_.reset();
 }
 
 // A problem a user can fix in the UI is shown there; in a scripted run it ends the run.
@@ -316,11 +331,10 @@ void Viewer::recreateRenderer() {
   ro.exposure = rendererSettings_.exposure;
   ro.lightsPerPass = rendererSettings_.lightsPerPass;
   ro.view = rendererSettings_.view;
-  vkCheck(vkWaitForFences(context_.device(), 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  frame_->waitForFrame();
   try {
-    auto renderer = engine_->createRenderer(scene_, ro);
-    renderer_.reset();  // the old one's memory goes before the new one is used
-    renderer_ = std::move(renderer);
+    // Made before the old one goes, so that a failure leaves the old one running.
+    renderer_ = engine_->createRenderer(scene_, ro);
     appliedRenderer_ = rendererSettings_;
     passHistory_.clear();
     listGrowths_ = 0;
@@ -338,7 +352,7 @@ void Viewer::openScene(const std::string& path) {
   options.cameraText.clear();
   try {
     cli::LoadedScene loaded = cli::loadScene(lightOptions(options, lightSettings_));
-    vkCheck(vkWaitForFences(context_.device(), 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    frame_->waitForFrame();
     renderer_.reset();
     lightBuilder_.cancel();
     scene_ = std::move(loaded.scene);
@@ -501,7 +515,7 @@ bool Viewer::drawFrame() {
     return true;
   }
   if (swapchainDirty_ || fbWidth != swapchain_->extent().width || fbHeight != swapchain_->extent().height) {
-    vkCheck(vkWaitForFences(device, 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    frame_->waitForFrame();
     swapchain_->recreate(fbWidth, fbHeight, appliedVsync_);
     imgui_->onSwapchainRecreated(*swapchain_);
     swapchainDirty_ = false;
@@ -515,9 +529,9 @@ bool Viewer::drawFrame() {
   }
 
   // The previous frame read the display image and used the command buffer: both free once it is done.
-  vkCheck(vkWaitForFences(device, 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  frame_->waitForFrame();
   uint32_t imageIndex = 0;
-  VkResult acquired = vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, acquired_, VK_NULL_HANDLE,
+  VkResult acquired = vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, frame_->acquired, VK_NULL_HANDLE,
                                             &imageIndex);
   if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
     swapchainDirty_ = true;
@@ -551,21 +565,21 @@ bool Viewer::drawFrame() {
   if (captureUi && uiCapture_.size() != captureBytes)
     uiCapture_ = HostBuffer(context_.physicalDevice(), device, captureBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
-  vkCheck(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
+  vkCheck(vkResetCommandBuffer(frame_->cmd, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  vkCheck(vkBeginCommandBuffer(cmd_, &bi), "vkBeginCommandBuffer");
-  recordFrame(cmd_, imageIndex, captureScene, captureUi);
-  vkCheck(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+  vkCheck(vkBeginCommandBuffer(frame_->cmd, &bi), "vkBeginCommandBuffer");
+  recordFrame(frame_->cmd, imageIndex, captureScene, captureUi);
+  vkCheck(vkEndCommandBuffer(frame_->cmd), "vkEndCommandBuffer");
 
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-  wait.semaphore = acquired_;
+  wait.semaphore = frame_->acquired;
   wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   signal.semaphore = swapchain_->image(imageIndex).renderDone;
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  cbi.commandBuffer = cmd_;
+  cbi.commandBuffer = frame_->cmd;
   VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   si.waitSemaphoreInfoCount = 1;
   si.pWaitSemaphoreInfos = &wait;
@@ -573,8 +587,8 @@ bool Viewer::drawFrame() {
   si.pCommandBufferInfos = &cbi;
   si.signalSemaphoreInfoCount = 1;
   si.pSignalSemaphoreInfos = &signal;
-  vkCheck(vkResetFences(device, 1, &frameDone_), "vkResetFences");
-  vkCheck(vkQueueSubmit2(context_.queue(), 1, &si, frameDone_), "vkQueueSubmit2 (viewer frame)");
+  vkCheck(vkResetFences(device, 1, &frame_->frameDone), "vkResetFences");
+  vkCheck(vkQueueSubmit2(context_.queue(), 1, &si, frame_->frameDone), "vkQueueSubmit2 (viewer frame)");
 
   VkSwapchainKHR swapchain = swapchain_->handle();
   VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
@@ -589,7 +603,7 @@ bool Viewer::drawFrame() {
   ++framesPresented_;
 
   if (captureScene || captureUi) {
-    vkCheck(vkWaitForFences(device, 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    frame_->waitForFrame();
     captureExtent_ = extent;
     haveFinalCapture_ = finalCapture;
     for (const Capture& c : captures_) {
