@@ -250,6 +250,7 @@ class Viewer {
   std::string status_;  // the last error or notice, shown in the UI
   std::string lightError_;
   char openPath_[1024] = {};
+  ImVec2 panelPlacedFor_{0, 0};  // the window size the panel was last placed for
   float exposureEdit_ = 1.0f;  // slider values while dragged; applied on release
   int lightsPerPassEdit_ = 4;
 
@@ -792,11 +793,16 @@ void Viewer::drawLegend() {
 void Viewer::buildUi() {
   const ImGuiIO& io = ImGui::GetIO();
   // Readable at any window size: the panel takes at most the window's height and scrolls.
-  // Top right: the heat map's legend sits at the bottom left of the image.
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(220, 80), ImVec2(std::max(220.0f, io.DisplaySize.x - 16),
-                                                               std::max(80.0f, io.DisplaySize.y - 16)));
-  ImGui::SetNextWindowSize(ImVec2(360, std::min(640.0f, io.DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
+  // Top right (the heat map's legend sits at the bottom left), placed again whenever the window
+  // changes size so that it is never left outside; in between the user may move and size it.
+  const ImGuiCond place = io.DisplaySize.x != panelPlacedFor_.x || io.DisplaySize.y != panelPlacedFor_.y
+                              ? ImGuiCond_Always
+                              : ImGuiCond_FirstUseEver;
+  panelPlacedFor_ = io.DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), place, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(std::clamp(io.DisplaySize.x - 16, 120.0f, 360.0f),
+                                  std::clamp(io.DisplaySize.y - 16, 60.0f, 640.0f)),
+                           place);
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (!ImGui::Begin("unilight")) {
     ImGui::End();
