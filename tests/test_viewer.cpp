@@ -242,6 +242,7 @@ TEST_F(Viewer, BadInputIsExit2NamingIt) {
       {"", {"--vsync", "maybe"}, "--vsync maybe"},
       {"", {"--frames", "0"}, "--frames 0"},
       {"", {"--screenshot-ui"}, "--screenshot-ui"},
+      {"", {"--device", "no-such-gpu"}, "--device no-such-gpu: no such device"},
       {"", {"--script", "missing.json"}, "missing.json"},
       {"[{\"frame\": 1}", {}, "not valid JSON"},
       {"[{\"frame\": 1, \"jump\": true}]", {}, "event 0 \"jump\""},
