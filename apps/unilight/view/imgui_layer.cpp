@@ -17,41 +17,25 @@ void checkImGuiVk(VkResult r) {
   if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR) std::fprintf(stderr, "unilight view: ImGui Vulkan backend: %s\n", vkResultName(r));
 }
 
-// The font atlas goes up once, through a one-time command buffer.
-void uploadFonts(const VulkanContext& context) {
-  VkDevice device = context.device();
-  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pci.queueFamilyIndex = context.queueFamily();
-  VkCommandPool pool = VK_NULL_HANDLE;
-  vkCheck(vkCreateCommandPool(device, &pci, nullptr, &pool), "vkCreateCommandPool (fonts)");
-  try {
-    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ai.commandPool = pool;
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vkCheck(vkAllocateCommandBuffers(device, &ai, &cmd), "vkAllocateCommandBuffers (fonts)");
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    vkCheck(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (fonts)");
-    ImGui_ImplVulkan_CreateFontsTexture(cmd);
-    vkCheck(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (fonts)");
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &cmd;
-    vkCheck(vkQueueSubmit(context.queue(), 1, &si, VK_NULL_HANDLE), "vkQueueSubmit (fonts)");
-    vkCheck(vkQueueWaitIdle(context.queue()), "vkQueueWaitIdle (fonts)");
-    ImGui_ImplVulkan_DestroyFontUploadObjects();
-  } catch (...) {
-    vkDestroyCommandPool(device, pool, nullptr);
-    throw;
-  }
-  vkDestroyCommandPool(device, pool, nullptr);
+// The font atlas goes up once, through the viewer's command buffer, before the first frame.
+void uploadFonts(const VulkanContext& context, VkCommandBuffer cmd) {
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkCheck(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer (fonts)");
+  ImGui_ImplVulkan_CreateFontsTexture(cmd);
+  vkCheck(vkEndCommandBuffer(cmd), "vkEndCommandBuffer (fonts)");
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  vkCheck(vkQueueSubmit(context.queue(), 1, &si, VK_NULL_HANDLE), "vkQueueSubmit (fonts)");
+  vkCheck(vkQueueWaitIdle(context.queue()), "vkQueueWaitIdle (fonts)");
+  ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 
 }  // namespace
 
-ImGuiLayer::ImGuiLayer(const VulkanContext& context, GLFWwindow* window, const Swapchain& swapchain)
+ImGuiLayer::ImGuiLayer(const VulkanContext& context, GLFWwindow* window, const Swapchain& swapchain,
+                       VkCommandBuffer uploadCommands)
     : device_(context.device()) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -85,7 +69,7 @@ ImGuiLayer::ImGuiLayer(const VulkanContext& context, GLFWwindow* window, const S
     info.CheckVkResultFn = checkImGuiVk;
     vulkanInitialized_ = ImGui_ImplVulkan_Init(&info, swapchain.renderPass());
     if (!vulkanInitialized_) throw Error(ErrorKind::Vulkan, "ImGui's Vulkan backend failed to start");
-    uploadFonts(context);
+    uploadFonts(context, uploadCommands);
   } catch (...) {
     release();
     throw;

@@ -13,7 +13,9 @@ class VulkanContext;
 
 class ImGuiLayer {
  public:
-  ImGuiLayer(const VulkanContext& context, GLFWwindow* window, const Swapchain& swapchain);
+  // uploadCommands: an idle command buffer to upload the font atlas with (waited for).
+  ImGuiLayer(const VulkanContext& context, GLFWwindow* window, const Swapchain& swapchain,
+             VkCommandBuffer uploadCommands);
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;

@@ -288,9 +288,8 @@ Viewer::Viewer(const ViewerConfig& config)
   uint32_t w = 0, h = 0;
   window_.framebufferSize(&w, &h);
   swapchain_ = std::make_unique<Swapchain>(context_, std::max(w, 1u), std::max(h, 1u), config.vsync);
-  imgui_ = std::make_unique<ImGuiLayer>(context_, window_.handle(), *swapchain_);
-
   frame_ = std::make_unique<FrameObjects>(context_);
+  imgui_ = std::make_unique<ImGuiLayer>(context_, window_.handle(), *swapchain_, frame_->cmd);
 
   camera_.reset(config.loaded.camera, scene_.bounds);
   rendererSettings_ = {config.technique, config.view, config.specular, config.exposure, config.lightsPerPass};
