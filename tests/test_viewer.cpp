@@ -217,17 +217,21 @@ TEST_F(Viewer, MemoryStaysFlatOver10000Frames) {
   EXPECT_EQ(samples[10000].second, samples[2000].second) << "device memory changed\n" << r.out;
 }
 
-TEST_F(Viewer, CloseAndEscapeExitZero) {
+TEST_F(Viewer, CloseEscapeAndKeys) {
   writeFile(dir / "close.json", R"([{"frame": 2, "close": true}])");
   CliResult r = runIn(dir.path(), x.display(),
                       {"view", "--size", "64x48", "--lights", "4", "--technique", "vertex", "--script", "close.json"});
   expectClean(r, "close event");
   EXPECT_NE(r.out.find("view: 2 frames presented"), std::string::npos) << r.out;
-  writeFile(dir / "escape.json", R"([{"frame": 1, "key": "ESCAPE"}])");
+  // C prints the camera, P writes a screenshot into the working directory, Escape closes.
+  writeFile(dir / "keys.json", R"([{"frame": 0, "key": "C"}, {"frame": 0, "key": "P"}, {"frame": 1, "key": "ESCAPE"}])");
   r = runIn(dir.path(), x.display(),
-            {"view", "--size", "64x48", "--lights", "4", "--technique", "vertex", "--script", "escape.json"});
-  expectClean(r, "Escape");
+            {"view", "--size", "64x48", "--lights", "4", "--technique", "vertex", "--script", "keys.json"});
+  expectClean(r, "keys");
   EXPECT_NE(r.out.find("view: 1 frames presented"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("camera: --camera=-15,3.4,17.5:3,1.6,-4:60"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(dir / "unilight-view-0001.png")) << r.out;
+  EXPECT_EQ(loadPng(dir / "unilight-view-0001.png").width, 64);
 }
 
 // Bad input is exit 2 with a message naming it, before any window opens; no display is exit 1.
