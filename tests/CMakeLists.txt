@@ -39,6 +39,7 @@ unilight_add_test(test_reference_lighting test_reference_lighting.cpp)
 unilight_add_test(test_orientation test_orientation.cpp)
 unilight_add_test(test_gpu_paths test_gpu_paths.cpp)
 unilight_add_test(test_culling_lists test_culling_lists.cpp)
+unilight_add_test(test_library_api test_library_api.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
 target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Golden images (tests/golden/README.md): UNILIGHT_UPDATE_GOLDENS=1 rewrites them (make update-goldens).
@@ -74,3 +75,8 @@ foreach(target gltf lights)
   add_test(NAME FuzzCorpus.${target} COMMAND replay_fuzz_${target} ${seeds})
   set_tests_properties(FuzzCorpus.${target} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The viewer under Xvfb (tests/viewer: its scripts).
+unilight_add_test(test_viewer test_viewer.cpp CLI)
+target_link_libraries(test_viewer PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_compile_definitions(test_viewer PRIVATE UNILIGHT_VIEWER_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/viewer")

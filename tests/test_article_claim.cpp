@@ -35,8 +35,8 @@ TEST_F(ArticleClaimTest, UnifiedLightsTheMiddleOfALargeTriangleAndVertexDoesNot)
   camera.position = {0.0f, 8.0f, 4.0f};
   camera.target = {0.0f, 0.0f, 0.0f};
 
-  const Image unified = render(scene, {.technique = "unified", .width = kWidth, .height = kHeight}, camera, lights);
-  const Image vertex = render(scene, {.technique = "vertex", .width = kWidth, .height = kHeight}, camera, lights);
+  const Image unified = render(scene, {.technique = Technique::Unified, .width = kWidth, .height = kHeight}, camera, lights);
+  const Image vertex = render(scene, {.technique = Technique::Vertex, .width = kWidth, .height = kHeight}, camera, lights);
 
   // The article's C = att x max(N . L, 0) x colour, att = 1 / (A0 + A1 d + A2 d^2) = 1 / d here, at
   // the point each pixel centre sees on y = 0, for the 9 x 9 pixels around the one under the light.

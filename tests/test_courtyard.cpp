@@ -29,7 +29,7 @@ class CourtyardTest : public GpuTest, public ::testing::WithParamInterface<std::
 TEST_P(CourtyardTest, RendersWithoutValidationMessages) {
   const Scene& scene = courtyard();
   const LightSet lights = LightSet::procedural({.count = 16}, scene.bounds.min, scene.bounds.max);
-  RendererOptions ro{.technique = GetParam(), .width = 96, .height = 64, .specular = true, .ambient = 0.1f};
+  RendererOptions ro{.technique = tech(GetParam()), .width = 96, .height = 64, .specular = true, .ambient = 0.1f};
   const Image image = render(scene, ro, courtyardCamera(), lights, /*frames=*/2);
   const Image ambientOnly = render(scene, ro, courtyardCamera(), LightSet{});
   ASSERT_EQ(image.width, 96u);
@@ -58,10 +58,10 @@ TEST_P(CourtyardTest, RendersWithoutValidationMessages) {
 // unified, and on a quad of known albedo filling the view the value worked out by hand.
 TEST_P(CourtyardTest, NoLightsShowsAmbientOnlyLikeUnified) {
   const Scene& scene = courtyard();
-  RendererOptions ro{.technique = "unified", .width = 96, .height = 64, .ambient = 0.3f};
+  RendererOptions ro{.technique = Technique::Unified, .width = 96, .height = 64, .ambient = 0.3f};
   const Image reference = render(scene, ro, courtyardCamera(), LightSet{});
   EXPECT_GT(meanBrightness(reference, 0, 0, 96, 64), 20.0) << "ambient 0.3 should show the albedo";
-  ro.technique = GetParam();
+  ro.technique = tech(GetParam());
   if (GetParam() != "unified") {  // unified against itself would say nothing
     const Image image = render(scene, ro, courtyardCamera(), LightSet{});
     if (GetParam() == "visibility-compute") {  // its raster's coverage ties (matchesUnified)
@@ -99,7 +99,7 @@ TEST_P(CourtyardTest, OddAndTinySizesRender) {
   const LightSet lights = LightSet::procedural({.count = 8}, scene.bounds.min, scene.bounds.max);
   for (auto [w, h] : {std::pair<uint32_t, uint32_t>{1, 1}, {33, 17}, {7, 130}}) {
     SCOPED_TRACE(fmt::format("{} at {}x{}", GetParam(), w, h));
-    const Image image = render(scene, {.technique = GetParam(), .width = w, .height = h}, courtyardCamera(), lights);
+    const Image image = render(scene, {.technique = tech(GetParam()), .width = w, .height = h}, courtyardCamera(), lights);
     EXPECT_EQ(image.width, w);
     EXPECT_EQ(image.height, h);
     EXPECT_EQ(image.rgba.size(), size_t(w) * h * 4);

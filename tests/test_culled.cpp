@@ -10,6 +10,7 @@
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
 #include "independent_camera.h"
+#include "techniques/testing.h"
 
 namespace unilight::test {
 namespace {
@@ -29,10 +30,10 @@ class CulledTest : public GpuTest {
                              RendererOptions options = {}) {
     options.width = kW;
     options.height = kH;
-    options.technique = "unified";
+    options.technique = Technique::Unified;
     Image reference = render(scene, options, cam, lights, 2);
     for (const auto& t : culledTechniques()) {
-      options.technique = t;
+      options.technique = tech(t);
       Image img = render(scene, options, cam, lights, 2);
       EXPECT_TRUE(matchesUnified(t, reference, img));
     }
@@ -78,22 +79,21 @@ TEST_F(CulledTest, OverflowingListsGrowAndDropNoLight) {
   RendererOptions o;
   o.width = kW;
   o.height = kH;
-  o.technique = "unified";
+  o.technique = Technique::Unified;
   Image reference = render(scene, o, *scene.camera, lights);
   for (const std::string& t : culledTechniques()) {
-    o.technique = t;
+    o.technique = tech(t);
     if (t == "unified-culled") {
       // Its per-draw lists come from the CPU into an upload buffer that grows by itself (its
       // README): a frame of 2 lights sizes it small, then the 200 must all arrive.
-      o.initialListCapacity = 0;
       auto r = engine().createRenderer(scene, o);
       r->renderFrame(*scene.camera, LightSet({lights[0], lights[1]}), 0.0);
       r->renderFrame(*scene.camera, lights, 0.0);
       EXPECT_TRUE(matchesUnified(t, reference, r->readback())) << t << " dropped lights after its lists grew";
       continue;
     }
-    o.initialListCapacity = 1;  // every list (and the compute raster's block list) overflows at first
-    auto r = engine().createRenderer(scene, o);
+    // Capacity 1: every list (and the compute raster's block list) overflows at first.
+    auto r = techniques::createRendererForTesting(engine(), scene, o, {.initialListCapacity = 1});
     FrameStats s = r->renderFrame(*scene.camera, lights, 0.0);
     EXPECT_GT(s.listGrowths, 0u) << t << ": lists of capacity 1 must have grown";
     EXPECT_TRUE(matchesUnified(t, reference, r->readback())) << t << " dropped lights or triangles";
@@ -116,9 +116,9 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   grazing.target = {0.0f, 0.0f, -50.0f};
   grazing.nearPlane = 0.01f;
   grazing.farPlane = 3000.0f;
-  RendererOptions o{.technique = "unified", .width = kW, .height = kH, .ambient = 0.2f};
+  RendererOptions o{.technique = Technique::Unified, .width = kW, .height = kH, .ambient = 0.2f};
   const Image reference = render(quad, o, grazing, lights);
-  o.technique = "visibility-compute";
+  o.technique = Technique::VisibilityCompute;
   const Image img = render(quad, o, grazing, lights);
   EXPECT_TRUE(matchesUnified("visibility-compute", reference, img)) << "grazing view of a 2 km quad";
   EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, reference, 10), size_t(kW) * kH / 4)
@@ -128,11 +128,11 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   Camera steep;
   steep.position = {1.0f, 0.4f, 2.0f};
   steep.target = {1.5f, -3.0f, 1.0f};
-  o.technique = "unified";
+  o.technique = Technique::Unified;
   const LightSet more = LightSet::procedural({.count = 300, .seed = 4, .radius = 2.0f}, courtyard.bounds.min,
                                              courtyard.bounds.max);
   const Image ref2 = render(courtyard, o, steep, more);
-  o.technique = "visibility-compute";
+  o.technique = Technique::VisibilityCompute;
   EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
 }
 
@@ -209,9 +209,9 @@ TEST_P(CullingMattersTest, SparseListsMatchBruteForceFromThreeCameras) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
   for (const CullingView& v : cullingViews(scene)) {
     SCOPED_TRACE(v.name);
-    RendererOptions o{.technique = "unified", .width = kW, .height = kH, .specular = true, .ambient = 0.02f};
+    RendererOptions o{.technique = Technique::Unified, .width = kW, .height = kH, .specular = true, .ambient = 0.02f};
     const Image reference = render(scene, o, v.camera, v.lights);
-    o.technique = t;
+    o.technique = tech(t);
     EXPECT_TRUE(matchesUnified(t, reference, render(scene, o, v.camera, v.lights)));
     o.view = ViewMode::LightCount;
     auto r = engine().createRenderer(scene, o);
@@ -236,9 +236,9 @@ TEST_P(CullingMattersTest, EdgeSizesMatchBruteForce) {
       LightSet::procedural({.count = 800, .seed = 21, .radius = 1.5f}, scene.bounds.min, scene.bounds.max);
   for (auto [w, h] : {std::pair<uint32_t, uint32_t>{97, 61}, {1, 300}, {300, 1}, {200, 136}}) {
     SCOPED_TRACE(::testing::Message() << w << "x" << h);
-    RendererOptions o{.technique = "unified", .width = w, .height = h, .ambient = 0.02f};
+    RendererOptions o{.technique = Technique::Unified, .width = w, .height = h, .ambient = 0.02f};
     const Image reference = render(scene, o, *scene.camera, lights);
-    o.technique = t;
+    o.technique = tech(t);
     const Image img = render(scene, o, *scene.camera, lights);
     ASSERT_EQ(img.width, w);
     ASSERT_EQ(img.height, h);

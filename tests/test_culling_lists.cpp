@@ -259,7 +259,7 @@ PointLight staticLight(glm::vec3 position, float range) {
 // Renders two frames (lights move with time; the capture is of the last) and reads back the lists.
 Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& technique, const Camera& cam,
                          const LightSet& lights) {
-  auto renderer = engine.createRenderer(scene, {.technique = technique, .width = kW, .height = kH});
+  auto renderer = engine.createRenderer(scene, {.technique = tech(technique), .width = kW, .height = kH});
   renderer->renderFrame(cam, lights, 0.0);
   renderer->renderFrame(cam, lights, 1.0 / 60.0);
   auto* culled = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
@@ -396,7 +396,7 @@ TEST_P(CullingListsTest, SkyTilesAndLongDepthRanges) {
 // tiles, so that steps end part-full and subgroups pass part of their lights.
 // Lavapipe runs this at 8; tests/device/run-gpu-suite.sh at the GPU's size (32 on the H100).
 TEST_P(CullingListsTest, CompactionAtTheDeviceSubgroupSize) {
-  const uint32_t s = gpu::Device(EngineOptions{}).subgroupSize();
+  const uint32_t s = gpu::Device(gpu::DeviceOptions{}).subgroupSize();
   RecordProperty("subgroup_size", int(s));
   std::printf("device subgroup size: %u\n", s);
   ASSERT_GE(s, 4u);

@@ -144,7 +144,7 @@ LightSet courtyardLights() {
                               courtyard().bounds.max);
 }
 RendererOptions courtyardOptions(const std::string& technique, ViewMode view) {
-  return {.technique = technique, .width = kW, .height = kH, .specular = true, .ambient = 0.05f, .view = view};
+  return {.technique = tech(technique), .width = kW, .height = kH, .specular = true, .ambient = 0.05f, .view = view};
 }
 
 class GoldenCourtyard : public GoldenTest, public ::testing::WithParamInterface<std::string> {};
@@ -222,7 +222,7 @@ TEST_P(GoldenScene, Lit) {
     l.range = 100.0f;
     v.push_back(l);
   }
-  const RendererOptions options{.technique = c.technique, .width = kW, .height = kH, .specular = true,
+  const RendererOptions options{.technique = tech(c.technique), .width = kW, .height = kH, .specular = true,
                                 .ambient = 0.05f};
   const Image image = render(scene, options, camera, LightSet(v));
   expectMatchesGolden(c.name + "-" + c.technique + "-lit", image, litTolerance(c.technique));

@@ -26,7 +26,7 @@ class FrameTimerTest : public GpuTest {
     const Scene scene = makeCourtyardScene({.textureSize = 64});
     const LightSet set =
         LightSet::procedural({.count = lights, .seed = 5, .radius = 2.0f}, scene.bounds.min, scene.bounds.max);
-    auto r = engine().createRenderer(scene, {.technique = technique, .width = 256, .height = 160});
+    auto r = engine().createRenderer(scene, {.technique = tech(technique), .width = 256, .height = 160});
     r->renderFrame(*scene.camera, set, 0.0);
     const auto t0 = std::chrono::steady_clock::now();
     Timed t{r->renderFrame(*scene.camera, set, 1.0 / 60.0), 0.0};
@@ -106,7 +106,7 @@ TEST_F(FrameTimerTest, WallClockWithoutTimestamps) {
 // to request one per pipeline, which there is not yet. Mesa 22.3's lavapipe exposes the extension
 // with minSubgroupSize = maxSubgroupSize = 8, so there is nothing else to force there.
 TEST(SubgroupSizes, ReportTheRangeThisDeviceOffers) {
-  gpu::Device device(EngineOptions{});
+  gpu::Device device(gpu::DeviceOptions{});
   VkPhysicalDeviceSubgroupSizeControlProperties control{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_SIZE_CONTROL_PROPERTIES};
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES, &control};

@@ -51,7 +51,7 @@ TEST_P(OrientationTest, SpotsLandWhereTheCameraModelPutsThem) {
     camera.fovYDegrees = 60.0f;
     camera.nearPlane = 0.1f;
     const IndependentCamera cam(camera, kW, kH);
-    auto renderer = engine().createRenderer(scene, {.technique = GetParam(), .width = kW, .height = kH});
+    auto renderer = engine().createRenderer(scene, {.technique = tech(GetParam()), .width = kW, .height = kH});
     for (const Spot& s : spots) {
       SCOPED_TRACE(fmt::format("{} spot, camera at ({}, {}, {})", s.where, eye.x, eye.y, eye.z));
       PointLight l;
@@ -100,7 +100,7 @@ TEST_P(OrientationTest, FloorBelowTheHorizonSkyAbove) {
   camera.target = {0.0f, 1.2f, 0.0f};
   camera.nearPlane = 0.1f;
   const IndependentCamera cam(camera, kW, kH);
-  const Image image = render(scene, {.technique = GetParam(), .width = kW, .height = kH, .ambient = 0.4f}, camera,
+  const Image image = render(scene, {.technique = tech(GetParam()), .width = kW, .height = kH, .ambient = 0.4f}, camera,
                              LightSet{});
   const std::optional<glm::dvec2> farEdge = cam.project(glm::dvec3(0.0, 0.0, -20.0));
   ASSERT_TRUE(farEdge);

@@ -161,7 +161,7 @@ class ReferenceLightingTest : public GpuTest, public ::testing::WithParamInterfa
   void expectFramesMatch(const Scene& scene, const std::vector<std::pair<std::string, ReferenceFrame>>& frames,
                          int minMidRange = 200) {
     const ReferenceFrame& first = frames.front().second;
-    const RendererOptions options{.technique = GetParam(), .width = kW, .height = kH, .specular = first.specular,
+    const RendererOptions options{.technique = tech(GetParam()), .width = kW, .height = kH, .specular = first.specular,
                                   .ambient = float(first.ambient), .exposure = float(first.exposure)};
     const Camera camera = referenceCamera();
     auto renderer = engine().createRenderer(scene, options);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -96,12 +97,14 @@ std::string svgChart(const std::vector<Point>& points, const std::string& mode, 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
   CLI::App* cmd = app.add_subcommand("bench", "sweep techniques x light counts x resolutions; JSON, CSV and SVG charts");
   addTyped(*cmd, "--techniques", o.techniques, [](const std::string& t) {
-    if (t == "all") return techniqueNames();
-    auto known = techniqueNames();
-    std::vector<std::string> list = splitList(t);
-    for (const auto& name : list)
-      if (std::find(known.begin(), known.end(), name) == known.end())
+    if (t == "all") return std::vector<Technique>(allTechniques().begin(), allTechniques().end());
+    std::vector<Technique> list;
+    for (const auto& name : splitList(t)) {
+      std::optional<Technique> technique = parseTechnique(name);
+      if (!technique || *technique == Technique::Auto)
         throw Error(ErrorKind::InvalidArgument, fmt::format("--techniques: unknown technique '{}'", name));
+      list.push_back(*technique);
+    }
     return list;
   }, "comma-separated techniques, or all", "all");
   addTyped(*cmd, "--light-counts", o.lightCounts, [](const std::string& t) {
@@ -156,7 +159,7 @@ int runBench(BenchOptions o) {
   const uint64_t frames = o.frames, warmup = o.warmup, maxBruteForce = o.maxBruteForce;
   const uint64_t referenceLights = o.referenceLights;
   const double coverage = o.coverage;
-  const std::vector<std::string>& techniques = o.techniques;
+  const std::vector<Technique>& techniques = o.techniques;
   const std::vector<uint64_t>& counts = o.lightCounts;
   const std::vector<std::pair<uint32_t, uint32_t>>& sizes = o.sizes;
   const std::vector<std::string>& modes = o.modes;
@@ -185,7 +188,7 @@ int runBench(BenchOptions o) {
   {
     const uint32_t n = dev.gpuTimestamps ? 4096 : 64;
     RendererOptions ro;
-    ro.technique = "deferred";
+    ro.technique = Technique::Deferred;
     std::tie(ro.width, ro.height) = sizes.front();
     LightSet all = makeLights(o.scene, loaded.scene, n, o.scene.procedural.radius);
     std::vector<PointLight> unbounded(all.lights().begin(), all.lights().end());
@@ -250,14 +253,14 @@ int runBench(BenchOptions o) {
       for (const auto& tech : techniques) {
         for (uint64_t n : counts) {
           Point p;
-          p.technique = tech;
+          p.technique = techniqueName(tech);
           p.mode = mode;
           p.width = w;
           p.height = h;
           p.lights = n;
           p.radius = mode == "fixed" ? fixedRadius : radiusForCoverage(coverage, n, loaded.scene.bounds);
-          progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, tech, w, h, n));
-          std::string key = fmt::format("{}/{}x{}/{}", tech, w, h, mode);
+          progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, p.technique, w, h, n));
+          std::string key = fmt::format("{}/{}x{}/{}", p.technique, w, h, mode);
           try {
             if (!techniqueIsCulled(tech) && n > maxBruteForce)
               throw Error(ErrorKind::InvalidArgument, fmt::format("skipped: brute force above {} lights", maxBruteForce));

@@ -1,4 +1,4 @@
-// unilight: the command-line client of the unilight library (render, bench, compare, devices).
+// unilight: the command-line client of the unilight library (render, bench, view, compare, devices).
 #include <iostream>
 
 #include <fmt/format.h>
@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "core/loaders/loader_util.h"
 #include "render_command.h"
+#include "view/view_command.h"
 
 using namespace unilight;
 
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   cli::addRenderCommand(app, render);
   cli::BenchOptions bench;
   cli::addBenchCommand(app, bench);
+  cli::ViewOptions view;
+  cli::addViewCommand(app, view);
   CLI::App* devices = app.add_subcommand("devices", "list the Vulkan devices");
   cli::CompareOptions compare;
   cli::addCompareCommand(app, compare);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return cli::runRender(render);
     if (app.got_subcommand("bench")) return cli::runBench(bench);
+    if (app.got_subcommand("view")) return cli::runView(view);
     if (app.got_subcommand("compare")) return cli::runCompare(compare);
   } catch (const cli::RuntimeFailure& e) {
     return fail(e.what(), cli::kExitFailure);
