@@ -76,3 +76,8 @@ foreach(target gltf lights)
   add_test(NAME FuzzCorpus.${target} COMMAND replay_fuzz_${target} ${seeds})
   set_tests_properties(FuzzCorpus.${target} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The viewer under Xvfb (tests/viewer: its scripts).
+unilight_add_test(test_viewer test_viewer.cpp CLI)
+target_link_libraries(test_viewer PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_compile_definitions(test_viewer PRIVATE UNILIGHT_VIEWER_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/viewer")

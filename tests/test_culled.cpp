@@ -9,8 +9,8 @@
 #include "core/culling_reference.h"
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
-#include "techniques/testing.h"
 #include "independent_camera.h"
+#include "techniques/testing.h"
 
 namespace unilight::test {
 namespace {

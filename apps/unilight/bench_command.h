@@ -9,7 +9,7 @@ namespace unilight::cli {
 // `unilight bench`, parsed and checked (see cli_common.h).
 struct BenchOptions {
   SceneOptions scene;
-  std::vector<std::string> techniques = techniqueNames();
+  std::vector<Technique> techniques{allTechniques().begin(), allTechniques().end()};
   std::vector<uint64_t> lightCounts = {1, 10, 100, 1000, 10000, 100000, 1000000};
   std::vector<std::pair<uint32_t, uint32_t>> sizes = {{1920, 1080}};
   std::vector<std::string> modes = {"fixed", "coverage"};

@@ -28,20 +28,6 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitValidation = 3;
 
-// The CLI names techniques as the library's techniqueName() does; these map between the two.
-inline std::vector<std::string> techniqueNames() {
-  std::vector<std::string> names;
-  for (Technique t : allTechniques()) names.emplace_back(techniqueName(t));
-  return names;
-}
-// A name the option parsers have already checked (a known technique or "auto").
-inline Technique techniqueOf(const std::string& name) {
-  const std::optional<Technique> t = parseTechnique(name);
-  if (!t) throw Error(ErrorKind::InvalidArgument, "unknown technique '" + name + "'");
-  return *t;
-}
-inline bool techniqueIsCulled(const std::string& name) { return unilight::techniqueIsCulled(techniqueOf(name)); }
-
 int exitCodeFor(const Error& e);
 
 // A failure after the input was accepted, whatever the library's error kind: a write that fails

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -25,10 +26,9 @@ std::string withSuffix(const std::string& path, const std::string& suffix) {
 }
 
 std::string checkedTechnique(const std::string& text) {
-  auto names = techniqueNames();
-  if (text == "auto" || text == "all" || std::find(names.begin(), names.end(), text) != names.end()) return text;
+  if (text == "all" || parseTechnique(text)) return text;
   std::string known = "auto, all";
-  for (const auto& n : names) known += ", " + n;
+  for (Technique t : allTechniques()) known += ", " + std::string(techniqueName(t));
   throw Error(ErrorKind::InvalidArgument, fmt::format("--technique {}: unknown technique (known: {})", text, known));
 }
 
@@ -48,7 +48,7 @@ std::unique_ptr<Renderer> createRenderer(Engine& engine, const Scene& scene, con
 void addRenderCommand(CLI::App& app, RenderOptions& o) {
   CLI::App* cmd = app.add_subcommand("render", "render the scene and write the last frame as PNG");
   std::string names = "auto|all";
-  for (const auto& n : techniqueNames()) names += "|" + n;
+  for (Technique t : allTechniques()) names += "|" + std::string(techniqueName(t));
   addTyped(*cmd, "-t,--technique", o.technique, checkedTechnique, "technique: " + names, o.technique);
   cmd->add_option_function<std::string>(
          "--size", [&o](const std::string& t) { std::tie(o.width, o.height) = parseSize("--size", t); },
@@ -88,12 +88,12 @@ int runRender(const RenderOptions& o) {
   ro.lightsPerPass = o.lightsPerPass;
   ro.view = o.view;
 
-  std::vector<std::string> techniques;
+  std::vector<Technique> techniques;
   if (o.technique == "all") {
-    for (const auto& n : techniqueNames())
-      if (ro.view == ViewMode::Lit || techniqueIsCulled(n)) techniques.push_back(n);
+    for (Technique t : allTechniques())
+      if (ro.view == ViewMode::Lit || techniqueIsCulled(t)) techniques.push_back(t);
   } else {
-    techniques.push_back(o.technique);
+    techniques.push_back(*parseTechnique(o.technique));  // checked by checkedTechnique
   }
   if (o.out.empty()) throw Error(ErrorKind::InvalidArgument, "--out: empty path");
   // Every file this run writes, checked before any work: the sheet and, with several techniques,
@@ -101,7 +101,7 @@ int runRender(const RenderOptions& o) {
   core::OutputSet outputs("--out", inputFiles(o.scene));
   std::vector<std::string> outPaths;
   if (techniques.size() > 1)
-    for (const std::string& name : techniques) outPaths.push_back(withSuffix(o.out, name));
+    for (Technique t : techniques) outPaths.push_back(withSuffix(o.out, std::string(techniqueName(t))));
   outPaths.push_back(o.out);
   for (const std::string& path : outPaths) outputs.check(path);
 
@@ -116,15 +116,15 @@ int runRender(const RenderOptions& o) {
 
   std::vector<Image> images;
   std::vector<std::string> labels;
-  for (std::string name : techniques) {
-    ro.technique = techniqueOf(name);
-    if (ro.technique == Technique::Auto) {
-      // The library's policy (Engine::resolveAuto, docs/library.md): the fastest measured on this
-      // kind of device, or deferred where the device or scene cannot take that.
-      ro.technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
-      name = techniqueName(ro.technique);
-      std::cout << fmt::format("--technique auto: {}\n", name);
+  for (Technique technique : techniques) {
+    if (technique == Technique::Auto) {
+      // The library's policy (Engine::resolveAuto, docs/library.md): measured fastest on this kind
+      // of device, or deferred where the device or scene cannot take that.
+      technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
+      std::cout << fmt::format("--technique auto: {}\n", techniqueName(technique));
     }
+    const std::string name(techniqueName(technique));
+    ro.technique = technique;
     std::unique_ptr<Renderer> renderer = createRenderer(engine, loaded.scene, ro);
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs, detailMs;
