@@ -3,13 +3,19 @@
 #ifndef UNILIGHT_CULLING_GLSL
 #define UNILIGHT_CULLING_GLSL
 
-layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) buffer ListBlock { uint lightLists[]; };
-layout(std430, set = 0, binding = UL_BINDING_LIGHT_GRID) buffer GridBlock { uint lightListCounts[]; };
-layout(std430, set = 0, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
-layout(std430, set = 0, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
-layout(std430, set = 0, binding = UL_BINDING_VIEW_SPHERES) buffer SphereBlock { vec4 viewSpheres[]; };
+// The culler's passes read their lists in their own set 0; a technique's shading pass defines
+// UL_CULLING_SET as UL_TECHNIQUE_SET, where it binds its culler's outputs.
+#ifndef UL_CULLING_SET
+#define UL_CULLING_SET 0
+#endif
+
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_LIGHT_INDICES) buffer ListBlock { uint lightLists[]; };
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_LIGHT_GRID) buffer GridBlock { uint lightListCounts[]; };
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_VIEW_SPHERES) buffer SphereBlock { vec4 viewSpheres[]; };
 // Fine tiles' TileDepth (4 uints each), then coarse minimum, then coarse maximum depth bits.
-layout(std430, set = 0, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };
+layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };
 
 // View-space depth (positive, metres) of a pixel centre with reverse-Z depth value d.
 float viewDepthFromDepth(vec2 pixelCentre, float d) {

@@ -18,11 +18,19 @@ using mat4 = glm::mat4;
 using uint = uint32_t;
 #endif
 
-// ---- Descriptor set 0: bindings shared by every technique -------------------------------------
+// ---- Descriptor set 0: the frame set, owned by the renderer (what every technique reads) ----
+#define UL_FRAME_SET 0
 #define UL_BINDING_FRAME 0          // uniform FrameUniforms
 #define UL_BINDING_LIGHTS 1         // readonly buffer vec4[]: world position + range per light, uploaded every frame
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
 #define UL_BINDING_LIGHT_PARAMS 3   // readonly buffer GpuLightParams[]: uploaded only when the light set changes
+#define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view; the resolve reads it)
+
+// ---- Descriptor set 2: each technique's own set, created, written and bound by the technique --
+// A technique declares only the bindings below that it uses (the culled ones hold their culler's
+// outputs, TechniqueCuller::outputBindings). The light culler's own set (src/culling/) reuses
+// these numbers in its set 0: culling.glsl takes the set from UL_CULLING_SET.
+#define UL_TECHNIQUE_SET 2
 #define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or per tile/cluster at capacity stride)
 #define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list
 #define UL_BINDING_LIST_STATE 6     // buffer ListState: longest lists and the overflow report
@@ -32,7 +40,6 @@ using uint = uint32_t;
 #define UL_BINDING_HDR_OUT 10       // image2D rgba16f: lighting result written by compute
 #define UL_BINDING_COARSE_LISTS 11  // buffer uint[]: coarse-tile counts, then coarse lists
 #define UL_BINDING_TILE_DEPTH 12    // buffer TileDepth[] per tile (+ coarse tiles after them)
-#define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view)
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
@@ -49,7 +56,7 @@ using uint = uint32_t;
 #define UL_VIS_BINDING_TRIANGLE_MATERIALS 2  // buffer uint[]: material of each triangle
 #define UL_VIS_BINDING_VISIBILITY 3 // usampler2D r32ui: triangle index + 1 per pixel (0: nothing)
 #define UL_VIS_BINDING_TEXTURES 4   // sampler2D[UL_VIS_MAX_TEXTURES]: every scene texture
-#define UL_VIS_MAX_TEXTURES 24      // within lavapipe's 32 samplers per stage, with set 0's
+#define UL_VIS_MAX_TEXTURES 24      // within lavapipe's 32 samplers per stage, with the visibility image
 #define UL_VIS_MAX_MATERIALS 256    // materials a tile can name (bit mask in shared memory)
 #define UL_VERTEX_FLOATS 12         // sizeof(Vertex) / 4
 
@@ -69,6 +76,7 @@ using uint = uint32_t;
 #define UL_SWR_BINDING_TRIANGLES 2  // buffer RasterTriangle[]: set-up pieces
 #define UL_SWR_BINDING_BLOCKS 3     // buffer uvec2[]: (piece, block index within its box) to raster
 #define UL_SWR_BINDING_STATE 4      // buffer RasterState
+#define UL_SWR_BINDING_VISIBILITY 5 // buffer uint64_t[] per pixel: the visibility buffer it writes (depth << 32 | triangle + 1)
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
@@ -94,7 +102,7 @@ using uint = uint32_t;
 #define UL_SPEC_LIGHTS_PER_PASS 0   // normalmap: K, the lights one pass carries in interpolators
 #define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
-#define UL_SPEC_DEPTH_SOURCE 3      // tile depth and visibility shading: 0 depth/visibility images, 1 the compute raster's buffer
+#define UL_SPEC_DEPTH_SOURCE 3      // tile depth: 0 the depth image, 1 the compute raster's buffer
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

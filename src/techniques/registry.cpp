@@ -138,8 +138,7 @@ void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pip
   if (targets.empty()) beginHdrRendering(cmd, ctx, clear, clearDepth, withColor);
   else beginRendering(cmd, ctx, targets, clear, clearDepth);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
-  VkDescriptorSet set = ctx.globalSet->set();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0, nullptr);
+  ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout());
   bindSceneGeometry(cmd, ctx);
   drawSceneChunks(cmd, ctx, p.layout(), {}, perDrawLights);
   vkCmdEndRendering(cmd);

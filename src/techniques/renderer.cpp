@@ -90,7 +90,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.materialSampler = materialSampler_.handle();
   ctx_.hdr = &hdr_;
   ctx_.depth = &depth_;
-  ctx_.globalSet = &globalSet_;
+  ctx_.frameSet = &frameSet_;
   ctx_.materialSets = &materialSets_;
   ctx_.lightCountBuffer = &lightCount_;
   ctx_.recorder = recorder_.get();
@@ -193,7 +193,6 @@ void TechniqueRenderer::createTargets() {
   display_ = gpu::Image(device_, display, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
-  dummy_ = gpu::Buffer(device_, 256, kStorage, gpu::MemoryUse::DeviceLocal, "placeholder");
 
   VkCommandBuffer cmd = device_.beginOneShot();
   // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
@@ -208,33 +207,22 @@ void TechniqueRenderer::createTargets() {
                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                     VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
   vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
-  vkCmdFillBuffer(cmd, dummy_.handle(), 0, VK_WHOLE_SIZE, 0);
   device_.submitOneShot(cmd);
 
-  const gpu::DescriptorBinding global[] = {
+  // The frame set: what every technique reads. Each technique binds its own set beside it.
+  const gpu::DescriptorBinding frame[] = {
       {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIST_STATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kAllStages},
-      {UL_BINDING_COARSE_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_VIEW_SPHERES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_VISIBILITY_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
   };
-  globalSet_ = gpu::DescriptorSet(device_, global);
+  frameSet_ = gpu::DescriptorSet(device_, frame);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  globalSet_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUniforms_.handle());
-  globalSet_.writeBuffer(UL_BINDING_MATERIALS, kBuf, materials_.handle());
+  frameSet_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUniforms_.handle());
+  frameSet_.writeBuffer(UL_BINDING_MATERIALS, kBuf, materials_.handle());
+  frameSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
   const gpu::DescriptorBinding material[] = {
       {UL_MATERIAL_BINDING_BASE_COLOR, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
       {UL_MATERIAL_BINDING_NORMAL, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
@@ -246,16 +234,6 @@ void TechniqueRenderer::createTargets() {
     set.writeImage(UL_MATERIAL_BINDING_NORMAL, kTex, textures_[m.normalTexture].view(),
                    materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
-  for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
-                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES,
-                     UL_BINDING_VISIBILITY_BUFFER})
-    globalSet_.writeBuffer(b, kBuf, dummy_.handle());
-  globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
-  globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  for (uint32_t b : {UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL, UL_BINDING_GBUFFER_POSITION})
-    globalSet_.writeImage(b, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  globalSet_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, hdr_.view(),
-                        VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
 
   const gpu::DescriptorBinding resolve[] = {
       {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -274,9 +252,9 @@ void TechniqueRenderer::createTargets() {
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
   if (!lights_) lights_ = std::make_unique<GpuLights::Impl>(device_, count);
   else if (!lights_->ensureCapacity(count)) return;
-  if (globalSet_.set()) {
-    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
-    globalSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
+  if (frameSet_.set()) {
+    frameSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
+    frameSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
   }
 }
 

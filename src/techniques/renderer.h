@@ -58,8 +58,8 @@ class TechniqueRenderer : public Renderer {
   // (32 bytes) copied only when the light set's revision changes (the public GpuLights).
   std::unique_ptr<GpuLights::Impl> lights_;
   gpu::Image hdr_, depth_, display_;
-  gpu::Buffer lightCount_, dummy_;
-  gpu::DescriptorSet globalSet_, resolveSet_;
+  gpu::Buffer lightCount_;
+  gpu::DescriptorSet frameSet_, resolveSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
   gpu::Pipeline resolvePipeline_;
   std::unique_ptr<gpu::FrameRecorder> recorder_;

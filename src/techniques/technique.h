@@ -44,13 +44,29 @@ struct RenderContext {
   VkFormat hdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
 
-  // Descriptor set 0 (every binding of shared_types.h); techniques write bindings 4+ they use.
-  gpu::DescriptorSet* globalSet = nullptr;
-  // Descriptor set 1, one per material: its base-colour and normal textures.
+  // Set 0, the renderer's frame set: frame uniforms, lights, light params, materials, light counts.
+  gpu::DescriptorSet* frameSet = nullptr;
+  // Set 1, one per material: its base-colour and normal textures.
   const std::vector<gpu::DescriptorSet>* materialSets = nullptr;
-  // The set layouts of a raster pipeline: {global, material}.
-  std::vector<VkDescriptorSetLayout> rasterSetLayouts() const {
-    return {globalSet->layout(), (*materialSets)[0].layout()};
+  // Set 2, the technique's own set (UL_TECHNIQUE_SET): created and written by the technique, which
+  // points this at it in create() before it makes pipelines; null for techniques without one.
+  gpu::DescriptorSet* techniqueSet = nullptr;
+  // The set layouts of a pipeline: {frame, set 1 (default: material), technique's if any}.
+  std::vector<VkDescriptorSetLayout> setLayouts(VkDescriptorSetLayout set1 = VK_NULL_HANDLE) const {
+    std::vector<VkDescriptorSetLayout> layouts = {frameSet->layout(),
+                                                  set1 ? set1 : (*materialSets)[0].layout()};
+    if (techniqueSet) layouts.push_back(techniqueSet->layout());
+    return layouts;
+  }
+  std::vector<VkDescriptorSetLayout> rasterSetLayouts() const { return setLayouts(); }
+  // Binds the frame set (0) and the technique's set (2) for a pipeline of setLayouts().
+  void bindFrameSets(VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipelineLayout layout) const {
+    VkDescriptorSet frame = frameSet->set();
+    vkCmdBindDescriptorSets(cmd, point, layout, UL_FRAME_SET, 1, &frame, 0, nullptr);
+    if (techniqueSet) {
+      VkDescriptorSet own = techniqueSet->set();
+      vkCmdBindDescriptorSets(cmd, point, layout, UL_TECHNIQUE_SET, 1, &own, 0, nullptr);
+    }
   }
   gpu::Buffer* lightCountBuffer = nullptr;  // uint per pixel, light-count view
 

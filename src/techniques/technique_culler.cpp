@@ -2,7 +2,17 @@
 
 namespace unilight::techniques {
 
-void TechniqueCuller::create(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility) {
+std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStageFlags stages) {
+  std::vector<gpu::DescriptorBinding> bindings;
+  for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
+                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES})
+    bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages});
+  return bindings;
+}
+
+void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
+                             const gpu::Buffer* visibility) {
+  outputs_ = &outputs;
   const CullDepthSource source = mode == CullMode::Clusters ? CullDepthSource::None
                                  : visibility               ? CullDepthSource::VisibilityBuffer
                                                             : CullDepthSource::Image;
@@ -11,11 +21,11 @@ void TechniqueCuller::create(RenderContext& ctx, CullMode mode, const gpu::Buffe
   // tile_depth.comp declares both sources: the depth image is bound with the visibility buffer too.
   if (source != CullDepthSource::None) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
-  culler_->impl().bindOutputs(*ctx.globalSet);
+  culler_->impl().bindOutputs(*outputs_);
 }
 
 void TechniqueCuller::prepare(RenderContext& ctx) {
-  if (culler_->impl().prepare(ctx.lightCount)) culler_->impl().bindOutputs(*ctx.globalSet);
+  if (culler_->impl().prepare(ctx.lightCount)) culler_->impl().bindOutputs(*outputs_);
   culler_->impl().writeGrid(ctx.frame);
 }
 
@@ -29,7 +39,7 @@ bool TechniqueCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   const CullResult r = culler_->impl().finishFrame();
   stats.listEntries = r.entries;
   if (!r.recordAgain) return false;
-  culler_->impl().bindOutputs(*ctx.globalSet);  // the grown lists
+  culler_->impl().bindOutputs(*outputs_);  // the grown lists
   prepare(ctx);
   ++stats.listGrowths;
   return true;

@@ -1,6 +1,7 @@
 // How the renderer's culled techniques (tiled, clustered, deferred, visibility, visibility-compute)
 // use the public unilight::LightCuller: this holds one, feeds it the renderer's light positions,
-// depth and camera, and binds its lists where the techniques' shading passes read them. The culling
+// depth and camera, and binds its lists into the technique's own set (UL_TECHNIQUE_SET), where
+// the technique's shading pass reads them. The culling
 // itself is the public culler's code (src/culling/), with the renderer's passes carrying the
 // barriers and GPU timestamp marks.
 #pragma once
@@ -14,8 +15,13 @@ namespace unilight::techniques {
 
 class TechniqueCuller {
  public:
-  // visibility: TilesWithDepth reads the compute rasterizer's buffer, not the depth image.
-  void create(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility = nullptr);
+  // The bindings of the culler's outputs, for the technique to put in its own set.
+  static std::vector<gpu::DescriptorBinding> outputBindings(VkShaderStageFlags stages);
+  // outputs: the technique's set, holding outputBindings(); the culler keeps it written (the
+  // lists move when they grow). visibility: TilesWithDepth reads the compute rasterizer's
+  // buffer, not the depth image.
+  void create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
+              const gpu::Buffer* visibility = nullptr);
   // Sizes the culler for this frame's lights and sets the grid and capacities in ctx.frame (call
   // before the frame uniforms are uploaded).
   void prepare(RenderContext& ctx);
@@ -28,6 +34,7 @@ class TechniqueCuller {
 
  private:
   std::unique_ptr<unilight::LightCuller> culler_;
+  gpu::DescriptorSet* outputs_ = nullptr;
 };
 
 }  // namespace unilight::techniques

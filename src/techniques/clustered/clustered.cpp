@@ -11,7 +11,10 @@ namespace {
 class ClusteredTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
-    culler_.create(ctx, CullMode::Clusters);
+    // Its own set: the culler's lists, read by the forward pass.
+    set_ = gpu::DescriptorSet(*ctx.device, TechniqueCuller::outputBindings(VK_SHADER_STAGE_FRAGMENT_BIT));
+    ctx.techniqueSet = &set_;
+    culler_.create(ctx, CullMode::Clusters, set_);
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                  {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
@@ -30,6 +33,7 @@ class ClusteredTechnique final : public LightingTechnique {
 
  private:
   TechniqueCuller culler_;
+  gpu::DescriptorSet set_;
   gpu::Pipeline forward_;
 };
 

@@ -28,31 +28,38 @@ class DeferredTechnique final : public LightingTechnique {
                         VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     device.submitOneShot(cmd);
     sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
-    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                              albedo_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                              normal_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    ctx.globalSet->writeImage(UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                              position_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    // Its own set, read by the lighting pass: the culler's lists, depth, the G-buffer, the HDR target.
+    constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+    std::vector<gpu::DescriptorBinding> bindings = TechniqueCuller::outputBindings(kCompute);
+    for (uint32_t b : {UL_BINDING_DEPTH, UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL, UL_BINDING_GBUFFER_POSITION})
+      bindings.push_back({b, kTex, 1, kCompute});
+    bindings.push_back({UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kCompute});
+    set_ = gpu::DescriptorSet(device, bindings);
+    set_.writeImage(UL_BINDING_DEPTH, kTex, ctx.depth->view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    set_.writeImage(UL_BINDING_GBUFFER_ALBEDO, kTex, albedo_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    set_.writeImage(UL_BINDING_GBUFFER_NORMAL, kTex, normal_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    set_.writeImage(UL_BINDING_GBUFFER_POSITION, kTex, position_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+    set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
+                    VK_IMAGE_LAYOUT_GENERAL);
+    ctx.techniqueSet = &set_;
 
-    culler_.create(ctx, CullMode::TilesWithDepth);
+    culler_.create(ctx, CullMode::TilesWithDepth, set_);
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
                                  {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
-    VkDescriptorSetLayout sets[] = {ctx.globalSet->layout()};
-    lighting_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, sets, 0,
+    lighting_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, ctx.setLayouts(), 0,
                               {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    VkDescriptorSet set = ctx.globalSet->set();
     VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view()};
     drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.layout(), 0, 1, &set, 0, nullptr);
+    ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.layout());
     vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
   }
 
@@ -68,6 +75,7 @@ class DeferredTechnique final : public LightingTechnique {
   TechniqueCuller culler_;
   gpu::Image albedo_, normal_, position_;
   gpu::Sampler sampler_;
+  gpu::DescriptorSet set_;
   gpu::Pipeline gbuffer_, lighting_;
 };
 

@@ -34,13 +34,12 @@ class NormalMapTechnique final : public LightingTechnique {
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
     beginHdrRendering(cmd, ctx, true, true);
-    VkDescriptorSet set = ctx.globalSet->set();
     bindSceneGeometry(cmd, ctx);
     const uint32_t passes = std::max(1u, (ctx.lightCount + lightsPerPass_ - 1) / lightsPerPass_);
     for (uint32_t pass = 0; pass < passes; ++pass) {
       const gpu::Pipeline& p = pass == 0 ? firstPass_ : laterPasses_;
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0, nullptr);
+      ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout());
       gs::DrawConstants dc{};
       dc.firstLight = pass * lightsPerPass_;
       dc.lightCount = std::min(lightsPerPass_, ctx.lightCount - std::min(ctx.lightCount, dc.firstLight));

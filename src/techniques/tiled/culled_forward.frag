@@ -2,6 +2,7 @@
 // Forward shading over culled lists (tiled: the pixel's 16x16 tile; clustered: its 32x32 tile x
 // depth slice). The loop is the unified loop, over the pixel's list instead of every light.
 #include "lighting.glsl"
+#define UL_CULLING_SET UL_TECHNIQUE_SET  // this pass reads its culler's lists in the technique's set
 #include "culling.glsl"
 #include "light_lists.glsl"
 #include "draw_constants.glsl"

@@ -10,7 +10,10 @@ namespace {
 class TiledTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
-    culler_.create(ctx, CullMode::TilesWithDepth);
+    // Its own set: the culler's lists, read by the forward pass.
+    set_ = gpu::DescriptorSet(*ctx.device, TechniqueCuller::outputBindings(VK_SHADER_STAGE_FRAGMENT_BIT));
+    ctx.techniqueSet = &set_;
+    culler_.create(ctx, CullMode::TilesWithDepth, set_);
     depthPrepass_ = makeScenePipeline(ctx, shaders::surface_vert, {}, {}, {}, true, VK_COMPARE_OP_GREATER);
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
@@ -31,6 +34,7 @@ class TiledTechnique final : public LightingTechnique {
 
  private:
   TechniqueCuller culler_;
+  gpu::DescriptorSet set_;
   gpu::Pipeline depthPrepass_, forward_;
 };
 

@@ -16,6 +16,11 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_
 class UnifiedCulledTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
+    // Its own set: the per-chunk lists (written once the first frame has made them).
+    const gpu::DescriptorBinding lists[] = {
+        {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT}};
+    set_ = gpu::DescriptorSet(*ctx.device, lists);
+    ctx.techniqueSet = &set_;
     pipeline_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
                                   {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}}, {ctx.hdrFormat}, true,
                                   VK_COMPARE_OP_GREATER);
@@ -48,7 +53,7 @@ class UnifiedCulledTechnique final : public LightingTechnique {
       staging_ = gpu::Buffer(*ctx.device, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
                              "per-chunk light lists staging");
       lists_gpu_ = gpu::Buffer(*ctx.device, capacity, kStorage, gpu::MemoryUse::DeviceLocal, "per-chunk light lists");
-      ctx.globalSet->writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists_gpu_.handle());
+      set_.writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists_gpu_.handle());
     }
     std::memcpy(staging_.mapped(), lists_.data(), bytes);
     uploadBytes_ = bytes;
@@ -72,6 +77,7 @@ class UnifiedCulledTechnique final : public LightingTechnique {
   }
 
  private:
+  gpu::DescriptorSet set_;
   gpu::Pipeline pipeline_;
   std::vector<uint32_t> lists_;
   std::vector<std::vector<uint32_t>> perDraw_;

@@ -6,7 +6,7 @@
 #include "surface_varyings.glsl"
 #include "surface_fragment.glsl"
 
-layout(std430, set = 0, binding = UL_BINDING_LIGHT_INDICES) readonly buffer ListBlock { uint chunkLightLists[]; };
+layout(std430, set = UL_TECHNIQUE_SET, binding = UL_BINDING_LIGHT_INDICES) readonly buffer ListBlock { uint chunkLightLists[]; };
 layout(constant_id = UL_SPEC_COUNT_LIGHTS) const uint kCountLights = 0u;
 layout(std430, set = 0, binding = UL_BINDING_LIGHT_COUNT) buffer CountBlock { uint lightCounts[]; };
 // Occluded fragments must not run: the light-count view writes from here.

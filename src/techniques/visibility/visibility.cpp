@@ -74,22 +74,31 @@ class VisibilityTechnique final : public LightingTechnique {
                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
     }
 
-    if (computeRaster_)
+    // Its own set, read by the shading pass: the culler's lists, the HDR target and (compute
+    // raster) the rasterizer's visibility buffer.
+    std::vector<gpu::DescriptorBinding> own = TechniqueCuller::outputBindings(VK_SHADER_STAGE_COMPUTE_BIT);
+    own.push_back({UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT});
+    if (computeRaster_) own.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT});
+    set_ = gpu::DescriptorSet(device, own);
+    set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
+                    VK_IMAGE_LAYOUT_GENERAL);
+    ctx.techniqueSet = &set_;
+
+    if (computeRaster_) {
       rasterizer_.create(ctx);
-    else
+      set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, rasterizer_.visibility().handle());
+    } else {
       raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
-    culler_.create(ctx, CullMode::TilesWithDepth, computeRaster_ ? &rasterizer_.visibility() : nullptr);
-    VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), shadeSet_.layout()};
-    shade_ = gpu::Pipeline(device, shaders::visibility_shade_comp, sets, 0,
-                           {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
-                            {UL_SPEC_DEPTH_SOURCE, computeRaster_ ? 1u : 0u}});
+    }
+    culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
+    shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
+                           ctx.setLayouts(shadeSet_.layout()), 0, {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    VkDescriptorSet set = ctx.globalSet->set();
     VkImageView target = visibility_.view();
     if (computeRaster_)
       rasterizer_.record(recorder.beginPass("raster"), ctx);  // (depth << 32 | triangle id) in compute
@@ -98,9 +107,10 @@ class VisibilityTechnique final : public LightingTechnique {
                     std::span<const VkImageView>(&target, 1));  // triangle ids + depth
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
-    VkDescriptorSet sets[] = {set, shadeSet_.set()};
+    VkDescriptorSet shadeSet = shadeSet_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), 0, 2, sets, 0, nullptr);
+    ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), UL_VIS_SET, 1, &shadeSet, 0, nullptr);
     vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
   }
 
@@ -127,7 +137,7 @@ class VisibilityTechnique final : public LightingTechnique {
   gpu::Image visibility_;
   gpu::Buffer triangleMaterials_;
   gpu::Sampler pointSampler_;
-  gpu::DescriptorSet shadeSet_;
+  gpu::DescriptorSet shadeSet_, set_;
   gpu::Pipeline raster_, shade_;
 };
 

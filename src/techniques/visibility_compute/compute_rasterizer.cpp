@@ -45,13 +45,14 @@ void ComputeRasterizer::create(RenderContext& ctx) {
       {UL_SWR_BINDING_TRIANGLES, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_BLOCKS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_STATE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_VISIBILITY, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
   };
   set_ = gpu::DescriptorSet(device, bindings);
   set_.writeBuffer(UL_SWR_BINDING_VERTICES, kBuf, ctx.vertices->handle());
   set_.writeBuffer(UL_SWR_BINDING_INDICES, kBuf, ctx.indices->handle());
   set_.writeBuffer(UL_SWR_BINDING_STATE, kBuf, state_.handle());
-  ctx.globalSet->writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, visibility_.handle());
-  VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), set_.layout()};
+  set_.writeBuffer(UL_SWR_BINDING_VISIBILITY, kBuf, visibility_.handle());
+  VkDescriptorSetLayout sets[] = {ctx.frameSet->layout(), set_.layout()};
   setupPipeline_ = gpu::Pipeline(device, shaders::raster_setup_comp, sets, sizeof(uint32_t));
   // One push-constant range for all three, so their layouts stay compatible across binds.
   argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
@@ -90,7 +91,7 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
   computeBarrier(cmd);
   ctx.mark(cmd, "clear");
-  VkDescriptorSet sets[] = {ctx.globalSet->set(), set_.set()};
+  VkDescriptorSet sets[] = {ctx.frameSet->set(), set_.set()};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.layout(), 0, 2, sets, 0, nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.handle());
   vkCmdPushConstants(cmd, setupPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t), &triangles_);

@@ -8,7 +8,7 @@
 #include "raster_common.glsl"
 
 layout(local_size_x = UL_SWR_BLOCK, local_size_y = UL_SWR_BLOCK) in;
-layout(std430, set = 0, binding = UL_BINDING_VISIBILITY_BUFFER) buffer VisibilityBlock { uint64_t visibility[]; };
+layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_VISIBILITY) buffer VisibilityBlock { uint64_t visibility[]; };
 
 void main() {
   uint item = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
