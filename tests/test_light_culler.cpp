@@ -100,7 +100,6 @@ TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometr
   const CullOutput& out = culler.output();
   gs::FrameUniforms u{};
   u.viewFromWorld = view.viewFromWorld;
-  u.clipFromView = view.clipFromView;
   u.viewFromClip = glm::inverse(view.clipFromView);
   u.viewport = glm::vec4(float(kW), float(kH), 1.0f / float(kW), 1.0f / float(kH));
   u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);

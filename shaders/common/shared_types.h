@@ -131,19 +131,19 @@ struct GpuMaterial {
 };
 
 // Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
+// Only what a shader reads (the renderer's passes, or the culler's from its own copy).
 struct FrameUniforms {
   mat4 clipFromWorld;
   mat4 viewFromWorld;
-  mat4 clipFromView;
   mat4 viewFromClip;
   mat4 worldFromView;
   vec4 cameraPosition;  // xyz: world position of the eye
   vec4 viewport;        // x: width, y: height, z: 1/width, w: 1/height
   vec4 projection;      // x: near, y: far, z: tan(fovY/2) * aspect, w: tan(fovY/2)
-  vec4 shading;         // x: ambient, y: exposure, z: light-count heat-map scale, w: unused
+  vec4 shading;         // x: ambient, y, z, w: unused (exposure and the heat-map scale are the resolve's push constants)
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
-  uvec4 counts;         // x: light count, y: tiles x, z: tiles y, w: cluster slices
-  uvec4 flags;          // x: UL_FLAG_*, y: coarse tiles x, z: coarse tiles y, w: unused
+  uvec4 counts;         // x: light count, y, z, w: unused (the light-list grid is cullGrid's)
+  uvec4 flags;          // x: UL_FLAG_*, y, z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y

@@ -179,7 +179,6 @@ void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
 void LightCuller::Impl::writeUniforms(const CullLights& lights, const CullView& view) {
   gs::FrameUniforms f{};
   f.viewFromWorld = view.viewFromWorld;
-  f.clipFromView = view.clipFromView;
   f.clipFromWorld = view.clipFromView * view.viewFromWorld;
   f.viewFromClip = glm::inverse(view.clipFromView);
   f.worldFromView = glm::inverse(view.viewFromWorld);

@@ -287,23 +287,19 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   gs::FrameUniforms& f = ctx_.frame;
   f.clipFromWorld = clipFromView * viewFromWorld;
   f.viewFromWorld = viewFromWorld;
-  f.clipFromView = clipFromView;
   f.viewFromClip = glm::inverse(clipFromView);
   f.worldFromView = glm::inverse(viewFromWorld);
   f.cameraPosition = glm::vec4(camera.position, 1.0f);
   f.viewport = glm::vec4(float(options_.width), float(options_.height), 1.0f / float(options_.width),
                          1.0f / float(options_.height));
   f.projection = glm::vec4(nearPlane, farPlane, tanHalf * aspect, tanHalf);
-  f.shading = glm::vec4(options_.ambient, options_.exposure, 0.0f, 0.0f);
+  f.shading = glm::vec4(options_.ambient, 0.0f, 0.0f, 0.0f);
+  ctx_.clipFromView = clipFromView;
   const float logDepth = std::log(farPlane / nearPlane);
   f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
                              float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
-  const uint32_t tilesX = (options_.width + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
-  const uint32_t tilesY = (options_.height + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
-  f.counts = glm::uvec4(ctx_.lightCount, tilesX, tilesY, UL_CLUSTER_SLICES);
-  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u,
-                       (options_.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE,
-                       (options_.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE, 0u);
+  f.counts = glm::uvec4(ctx_.lightCount, 0u, 0u, 0u);  // the list grid is the culler's (cullGrid)
+  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {

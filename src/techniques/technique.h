@@ -72,6 +72,7 @@ struct RenderContext {
 
   // This frame
   gs::FrameUniforms frame{};
+  glm::mat4 clipFromView{1.0f};  // host only: the culler's projection (no shader reads it)
   const glm::vec4* framePositions = nullptr;  // animated light positions + ranges, as uploaded
   uint32_t lightCount = 0;
   uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }

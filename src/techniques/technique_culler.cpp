@@ -30,7 +30,7 @@ void TechniqueCuller::prepare(RenderContext& ctx) {
 }
 
 void TechniqueCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
-  const CullView view{ctx.frame.viewFromWorld, ctx.frame.clipFromView, ctx.frame.projection.x,
+  const CullView view{ctx.frame.viewFromWorld, ctx.clipFromView, ctx.frame.projection.x,
                       ctx.frame.projection.y};
   culler_->impl().record(cmd, {ctx.lightPositions->handle(), ctx.lightCount}, view, false, ctx.recorder);
 }
