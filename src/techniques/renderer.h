@@ -1,5 +1,6 @@
-// The Renderer implementation shared by every technique: scene upload, the per-frame light
-// upload, frame uniforms, targets, the resolve pass, timing and readback.
+// The Renderer implementation shared by every technique: scene upload (scene_upload.cpp), the
+// per-frame light upload (GpuLights), frame uniforms, targets, the resolve pass, timing and
+// readback (renderer.cpp, the frame loop).
 #pragma once
 
 #include <memory>

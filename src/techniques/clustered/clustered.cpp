@@ -3,6 +3,7 @@
 // the forward pass finds its pixel's cluster from its view depth and loops over that list.
 // Shares its fragment shader with tiled (src/techniques/tiled/culled_forward.frag, mode 1).
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 
 namespace unilight::techniques {

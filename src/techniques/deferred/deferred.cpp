@@ -4,6 +4,7 @@
 // lights staged in shared memory. On GPUs whose fragment units are a small slice of the chip
 // (the H100's are on 2 of 66 TPCs) this keeps the light loop on every SM.
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 
 namespace unilight::techniques {

@@ -6,7 +6,7 @@
 
 #include "embedded_shaders.h"
 #include "gpu/frame_timer.h"
-#include "techniques/technique.h"
+#include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
 namespace {

@@ -2,6 +2,7 @@
 // per coarse tile and per tile (view-space box + 2.5D depth mask); the forward pass shades each
 // pixel with its tile's list only, testing GREATER_OR_EQUAL against the pre-pass depth.
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 
 namespace unilight::techniques {

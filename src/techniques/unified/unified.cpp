@@ -2,7 +2,7 @@
 // frame to the fragment shader, which takes the normal map's normal to world space and loops
 // over every light in the lights buffer. The brute-force reference every other technique matches.
 #include "embedded_shaders.h"
-#include "techniques/technique.h"
+#include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
 

@@ -6,7 +6,7 @@
 #include "core/culling_reference.h"
 #include "core/parallel.h"
 #include "embedded_shaders.h"
-#include "techniques/technique.h"
+#include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
 namespace {

@@ -2,7 +2,7 @@
 // light with the vertex normal; the fragment shader multiplies the interpolated light by the
 // albedo. Cheap per pixel, but a light near the middle of a large triangle is simply missed.
 #include "embedded_shaders.h"
-#include "techniques/technique.h"
+#include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
 

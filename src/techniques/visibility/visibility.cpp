@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 #include "techniques/visibility/visibility_technique.h"
 #include "techniques/visibility_compute/compute_rasterizer.h"
