@@ -241,4 +241,13 @@ void Pipeline::reset() {
   layout_ = VK_NULL_HANDLE;
 }
 
+void dispatchCompute(VkCommandBuffer cmd, const Pipeline& p, std::initializer_list<BoundSet> sets, uint32_t x,
+                     uint32_t y, uint32_t z, const void* push, uint32_t pushBytes) {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.handle());
+  for (const BoundSet& s : sets)
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), s.index, 1, &s.set, 0, nullptr);
+  if (pushBytes) vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
+  vkCmdDispatch(cmd, x, y, z);
+}
+
 }  // namespace unilight::gpu

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <vector>
 
@@ -88,5 +89,15 @@ class Pipeline {
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   VkPipelineBindPoint bindPoint_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
 };
+
+// A descriptor set and the set index it is bound at.
+struct BoundSet {
+  uint32_t index;
+  VkDescriptorSet set;
+};
+// Binds compute pipeline p and its sets, pushes pushBytes of push constants (if any) and
+// dispatches groups (x, y, z) workgroups.
+void dispatchCompute(VkCommandBuffer cmd, const Pipeline& p, std::initializer_list<BoundSet> sets, uint32_t x,
+                     uint32_t y, uint32_t z, const void* push = nullptr, uint32_t pushBytes = 0);
 
 }  // namespace unilight::gpu

@@ -1,6 +1,7 @@
 #include "gpu/resources.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -234,6 +235,27 @@ std::vector<uint8_t> finishRead(Device& device, VkCommandBuffer cmd, const Buffe
   return std::vector<uint8_t>(p, p + size);
 }
 }  // namespace
+
+Buffer createBufferWithData(Device& device, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage,
+                            const std::string& name) {
+  Buffer dst(device, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal, name);
+  Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload, name + " staging");
+  std::memcpy(staging.mapped(), data, bytes);
+  VkCommandBuffer cmd = device.beginOneShot();
+  VkBufferCopy region{0, 0, bytes};
+  vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
+  device.submitOneShot(cmd);
+  return dst;
+}
+
+Image createImageInLayout(Device& device, const ImageDesc& desc, VkImageLayout layout, const std::string& name) {
+  Image image(device, desc, name);
+  VkCommandBuffer cmd = device.beginOneShot();
+  imageBarrier(cmd, image.handle(), desc.aspect, VK_IMAGE_LAYOUT_UNDEFINED, layout, VK_PIPELINE_STAGE_2_NONE, 0,
+               VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+  device.submitOneShot(cmd);
+  return image;
+}
 
 std::vector<uint8_t> readBuffer(Device& device, const Buffer& buffer, VkDeviceSize size) {
   Buffer host(device, std::max<VkDeviceSize>(size, 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback,

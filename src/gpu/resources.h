@@ -97,6 +97,14 @@ class Sampler {
   VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
+// A device-local buffer holding bytes of data from the start: staged and copied in one
+// submission, waited for. For data uploaded once (scene geometry, tables), never per frame.
+Buffer createBufferWithData(Device& device, const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage,
+                            const std::string& name);
+// An image already in layout (from UNDEFINED, contents undefined), one submission, waited for;
+// every later command may use it in that layout.
+Image createImageInLayout(Device& device, const ImageDesc& desc, VkImageLayout layout, const std::string& name);
+
 // Barrier helpers (synchronization2).
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   VkImageLayout oldLayout, VkImageLayout newLayout,

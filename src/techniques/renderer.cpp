@@ -106,33 +106,23 @@ TechniqueRenderer::~TechniqueRenderer() {
 
 void TechniqueRenderer::createTargets() {
   const uint32_t w = options_.width, h = options_.height;
+  // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
+  // over one frame; pass boundaries carry the barriers.
   gpu::ImageDesc hdr{w, h, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-  hdr_ = gpu::Image(device_, hdr, "HDR target");
+  hdr_ = gpu::createImageInLayout(device_, hdr, VK_IMAGE_LAYOUT_GENERAL, "HDR target");
   gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT};
-  depth_ = gpu::Image(device_, depth, "depth buffer");
+  depth_ = gpu::createImageInLayout(device_, depth, VK_IMAGE_LAYOUT_GENERAL, "depth buffer");
   gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-  display_ = gpu::Image(device_, display, "display image");
+  display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
-
   VkCommandBuffer cmd = device_.beginOneShot();
-  // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
-  // over one frame; pass boundaries carry the barriers.
-  for (gpu::Image* img : {&hdr_, &display_})
-    gpu::imageBarrier(cmd, img->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-  gpu::imageBarrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                    VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
   vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
   device_.submitOneShot(cmd);
 
@@ -240,12 +230,9 @@ void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
                                 options_.view == ViewMode::LightCount ? 1u : 0u,
                                 heatmapFullScale(ctx_.lightCount));
   pc.exposure = glm::vec4(options_.exposure, 0, 0, 0);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.handle());
-  VkDescriptorSet set = resolveSet_.set();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, resolvePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-  vkCmdDispatch(cmd, (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
-                (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1);
+  gpu::dispatchCompute(cmd, resolvePipeline_, {{0, resolveSet_.set()}},
+                       (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
+                       (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
 }
 
 FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {

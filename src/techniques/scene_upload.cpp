@@ -11,30 +11,20 @@
 namespace unilight::techniques {
 
 void TechniqueRenderer::uploadScene() {
-  auto upload = [&](gpu::Buffer& dst, const void* data, size_t bytes, VkBufferUsageFlags usage,
-                    const char* name) {
-    dst = gpu::Buffer(device_, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      gpu::MemoryUse::DeviceLocal, name);
-    gpu::Buffer staging(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                        std::string(name) + " staging");
-    std::memcpy(staging.mapped(), data, bytes);
-    VkCommandBuffer cmd = device_.beginOneShot();
-    VkBufferCopy region{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
-    device_.submitOneShot(cmd);
-  };
-  upload(vertices_, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex),
-         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "vertices");
-  upload(indices_, scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t),
-         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "indices");
+  vertices_ = gpu::createBufferWithData(device_, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex),
+                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                        "vertices");
+  indices_ = gpu::createBufferWithData(device_, scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t),
+                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                       "indices");
 
   std::vector<gs::GpuMaterial> materials;
   for (const Material& m : scene_.materials)
     materials.push_back({m.baseColorFactor,
                          glm::vec4(m.normalScale, m.shininess, m.specularStrength, 0.0f),
                          glm::uvec4(m.baseColorTexture, m.normalTexture, 0, 0)});
-  upload(materials_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
-         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
+  materials_ = gpu::createBufferWithData(device_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
 
   for (size_t i = 0; i < scene_.textures.size(); ++i) {
     const Texture& t = scene_.textures[i];

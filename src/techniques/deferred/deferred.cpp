@@ -16,18 +16,11 @@ class DeferredTechnique final : public LightingTechnique {
     gpu::Device& device = *ctx.device;
     gpu::ImageDesc desc{ctx.options.width, ctx.options.height, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
-    albedo_ = gpu::Image(device, desc, "G-buffer albedo");
-    normal_ = gpu::Image(device, desc, "G-buffer normal");
+    albedo_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer albedo");
+    normal_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer normal");
     gpu::ImageDesc positionDesc = desc;
     positionDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
-    position_ = gpu::Image(device, positionDesc, "G-buffer position");
-    VkCommandBuffer cmd = device.beginOneShot();
-    for (gpu::Image* img : {&albedo_, &normal_, &position_})
-      gpu::imageBarrier(cmd, img->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                        VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                        VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-    device.submitOneShot(cmd);
+    position_ = gpu::createImageInLayout(device, positionDesc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer position");
     sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
     // Its own set, read by the lighting pass: the culler's lists, depth, the G-buffer, the HDR target.
     constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -59,9 +52,8 @@ class DeferredTechnique final : public LightingTechnique {
     drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.handle());
-    ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lighting_.layout());
-    vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
+    gpu::dispatchCompute(cmd, lighting_, {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_TECHNIQUE_SET, set_.set()}},
+                         ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

@@ -7,7 +7,6 @@
 // the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
 // runs on the graphics units at all (its own file: visibility_compute/visibility_compute.cpp).
 #include <algorithm>
-#include <cstring>
 
 #include <fmt/format.h>
 
@@ -37,23 +36,13 @@ class VisibilityTechnique final : public LightingTechnique {
                               UL_VIS_MAX_TEXTURES, UL_VIS_MAX_MATERIALS, scene.textures.size(), scene.materials.size()));
     gpu::ImageDesc desc{ctx.options.width, ctx.options.height, 1, VK_FORMAT_R32_UINT,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
-    visibility_ = gpu::Image(device, desc, "visibility buffer");
+    visibility_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "visibility buffer");
 
     std::vector<uint32_t> triangleMaterials(scene.indices.size() / 3, 0);
     for (const DrawChunk& d : scene.draws)
       std::fill_n(triangleMaterials.begin() + d.firstIndex / 3, d.indexCount / 3, d.material);
-    triangleMaterials_ = gpu::Buffer(device, triangleMaterials.size() * 4, kStorageDst, gpu::MemoryUse::DeviceLocal,
-                                     "triangle materials");
-    gpu::Buffer staging(device, triangleMaterials.size() * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                        gpu::MemoryUse::Upload, "triangle materials staging");
-    std::memcpy(staging.mapped(), triangleMaterials.data(), triangleMaterials.size() * 4);
-    VkCommandBuffer cmd = device.beginOneShot();
-    VkBufferCopy region{0, 0, triangleMaterials.size() * 4};
-    vkCmdCopyBuffer(cmd, staging.handle(), triangleMaterials_.handle(), 1, &region);
-    gpu::imageBarrier(cmd, visibility_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-    device.submitOneShot(cmd);
+    triangleMaterials_ = gpu::createBufferWithData(device, triangleMaterials.data(), triangleMaterials.size() * 4,
+                                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "triangle materials");
     pointSampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
 
     const gpu::DescriptorBinding bindings[] = {
@@ -108,11 +97,9 @@ class VisibilityTechnique final : public LightingTechnique {
                     std::span<const VkImageView>(&target, 1));  // triangle ids + depth
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
-    VkDescriptorSet shadeSet = shadeSet_.set();
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.handle());
-    ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), UL_VIS_SET, 1, &shadeSet, 0, nullptr);
-    vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
+    gpu::dispatchCompute(cmd, shade_,
+                         {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_VIS_SET, shadeSet_.set()}, {UL_TECHNIQUE_SET, set_.set()}},
+                         ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
@@ -131,7 +118,6 @@ class VisibilityTechnique final : public LightingTechnique {
   }
 
  private:
-  static constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   bool computeRaster_ = false;
   TechniqueCuller culler_;
   ComputeRasterizer rasterizer_;

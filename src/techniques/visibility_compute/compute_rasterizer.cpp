@@ -91,17 +91,14 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
   computeBarrier(cmd);
   ctx.mark(cmd, "clear");
-  VkDescriptorSet sets[] = {ctx.frameSet->set(), set_.set()};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.layout(), 0, 2, sets, 0, nullptr);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline_.handle());
-  vkCmdPushConstants(cmd, setupPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t), &triangles_);
+  // The three pipelines share one layout: the sets and push constants bound here serve all three.
   const uint32_t groups = std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP);
-  vkCmdDispatch(cmd, std::min<uint32_t>(groups, UL_SWR_DISPATCH_WIDTH),
-                (groups + UL_SWR_DISPATCH_WIDTH - 1) / UL_SWR_DISPATCH_WIDTH, 1);
+  gpu::dispatchCompute(cmd, setupPipeline_, {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_SWR_SET, set_.set()}},
+                       std::min<uint32_t>(groups, UL_SWR_DISPATCH_WIDTH),
+                       (groups + UL_SWR_DISPATCH_WIDTH - 1) / UL_SWR_DISPATCH_WIDTH, 1, &triangles_, sizeof(uint32_t));
   ctx.mark(cmd, "setup");
   computeBarrier(cmd);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, argsPipeline_.handle());
-  vkCmdDispatch(cmd, 1, 1, 1);
+  gpu::dispatchCompute(cmd, argsPipeline_, {}, 1, 1, 1);
   computeBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blocksPipeline_.handle());
   vkCmdDispatchIndirect(cmd, state_.handle(), offsetof(gs::RasterState, dispatch));
