@@ -90,7 +90,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.materialSampler = materialSampler_.handle();
   ctx_.hdr = &hdr_;
   ctx_.depth = &depth_;
-  ctx_.globalSet = &globalSet_;
+  ctx_.frameSet = &frameSet_;
   ctx_.materialSets = &materialSets_;
   ctx_.lightCountBuffer = &lightCount_;
   ctx_.recorder = recorder_.get();
@@ -104,137 +104,42 @@ TechniqueRenderer::~TechniqueRenderer() {
   }
 }
 
-void TechniqueRenderer::uploadScene() {
-  auto upload = [&](gpu::Buffer& dst, const void* data, size_t bytes, VkBufferUsageFlags usage,
-                    const char* name) {
-    dst = gpu::Buffer(device_, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      gpu::MemoryUse::DeviceLocal, name);
-    gpu::Buffer staging(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                        std::string(name) + " staging");
-    std::memcpy(staging.mapped(), data, bytes);
-    VkCommandBuffer cmd = device_.beginOneShot();
-    VkBufferCopy region{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
-    device_.submitOneShot(cmd);
-  };
-  upload(vertices_, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex),
-         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "vertices");
-  upload(indices_, scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t),
-         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "indices");
-
-  std::vector<gs::GpuMaterial> materials;
-  for (const Material& m : scene_.materials)
-    materials.push_back({m.baseColorFactor,
-                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, 0.0f),
-                         glm::uvec4(m.baseColorTexture, m.normalTexture, 0, 0)});
-  upload(materials_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
-         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
-
-  for (size_t i = 0; i < scene_.textures.size(); ++i) {
-    const Texture& t = scene_.textures[i];
-    gpu::ImageDesc desc;
-    desc.width = t.width;
-    desc.height = t.height;
-    desc.mipLevels = uint32_t(t.mips.size());
-    desc.format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    gpu::Image image(device_, desc, fmt::format("texture {} ({}x{})", i, t.width, t.height));
-    size_t total = 0;
-    for (const auto& m : t.mips) total += m.size();
-    gpu::Buffer staging(device_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                        "texture staging");
-    std::vector<VkBufferImageCopy> regions;
-    size_t offset = 0;
-    for (uint32_t level = 0; level < t.mips.size(); ++level) {
-      std::memcpy(static_cast<uint8_t*>(staging.mapped()) + offset, t.mips[level].data(),
-                  t.mips[level].size());
-      VkBufferImageCopy r{};
-      r.bufferOffset = offset;
-      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-      r.imageExtent = {std::max(1u, t.width >> level), std::max(1u, t.height >> level), 1};
-      regions.push_back(r);
-      offset += t.mips[level].size();
-    }
-    VkCommandBuffer cmd = device_.beginOneShot();
-    gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(),
-                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
-                           regions.data());
-    gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    device_.submitOneShot(cmd);
-    textures_.push_back(std::move(image));
-  }
-  materialSampler_ = gpu::Sampler(device_, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT, true);
-  pointSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
-  frameUniforms_ = gpu::Buffer(device_, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                               gpu::MemoryUse::Upload, "frame uniforms");
-}
-
 void TechniqueRenderer::createTargets() {
   const uint32_t w = options_.width, h = options_.height;
+  // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
+  // over one frame; pass boundaries carry the barriers.
   gpu::ImageDesc hdr{w, h, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-  hdr_ = gpu::Image(device_, hdr, "HDR target");
+  hdr_ = gpu::createImageInLayout(device_, hdr, VK_IMAGE_LAYOUT_GENERAL, "HDR target");
   gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT};
-  depth_ = gpu::Image(device_, depth, "depth buffer");
+  depth_ = gpu::createImageInLayout(device_, depth, VK_IMAGE_LAYOUT_GENERAL, "depth buffer");
   gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-  display_ = gpu::Image(device_, display, "display image");
+  display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
-  dummy_ = gpu::Buffer(device_, 256, kStorage, gpu::MemoryUse::DeviceLocal, "placeholder");
-
   VkCommandBuffer cmd = device_.beginOneShot();
-  // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
-  // over one frame; pass boundaries carry the barriers.
-  for (gpu::Image* img : {&hdr_, &display_})
-    gpu::imageBarrier(cmd, img->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-  gpu::imageBarrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                    VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
   vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
-  vkCmdFillBuffer(cmd, dummy_.handle(), 0, VK_WHOLE_SIZE, 0);
   device_.submitOneShot(cmd);
 
-  const gpu::DescriptorBinding global[] = {
+  // The frame set: what every technique reads. Each technique binds its own set beside it.
+  const gpu::DescriptorBinding frame[] = {
       {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIGHT_GRID, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_LIST_STATE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_ALBEDO, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kAllStages},
-      {UL_BINDING_COARSE_LISTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_TILE_DEPTH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllStages},
-      {UL_BINDING_VIEW_SPHERES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
-      {UL_BINDING_VISIBILITY_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
   };
-  globalSet_ = gpu::DescriptorSet(device_, global);
+  frameSet_ = gpu::DescriptorSet(device_, frame);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  globalSet_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUniforms_.handle());
-  globalSet_.writeBuffer(UL_BINDING_MATERIALS, kBuf, materials_.handle());
+  frameSet_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUniforms_.handle());
+  frameSet_.writeBuffer(UL_BINDING_MATERIALS, kBuf, materials_.handle());
+  frameSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
   const gpu::DescriptorBinding material[] = {
       {UL_MATERIAL_BINDING_BASE_COLOR, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
       {UL_MATERIAL_BINDING_NORMAL, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
@@ -246,16 +151,6 @@ void TechniqueRenderer::createTargets() {
     set.writeImage(UL_MATERIAL_BINDING_NORMAL, kTex, textures_[m.normalTexture].view(),
                    materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
-  for (uint32_t b : {UL_BINDING_LIGHT_INDICES, UL_BINDING_LIGHT_GRID, UL_BINDING_LIST_STATE,
-                     UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES,
-                     UL_BINDING_VISIBILITY_BUFFER})
-    globalSet_.writeBuffer(b, kBuf, dummy_.handle());
-  globalSet_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, lightCount_.handle());
-  globalSet_.writeImage(UL_BINDING_DEPTH, kTex, depth_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  for (uint32_t b : {UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL, UL_BINDING_GBUFFER_POSITION})
-    globalSet_.writeImage(b, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  globalSet_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, hdr_.view(),
-                        VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
 
   const gpu::DescriptorBinding resolve[] = {
       {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
@@ -274,9 +169,9 @@ void TechniqueRenderer::createTargets() {
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
   if (!lights_) lights_ = std::make_unique<GpuLights::Impl>(device_, count);
   else if (!lights_->ensureCapacity(count)) return;
-  if (globalSet_.set()) {
-    globalSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
-    globalSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
+  if (frameSet_.set()) {
+    frameSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
+    frameSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
   }
 }
 
@@ -309,23 +204,19 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   gs::FrameUniforms& f = ctx_.frame;
   f.clipFromWorld = clipFromView * viewFromWorld;
   f.viewFromWorld = viewFromWorld;
-  f.clipFromView = clipFromView;
   f.viewFromClip = glm::inverse(clipFromView);
   f.worldFromView = glm::inverse(viewFromWorld);
   f.cameraPosition = glm::vec4(camera.position, 1.0f);
   f.viewport = glm::vec4(float(options_.width), float(options_.height), 1.0f / float(options_.width),
                          1.0f / float(options_.height));
   f.projection = glm::vec4(nearPlane, farPlane, tanHalf * aspect, tanHalf);
-  f.shading = glm::vec4(options_.ambient, options_.exposure, 0.0f, 0.0f);
+  f.shading = glm::vec4(options_.ambient, 0.0f, 0.0f, 0.0f);
+  ctx_.clipFromView = clipFromView;
   const float logDepth = std::log(farPlane / nearPlane);
   f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
                              float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
-  const uint32_t tilesX = (options_.width + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
-  const uint32_t tilesY = (options_.height + UL_TILE_SIZE - 1) / UL_TILE_SIZE;
-  f.counts = glm::uvec4(ctx_.lightCount, tilesX, tilesY, UL_CLUSTER_SLICES);
-  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u,
-                       (options_.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE,
-                       (options_.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE, 0u);
+  f.counts = glm::uvec4(ctx_.lightCount, 0u, 0u, 0u);  // the list grid is the culler's (cullGrid)
+  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
@@ -339,12 +230,9 @@ void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
                                 options_.view == ViewMode::LightCount ? 1u : 0u,
                                 heatmapFullScale(ctx_.lightCount));
   pc.exposure = glm::vec4(options_.exposure, 0, 0, 0);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.handle());
-  VkDescriptorSet set = resolveSet_.set();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, resolvePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-  vkCmdDispatch(cmd, (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
-                (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1);
+  gpu::dispatchCompute(cmd, resolvePipeline_, {{0, resolveSet_.set()}},
+                       (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
+                       (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
 }
 
 FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {

@@ -3,6 +3,7 @@
 // the forward pass finds its pixel's cluster from its view depth and loops over that list.
 // Shares its fragment shader with tiled (src/techniques/tiled/culled_forward.frag, mode 1).
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 
 namespace unilight::techniques {
@@ -11,7 +12,10 @@ namespace {
 class ClusteredTechnique final : public LightingTechnique {
  public:
   void create(RenderContext& ctx) override {
-    culler_.create(ctx, CullMode::Clusters);
+    // Its own set: the culler's lists, read by the forward pass.
+    set_ = gpu::DescriptorSet(*ctx.device, TechniqueCuller::outputBindings(VK_SHADER_STAGE_FRAGMENT_BIT));
+    ctx.techniqueSet = &set_;
+    culler_.create(ctx, CullMode::Clusters, set_);
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                  {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
@@ -30,6 +34,7 @@ class ClusteredTechnique final : public LightingTechnique {
 
  private:
   TechniqueCuller culler_;
+  gpu::DescriptorSet set_;
   gpu::Pipeline forward_;
 };
 

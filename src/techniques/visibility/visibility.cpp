@@ -7,11 +7,11 @@
 // the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
 // runs on the graphics units at all (its own file: visibility_compute/visibility_compute.cpp).
 #include <algorithm>
-#include <cstring>
 
 #include <fmt/format.h>
 
 #include "embedded_shaders.h"
+#include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 #include "techniques/visibility/visibility_technique.h"
 #include "techniques/visibility_compute/compute_rasterizer.h"
@@ -36,23 +36,13 @@ class VisibilityTechnique final : public LightingTechnique {
                               UL_VIS_MAX_TEXTURES, UL_VIS_MAX_MATERIALS, scene.textures.size(), scene.materials.size()));
     gpu::ImageDesc desc{ctx.options.width, ctx.options.height, 1, VK_FORMAT_R32_UINT,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
-    visibility_ = gpu::Image(device, desc, "visibility buffer");
+    visibility_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "visibility buffer");
 
     std::vector<uint32_t> triangleMaterials(scene.indices.size() / 3, 0);
     for (const DrawChunk& d : scene.draws)
       std::fill_n(triangleMaterials.begin() + d.firstIndex / 3, d.indexCount / 3, d.material);
-    triangleMaterials_ = gpu::Buffer(device, triangleMaterials.size() * 4, kStorageDst, gpu::MemoryUse::DeviceLocal,
-                                     "triangle materials");
-    gpu::Buffer staging(device, triangleMaterials.size() * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                        gpu::MemoryUse::Upload, "triangle materials staging");
-    std::memcpy(staging.mapped(), triangleMaterials.data(), triangleMaterials.size() * 4);
-    VkCommandBuffer cmd = device.beginOneShot();
-    VkBufferCopy region{0, 0, triangleMaterials.size() * 4};
-    vkCmdCopyBuffer(cmd, staging.handle(), triangleMaterials_.handle(), 1, &region);
-    gpu::imageBarrier(cmd, visibility_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-    device.submitOneShot(cmd);
+    triangleMaterials_ = gpu::createBufferWithData(device, triangleMaterials.data(), triangleMaterials.size() * 4,
+                                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "triangle materials");
     pointSampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
 
     const gpu::DescriptorBinding bindings[] = {
@@ -74,22 +64,31 @@ class VisibilityTechnique final : public LightingTechnique {
                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
     }
 
-    if (computeRaster_)
+    // Its own set, read by the shading pass: the culler's lists, the HDR target and (compute
+    // raster) the rasterizer's visibility buffer.
+    std::vector<gpu::DescriptorBinding> own = TechniqueCuller::outputBindings(VK_SHADER_STAGE_COMPUTE_BIT);
+    own.push_back({UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT});
+    if (computeRaster_) own.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT});
+    set_ = gpu::DescriptorSet(device, own);
+    set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
+                    VK_IMAGE_LAYOUT_GENERAL);
+    ctx.techniqueSet = &set_;
+
+    if (computeRaster_) {
       rasterizer_.create(ctx);
-    else
+      set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, rasterizer_.visibility().handle());
+    } else {
       raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
-    culler_.create(ctx, CullMode::TilesWithDepth, computeRaster_ ? &rasterizer_.visibility() : nullptr);
-    VkDescriptorSetLayout sets[] = {ctx.globalSet->layout(), shadeSet_.layout()};
-    shade_ = gpu::Pipeline(device, shaders::visibility_shade_comp, sets, 0,
-                           {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
-                            {UL_SPEC_DEPTH_SOURCE, computeRaster_ ? 1u : 0u}});
+    }
+    culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
+    shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
+                           ctx.setLayouts(shadeSet_.layout()), 0, {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    VkDescriptorSet set = ctx.globalSet->set();
     VkImageView target = visibility_.view();
     if (computeRaster_)
       rasterizer_.record(recorder.beginPass("raster"), ctx);  // (depth << 32 | triangle id) in compute
@@ -98,10 +97,9 @@ class VisibilityTechnique final : public LightingTechnique {
                     std::span<const VkImageView>(&target, 1));  // triangle ids + depth
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
-    VkDescriptorSet sets[] = {set, shadeSet_.set()};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shade_.layout(), 0, 2, sets, 0, nullptr);
-    vkCmdDispatch(cmd, ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);
+    gpu::dispatchCompute(cmd, shade_,
+                         {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_VIS_SET, shadeSet_.set()}, {UL_TECHNIQUE_SET, set_.set()}},
+                         ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
@@ -120,14 +118,13 @@ class VisibilityTechnique final : public LightingTechnique {
   }
 
  private:
-  static constexpr VkBufferUsageFlags kStorageDst = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   bool computeRaster_ = false;
   TechniqueCuller culler_;
   ComputeRasterizer rasterizer_;
   gpu::Image visibility_;
   gpu::Buffer triangleMaterials_;
   gpu::Sampler pointSampler_;
-  gpu::DescriptorSet shadeSet_;
+  gpu::DescriptorSet shadeSet_, set_;
   gpu::Pipeline raster_, shade_;
 };
 
