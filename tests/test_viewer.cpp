@@ -208,13 +208,22 @@ TEST_F(Viewer, MemoryStaysFlatOver10000Frames) {
                             {"view", "--technique", "vertex", "--lights", "4", "--size", "64x48", "--static-lights",
                              "--vsync", "off", "--frames", "10000", "--memory-report", "2000"});
   expectClean(r, "view --frames 10000");
-  std::map<int, std::pair<double, double>> samples;
-  static const std::regex line(R"(memory at frame (\d+): resident ([0-9.]+) MiB, renderer device memory ([0-9.]+) MiB)");
+  // Leaks show in the heap's bytes in use (malloc's own count) and in device memory. The resident
+  // size is held loosely: under load glibc's arenas grow in steps of about 2 MiB that are no leak
+  // (seen: 2.2 to 5.0 MiB over these 8,000 frames on 2 busy cores), while a leak of 1 KiB a frame
+  // adds 8 MiB to the heap.
+  struct Sample {
+    double resident, heap, device;
+  };
+  std::map<int, Sample> samples;
+  static const std::regex line(
+      R"(memory at frame (\d+): resident ([0-9.]+) MiB, heap in use ([0-9.]+) MiB, renderer device memory ([0-9.]+) MiB)");
   for (std::sregex_iterator it(r.out.begin(), r.out.end(), line), end; it != end; ++it)
-    samples[std::stoi((*it)[1])] = {std::stod((*it)[2]), std::stod((*it)[3])};
+    samples[std::stoi((*it)[1])] = {std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4])};
   ASSERT_TRUE(samples.count(2000) && samples.count(10000)) << r.out;
-  EXPECT_LE(samples[10000].first - samples[2000].first, 1.0) << "resident MiB grew\n" << r.out;
-  EXPECT_EQ(samples[10000].second, samples[2000].second) << "device memory changed\n" << r.out;
+  EXPECT_LE(samples[10000].heap - samples[2000].heap, 1.0) << "heap in use grew (MiB)\n" << r.out;
+  EXPECT_LE(samples[10000].resident - samples[2000].resident, 16.0) << "resident MiB grew\n" << r.out;
+  EXPECT_EQ(samples[10000].device, samples[2000].device) << "device memory changed\n" << r.out;
 }
 
 TEST_F(Viewer, CloseEscapeAndKeys) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <future>
 #include <iostream>
+#include <malloc.h>
 #include <map>
 
 #include <fmt/format.h>
@@ -38,6 +39,13 @@ double residentMiB() {
   uint64_t pages = 0, resident = 0;
   statm >> pages >> resident;
   return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1 << 20);
+}
+
+// Bytes the process's heap holds in use (glibc), unlike the resident size blind to how the
+// allocator's arenas happen to be laid out: a leak grows it, arena growth under load does not.
+double heapInUseMiB() {
+  const struct mallinfo2 m = ::mallinfo2();
+  return double(m.uordblks + m.hblkhd) / (1 << 20);
 }
 
 double median(std::vector<double> v) {
@@ -725,8 +733,9 @@ int Viewer::run() {
     if (config_.memoryReportEvery && (frame + 1) % config_.memoryReportEvery == 0) {
       uint64_t deviceBytes = 0;
       for (const auto& [what, bytes] : renderer_->memoryUsage()) deviceBytes += bytes;
-      std::cout << fmt::format("memory at frame {}: resident {:.2f} MiB, renderer device memory {:.2f} MiB\n",
-                               frame + 1, residentMiB(), double(deviceBytes) / (1 << 20))
+      std::cout << fmt::format("memory at frame {}: resident {:.2f} MiB, heap in use {:.2f} MiB, renderer device "
+                               "memory {:.2f} MiB\n",
+                               frame + 1, residentMiB(), heapInUseMiB(), double(deviceBytes) / (1 << 20))
                 << std::flush;
     }
   }
