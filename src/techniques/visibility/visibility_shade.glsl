@@ -9,6 +9,7 @@
 #define UL_CULLING_SET UL_TECHNIQUE_SET  // this pass reads its culler's lists in the technique's set
 #include "culling.glsl"
 #include "light_lists.glsl"
+#include "tile_light_loop.glsl"
 
 layout(local_size_x = UL_TILE_SIZE, local_size_y = UL_TILE_SIZE) in;
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
@@ -58,7 +59,6 @@ vec4 sampleSceneTexture(uint i, vec2 uv, vec2 dx, vec2 dy) {
   }
 }
 
-shared GpuPointLight sLights[UL_SHADE_BATCH];
 shared uint sMaterialMask[UL_VIS_MAX_MATERIALS / 32];
 
 vec3 vertexVec3(uint v, uint offset) {
@@ -145,25 +145,8 @@ void main() {
     }
   }
 
-  uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
-  uint count = lightListCounts[list];
-  uint base = list * frame.cullCapacity.y;
-  bool spec = specularEnabled();
-  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
-  for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
-    uint k = first + gl_LocalInvocationIndex;
-    if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
-    barrier();
-    uint batch = min(uint(UL_SHADE_BATCH), count - first);
-    if (covered) {
-      for (uint j = 0u; j < batch; ++j) {
-        GpuPointLight l = sLights[j];
-        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                             l.positionRange.w, spec, shininess, diffuse, specularSum);
-      }
-    }
-    barrier();
-  }
+  vec3 diffuse, specularSum;
+  uint count = accumulateTileLights(covered, P, N, V, shininess, diffuse, specularSum);
   if (!inside) return;
   recordLightCount(pixel, covered ? count : 0u);
   vec3 c = covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);

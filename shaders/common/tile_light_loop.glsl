@@ -1,0 +1,37 @@
+// The shading loop of the techniques that light in compute (deferred, visibility,
+// visibility-compute): a workgroup is one tile; it stages the tile's list in shared memory
+// UL_SHADE_BATCH lights at a time, so each light is read once per tile, and every covered pixel sums
+// them in list order (the brute-force order). Include after the light-list bindings
+// (lightListCounts, lightLists) and lighting.glsl; call from uniform control flow (it has barriers).
+#ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
+#define UNILIGHT_TILE_LIGHT_LOOP_GLSL
+
+shared GpuPointLight sLights[UL_SHADE_BATCH];
+
+// Sums the tile's lights at P into diffuse and specularSum (covered pixels only); returns the
+// list's length, the lights each covered pixel evaluated.
+uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse,
+                          out vec3 specularSum) {
+  uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
+  uint count = lightListCounts[list];
+  uint base = list * frame.cullCapacity.y;
+  bool spec = specularEnabled();
+  diffuse = vec3(0.0);
+  specularSum = vec3(0.0);
+  for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
+    uint k = first + gl_LocalInvocationIndex;
+    if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
+    barrier();
+    uint batch = min(uint(UL_SHADE_BATCH), count - first);
+    if (covered) {
+      for (uint j = 0u; j < batch; ++j) {
+        GpuPointLight l = sLights[j];
+        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
+                             l.positionRange.w, spec, shininess, diffuse, specularSum);
+      }
+    }
+    barrier();
+  }
+  return count;
+}
+#endif
