@@ -409,7 +409,8 @@ HotelRoom loadHotelRoom(const std::string& path) {
 
 // Lavapipe on 2 cores, validation on, 96x64, 10,000 lights (measured): unified 2.1 s a frame, the
 // culled techniques 0.3 to 1.5 s; vertex 22 s a frame (it lights all 89,426 vertices with every
-// light: 9e8 evaluations), so it renders the second frame only. normalmap is left to the
+// light: 9e8 evaluations), within reach of the engine's 60 s frame limit on 2 busy cores, so vertex
+// is left to the 1,000-light test below (2.2 s a frame there). normalmap is left to the
 // 1,000-light test below: 10,000 lights are 2,500 passes of 4 over the 99,029 triangles, past the
 // engine's 60 s frame timeout (src/gpu/frame_timer.cpp: "GPU hang?"), and even 1,250 passes of 8
 // would take ~40 s a frame (3.9 s for 125 passes).
@@ -418,7 +419,7 @@ TEST_F(LoadedSceneTechniques, HotelRoomTenThousandMovingLights) {
   REQUIRE_ASSET(path);
   const HotelRoom room = loadHotelRoom(path);
   ASSERT_TRUE(room.scene.lights.empty());
-  expectEveryTechnique(room.scene, room.camera, room.lights(10000), 96, 64, 2, {{"vertex", 1}, {"normalmap", 0}});
+  expectEveryTechnique(room.scene, room.camera, room.lights(10000), 96, 64, 2, {{"vertex", 0}, {"normalmap", 0}});
 }
 
 // The same room with the first 1,000 of those lights: normalmap in 125 passes of 8 (3.9 s a
@@ -444,7 +445,7 @@ TEST_F(LoadedSceneTechniques, HotelRoomThousandMovingLights) {
   const HotelRoom room = loadHotelRoom(path);
   RendererOptions options;
   options.lightsPerPass = 8;
-  expectEveryTechnique(room.scene, room.camera, room.lights(1000), 96, 64, 2, {{"vertex", 0}}, options);
+  expectEveryTechnique(room.scene, room.camera, room.lights(1000), 96, 64, 2, {{"vertex", 1}}, options);
 }
 
 TEST_F(LoadedSceneTechniques, TwoCylinderEngineHundredLights) {
