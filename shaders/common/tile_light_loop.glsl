@@ -2,7 +2,8 @@
 // visibility-compute): a workgroup is one tile; it stages the tile's list in shared memory
 // UL_SHADE_BATCH lights at a time, so each light is read once per tile, and every covered pixel sums
 // them in list order (the brute-force order). Include after the light-list bindings
-// (lightListCounts, lightLists) and lighting.glsl; call from uniform control flow (it has barriers).
+// (lightListCounts, lightLists), lighting.glsl and light_lists.glsl; call from uniform control flow
+// (it has barriers).
 #ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
 #define UNILIGHT_TILE_LIGHT_LOOP_GLSL
 
@@ -33,5 +34,16 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
     barrier();
   }
   return count;
+}
+
+// A pixel of a tile lit by its list: the colour to store (black where nothing covers it); records
+// the lights it evaluated for the light-count view. Every pixel of the workgroup calls it, inside
+// the image or not (the barriers above).
+vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, vec3 P, vec3 N, vec3 V, vec3 albedo,
+                    float shininess, float specularStrength) {
+  vec3 diffuse, specularSum;
+  uint count = accumulateTileLights(covered, P, N, V, shininess, diffuse, specularSum);
+  if (inside) recordLightCount(pixel, covered ? count : 0u);
+  return covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);
 }
 #endif

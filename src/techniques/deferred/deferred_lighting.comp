@@ -32,10 +32,6 @@ void main() {
     specularStrength = n.w;
     V = normalize(frame.cameraPosition.xyz - P);
   }
-  vec3 diffuse, specularSum;
-  uint count = accumulateTileLights(covered, P, N, V, shininess, diffuse, specularSum);
-  if (!inside) return;
-  recordLightCount(pixel, covered ? count : 0u);
-  vec3 c = covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);
-  imageStore(hdrOut, ivec2(pixel), vec4(c, 1.0));
+  vec3 c = shadeTilePixel(inside, covered, pixel, P, N, V, albedo, shininess, specularStrength);
+  if (inside) imageStore(hdrOut, ivec2(pixel), vec4(c, 1.0));
 }
