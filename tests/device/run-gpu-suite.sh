@@ -34,6 +34,8 @@ pack() {
   mkdir -p "$stage/suite/bin" "$stage/suite/lib" "$stage/suite/layer"
   local binaries=()
   for f in "$build"/tests/test_*; do
+    # The viewer's tests need an X server (Xvfb), which the GPU machine does not have.
+    [ "$(basename "$f")" = test_viewer ] && continue
     [ -f "$f" ] && [ -x "$f" ] && binaries+=("$f")
   done
   [ "${#binaries[@]}" -gt 0 ] || { echo "no test binaries in $build/tests" >&2; exit 2; }
