@@ -132,7 +132,7 @@ TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometr
 }
 
 // GpuLights on the caller's device: a whole upload, then a range alone; the caller copies the
-// buffers out to check what the GPU holds.
+// buffers out to check what the GPU holds (positions animated there, at t = 0).
 TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
   CullerFixture f;
   const Scene scene = makeCourtyardScene({.textureSize = 32});
@@ -152,7 +152,10 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
     auto positions = f.caller.hostBuffer(64 * 16), params = f.caller.hostBuffer(64 * 32);
     f.caller.submit([&](VkCommandBuffer cmd) {
       lights.recordUpload(cmd);
-      CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+      // The contract's last barrier is to shader reads; a copy needs its own (positions are written
+      // by the animation's compute, params by the copies).
+      CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
       VkBufferCopy p{0, 0, positions->size}, c{0, 0, params->size};
       vkCmdCopyBuffer(cmd, lights.positions(), positions->buffer, 1, &p);
@@ -170,14 +173,18 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
   EXPECT_EQ(lights.count(), 64u);
   EXPECT_EQ(lights.revision(), a.revision());
   for (size_t i = 0; i < 64; ++i) {
-    EXPECT_EQ(first[i], glm::vec4(a.positionAt(i, 0.0), effectiveRange(a[i]))) << i;
+    // Animated on the GPU: positionAt's formula, with the GPU's sin and cos (test_light_animation.cpp
+    // holds the tolerance to Vulkan's bound; 1e-4 m is ample for this check).
+    EXPECT_LT(glm::length(glm::vec3(first[i]) - a.positionAt(i, 0.0)), 1e-4f) << i;
+    EXPECT_EQ(first[i].w, effectiveRange(a[i])) << i;
     EXPECT_EQ(first[64 + 2 * i], glm::vec4(a[i].color * a[i].intensity, 0.0f)) << i;
   }
   lights.stageRange(b, 10, 10, 0.0);
   const std::vector<glm::vec4> second = readBack();
   for (size_t i = 0; i < 64; ++i) {
     const LightSet& expected = i >= 10 && i < 20 ? b : a;
-    EXPECT_EQ(second[i], glm::vec4(expected.positionAt(i, 0.0), effectiveRange(expected[i]))) << i;
+    EXPECT_LT(glm::length(glm::vec3(second[i]) - expected.positionAt(i, 0.0)), 1e-4f) << i;
+    EXPECT_EQ(second[i].w, effectiveRange(expected[i])) << i;
     EXPECT_EQ(second[64 + 2 * i], glm::vec4(expected[i].color * expected[i].intensity, 0.0f)) << i;
   }
   EXPECT_EQ(lights.revision(), b.revision());
@@ -188,7 +195,7 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
     EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
   }
   const std::vector<std::string> messages = f.caller.takeMessages();
-  EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
+  for (const std::string& m : messages) ADD_FAILURE() << m;
 }
 
 TEST(PublicLightCuller, BadInputIsNamed) {

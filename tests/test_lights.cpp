@@ -239,3 +239,87 @@ TEST(ProceduralLights, CountLimits) {
 
 }  // namespace
 }  // namespace unilight
+
+namespace unilight::test {
+namespace {
+
+// LightSet's change record: what GpuLights uploads after an edit.
+TEST(LightSetChanges, RecordsMergedRangesSinceARevision) {
+  LightSet set = LightSet::procedural({.count = 100, .seed = 9}, {-5, 0, -5}, {5, 3, 5});
+  const uint64_t start = set.revision();
+  ASSERT_TRUE(set.changesSince(start).has_value());
+  EXPECT_TRUE(set.changesSince(start)->empty());
+  for (PointLight& l : set.edit(10, 5)) l.intensity = 2.0f;
+  const uint64_t afterEdit = set.revision();
+  EXPECT_NE(afterEdit, start);
+  set.set(15, set[3]);  // adjacent to 10..14: merged
+  set.set(40, set[3]);
+  set.add(set[3]);
+  std::optional<std::vector<LightRange>> all = set.changesSince(start);
+  ASSERT_TRUE(all.has_value());
+  ASSERT_EQ(all->size(), 3u);
+  EXPECT_EQ((*all)[0].first, 10u);
+  EXPECT_EQ((*all)[0].count, 6u);
+  EXPECT_EQ((*all)[1].first, 40u);
+  EXPECT_EQ((*all)[1].count, 1u);
+  EXPECT_EQ((*all)[2].first, 100u);
+  EXPECT_EQ((*all)[2].count, 1u);
+  std::optional<std::vector<LightRange>> later = set.changesSince(afterEdit);
+  ASSERT_TRUE(later.has_value());
+  EXPECT_EQ(later->size(), 3u) << "15, 40 and the added light";
+  EXPECT_EQ(set[15].intensity, set[3].intensity);
+}
+
+TEST(LightSetChanges, OtherSetsAndDivergedCopiesAreUnknown) {
+  LightSet a = LightSet::procedural({.count = 10, .seed = 1}, {-5, 0, -5}, {5, 3, 5});
+  const LightSet b = LightSet::procedural({.count = 10, .seed = 1}, {-5, 0, -5}, {5, 3, 5});
+  EXPECT_FALSE(a.changesSince(b.revision()).has_value()) << "same lights, but another set";
+  LightSet copy = a;
+  const uint64_t shared = a.revision();
+  EXPECT_EQ(copy.revision(), shared);
+  a.set(1, a[2]);
+  const uint64_t aRevision = a.revision();
+  copy.set(3, a[2]);
+  EXPECT_FALSE(copy.changesSince(aRevision).has_value()) << "a's change is not in the copy's history";
+  std::optional<std::vector<LightRange>> sinceShared = copy.changesSince(shared);
+  ASSERT_TRUE(sinceShared.has_value()) << "the revision both came from";
+  ASSERT_EQ(sinceShared->size(), 1u);
+  EXPECT_EQ((*sinceShared)[0].first, 3u);
+}
+
+TEST(LightSetChanges, OldRevisionsAreForgottenAndBadRangesNamed) {
+  LightSet set = LightSet::procedural({.count = 4, .seed = 1}, {-5, 0, -5}, {5, 3, 5});
+  const uint64_t start = set.revision();
+  for (int k = 0; k < 5000; ++k) set.set(size_t(k % 4), set[size_t(k % 4)]);
+  EXPECT_FALSE(set.changesSince(start).has_value()) << "past the record: everything may differ";
+  EXPECT_TRUE(set.changesSince(set.revision()).has_value());
+  auto expectInvalid = [](auto&& call) {
+    try {
+      call();
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+      EXPECT_NE(std::string(e.what()).find("of a set of 4"), std::string::npos) << e.what();
+    }
+  };
+  expectInvalid([&] { set.set(4, set[0]); });
+  expectInvalid([&] { set.edit(2, 3); });
+  expectInvalid([&] { set.validate(3, 2); });
+}
+
+// positionAt is light_motion.h's float formula: periodic, and exact for static lights.
+TEST(LightSetChanges, PositionAtFollowsTheSharedFormula) {
+  PointLight l;
+  l.position = {1.0f, 2.0f, 3.0f};
+  l.motion = {.orbitRadius = 0.5f, .orbitSpeed = 1.0f, .orbitPhase = 0.0f, .bobHeight = 0.25f, .bobSpeed = 2.0f};
+  const LightSet set(std::vector<PointLight>{l});
+  const glm::vec3 p = set.positionAt(0, 0.5);
+  EXPECT_NEAR(p.x, 1.0f + 0.5f * std::cos(0.5f), 1e-6f);
+  EXPECT_NEAR(p.y, 2.0f + 0.25f * std::sin(1.0f), 1e-6f);
+  EXPECT_NEAR(p.z, 3.0f + 0.5f * std::sin(0.5f), 1e-6f);
+  const glm::vec3 q = set.positionAt(0, 0.5 + 2.0 * M_PI);
+  EXPECT_NEAR(glm::length(p - q), 0.0f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace unilight::test

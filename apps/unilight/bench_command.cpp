@@ -2,11 +2,25 @@
 // radius (chosen so about C lights touch a surface point at the reference count: more lights,
 // more overlap); 'coverage' shrinks the radius as the count grows so coverage stays about C (does
 // cost follow total lights?). Per point: medians over F frames after W warm-up frames, per pass;
-// mean/max lights evaluated per pixel; the ideal lighting time from the device's measured
-// brute-force evaluation rate. Writes JSON, CSV and one SVG chart per mode and resolution.
+// mean/max lights evaluated per pixel; two ideal lighting times at the device's measured
+// brute-force evaluation rate: from the list entries the shading walks, and exact (the lights whose
+// range contains each pixel's surface point, counted once, untimed, by brute force on the GPU);
+// the list efficiency (exact / walked). Writes JSON, CSV and one SVG chart per mode and resolution.
+// By default each technique runs in a bench process of its own (this binary, run again) and the
+// parent merges their bench.json files; --single-process keeps them in one.
 #include "bench_command.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;  // the children's environment: ours
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -29,10 +43,74 @@ struct Point {
   double cpuMs = 0;
   double meanLightsPerPixel = 0;
   uint32_t maxLightsPerPixel = 0;
-  double idealLightingMs = 0;
+  double idealLightingMs = 0;    // from list entries: mean lights walked per pixel x pixels / rate
   uint32_t frames = 0;
   TimingClock clock = TimingClock::WallClock;
+  // The exact count (the same for every technique at a point: one surface, one light set).
+  std::string exactStatus = "not run";
+  double listPairs = 0;          // (pixel, light) pairs the shading walks: light-count view; brute force N x pixels
+  double exactPairs = 0;         // (pixel, light) pairs with the pixel's surface point in the light's range
+  double exactLightsPerPixel = 0;
+  uint32_t exactMaxLightsPerPixel = 0;
+  double exactIdealLightingMs = 0;  // exactPairs / rate
+  double listEfficiency = 0;        // exactPairs / listPairs
+
+  double pass(const char* name) const {
+    auto it = passMedian.find(name);
+    return it == passMedian.end() ? 0.0 : it->second;
+  }
+  double lightingMs() const { return pass("lighting") + pass("raster+lighting"); }
+  bool exact() const { return exactStatus == "ok" && exactIdealLightingMs > 0; }
 };
+
+// The exact count's cost is pixels x lights tests; at the device's evaluation rate (a test costs
+// less than an evaluation, so this overestimates) it is skipped past this.
+constexpr double kMaxExactCountSeconds = 10.0;
+
+nlohmann::json toJson(const Point& p) {
+  auto ratio = [&](double a, double b) { return p.exact() && b > 0 ? nlohmann::json(a / b) : nlohmann::json(); };
+  return {{"mode", p.mode}, {"technique", p.technique}, {"width", p.width}, {"height", p.height},
+          {"lights", p.lights}, {"radius", p.radius}, {"status", p.status}, {"frames", p.frames},
+          {"medianMs", p.frame.median}, {"minMs", p.frame.min}, {"maxMs", p.frame.max},
+          {"passesMedianMs", p.passMedian}, {"cpuMs", p.cpuMs},
+          {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
+          {"idealLightingMs", p.idealLightingMs},
+          {"exactStatus", p.exactStatus}, {"listPairs", p.listPairs}, {"exactPairs", p.exactPairs},
+          {"exactLightsPerPixel", p.exactLightsPerPixel}, {"exactMaxLightsPerPixel", p.exactMaxLightsPerPixel},
+          {"exactIdealLightingMs", p.exactIdealLightingMs}, {"listEfficiency", ratio(p.exactPairs, p.listPairs)},
+          {"frameVsExactIdeal", ratio(p.frame.median, p.exactIdealLightingMs)},
+          {"lightingVsExactIdeal", ratio(p.lightingMs(), p.exactIdealLightingMs)},
+          {"lightingVsListIdeal", p.idealLightingMs > 0 && p.status == "ok" ? nlohmann::json(p.lightingMs() / p.idealLightingMs)
+                                                                            : nlohmann::json()}};
+}
+
+Point pointFromJson(const nlohmann::json& j) {
+  Point p;
+  p.mode = j.at("mode");
+  p.technique = j.at("technique");
+  p.width = j.at("width");
+  p.height = j.at("height");
+  p.lights = j.at("lights");
+  p.radius = j.at("radius");
+  p.status = j.at("status");
+  p.frames = j.at("frames");
+  p.frame.median = j.at("medianMs");
+  p.frame.min = j.at("minMs");
+  p.frame.max = j.at("maxMs");
+  p.passMedian = j.at("passesMedianMs").get<std::map<std::string, double>>();
+  p.cpuMs = j.at("cpuMs");
+  p.meanLightsPerPixel = j.at("meanLightsPerPixel");
+  p.maxLightsPerPixel = j.at("maxLightsPerPixel");
+  p.idealLightingMs = j.at("idealLightingMs");
+  p.exactStatus = j.at("exactStatus");
+  p.listPairs = j.at("listPairs");
+  p.exactPairs = j.at("exactPairs");
+  p.exactLightsPerPixel = j.at("exactLightsPerPixel");
+  p.exactMaxLightsPerPixel = j.at("exactMaxLightsPerPixel");
+  p.exactIdealLightingMs = j.at("exactIdealLightingMs");
+  p.listEfficiency = p.listPairs > 0 ? p.exactPairs / p.listPairs : 0.0;
+  return p;
+}
 
 void progress(size_t done, size_t total, const std::string& what) {
   const int width = 30;
@@ -92,6 +170,180 @@ std::string svgChart(const std::vector<Point>& points, const std::string& mode, 
   return svg + "</svg>\n";
 }
 
+
+std::vector<std::string> benchOutputPaths(const BenchOptions& o) {
+  const std::string outDir = o.outDir.empty() ? "." : o.outDir;
+  std::vector<std::string> paths = {outDir + "/bench.json", outDir + "/bench.csv"};
+  for (const auto& [w, h] : o.sizes)
+    for (const auto& mode : o.modes) paths.push_back(fmt::format("{}/chart-{}-{}x{}.svg", outDir, mode, w, h));
+  return paths;
+}
+
+// bench.json, bench.csv and the charts, all or none.
+void writeBenchFiles(const BenchOptions& o, const std::vector<std::string>& paths, const nlohmann::json& header,
+                     const std::vector<Point>& points) {
+  nlohmann::json j = header;
+  j["points"] = nlohmann::json::array();
+  std::string csv =
+      "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
+      "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,"
+      "exact_lights_per_pixel,exact_ideal_lighting_ms,list_efficiency,frame_vs_exact_ideal,lighting_vs_exact_ideal,"
+      "lighting_vs_list_ideal,status,exact_status\n";
+  for (const Point& p : points) {
+    j["points"].push_back(toJson(p));
+    auto orBlank = [](bool ok, double v) { return ok ? fmt::format("{:.4f}", v) : std::string(); };
+    const bool exact = p.exact() && p.status == "ok";
+    csv += fmt::format(
+        "{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},"
+        "{},{},{},{},{},{},\"{}\",\"{}\"\n",
+        p.mode, p.technique, p.width, p.height, p.lights, p.radius, p.frames, p.frame.median, p.frame.min, p.frame.max,
+        p.pass("upload"), p.pass("cull"), p.pass("raster"), p.pass("raster+lighting"), p.pass("lighting"),
+        p.pass("resolve"), p.cpuMs, p.meanLightsPerPixel, p.maxLightsPerPixel, p.idealLightingMs,
+        orBlank(p.exact(), p.exactLightsPerPixel), orBlank(p.exact(), p.exactIdealLightingMs),
+        orBlank(exact && p.listPairs > 0, p.exactPairs / std::max(p.listPairs, 1.0)),
+        orBlank(exact, p.frame.median / p.exactIdealLightingMs), orBlank(exact, p.lightingMs() / p.exactIdealLightingMs),
+        orBlank(p.status == "ok" && p.idealLightingMs > 0, p.lightingMs() / std::max(p.idealLightingMs, 1e-30)),
+        p.status, p.exactStatus);
+  }
+  auto bytes = [](const std::string& text) { return std::vector<uint8_t>(text.begin(), text.end()); };
+  std::vector<std::vector<uint8_t>> files = {bytes(j.dump(2) + "\n"), bytes(csv)};
+  const std::string device = header.contains("device") ? header["device"].value("name", "") : "";
+  for (const auto& [w, h] : o.sizes)
+    for (const auto& mode : o.modes) files.push_back(bytes(svgChart(points, mode, w, h, device)));
+  core::OutputSet outputs("--out-dir", inputFiles(o.scene));
+  writeOutputs(outputs, paths, files);
+}
+
+// The table, last, so it is what a terminal shows. "exact/px": lights whose range holds the
+// pixel's surface point; "eff": exact / walked; "light/ex", "frame/ex": lighting and frame time
+// over the exact ideal; "light/list": lighting over the ideal from list entries.
+void printTable(const nlohmann::json& header, const std::vector<Point>& points) {
+  std::cout << fmt::format("device: {} ({}); clock: {}; scene: {}; {} frames after {} warm-up\n",
+                           header["device"].value("name", ""), header["device"].value("driver", ""),
+                           header["device"].value("clock", ""), header.value("scene", ""),
+                           header.value("frames", 0), header.value("warmup", 0));
+  std::cout << fmt::format("{:<9}{:<19}{:>10}{:>9}{:>7}{:>10}{:>8}{:>8}{:>8}{:>9}{:>10}{:>9}{:>10}{:>9}{:>7}{:>10}{:>10}{:>11}\n",
+                           "mode", "technique", "size", "lights", "radius", "median ms", "upload", "cull", "raster",
+                           "lighting", "lights/px", "ideal", "exact/px", "exact", "eff", "light/ex", "frame/ex",
+                           "light/list");
+  for (const Point& p : points) {
+    if (p.status != "ok") {
+      std::cout << fmt::format("{:<9}{:<19}{:>10}{:>9}  {}\n", p.mode, p.technique,
+                               fmt::format("{}x{}", p.width, p.height), p.lights, p.status.substr(0, 90));
+      continue;
+    }
+    const double lighting = p.lightingMs();
+    std::string exact = p.exact() ? fmt::format("{:>10.1f}{:>9.3f}{:>7.3f}{:>10.3g}{:>10.3g}", p.exactLightsPerPixel,
+                                                p.exactIdealLightingMs, p.exactPairs / std::max(p.listPairs, 1.0),
+                                                lighting / p.exactIdealLightingMs, p.frame.median / p.exactIdealLightingMs)
+                                  : fmt::format("{:>46}", "-");
+    std::cout << fmt::format("{:<9}{:<19}{:>10}{:>9}{:>7.2f}{:>10.3f}{:>8.3f}{:>8.3f}{:>8.3f}{:>9.3f}{:>10.1f}{:>9.3f}{}{:>11.3g}\n",
+                             p.mode, p.technique, fmt::format("{}x{}", p.width, p.height), p.lights, p.radius,
+                             p.frame.median, p.pass("upload"), p.pass("cull"), p.pass("raster"), lighting,
+                             p.meanLightsPerPixel, p.idealLightingMs, exact,
+                             p.idealLightingMs > 0 ? lighting / p.idealLightingMs : 0.0);
+    if (!p.exact()) std::cout << fmt::format("{:<28}exact: {}\n", "", p.exactStatus);
+  }
+}
+
+// Runs `args` (args[0]: the program) with its stdout on our stderr (the parent's stdout is the
+// merged table); its exit code, or 128 + the signal that ended it.
+int runChild(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) throw RuntimeFailure(fmt::format("bench: could not run {}: {}", args[0], std::strerror(err)));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// One bench process per technique, this binary with the same options, each writing into
+// <out-dir>/per-technique/<technique>/; their points merged, in technique order, into <out-dir>.
+int runPerTechnique(const BenchOptions& o, const std::vector<std::string>& outPaths) {
+  const std::string outDir = o.outDir.empty() ? "." : o.outDir;
+  std::error_code ec;
+  std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec || o.commandLine.empty()) throw RuntimeFailure("bench: cannot find its own executable; use --single-process");
+  // The original options after "bench", less those each child gets its own value of.
+  std::vector<std::string> common = {self.string()};
+  auto sub = std::find(o.commandLine.begin() + 1, o.commandLine.end(), std::string("bench"));
+  common.insert(common.end(), o.commandLine.begin() + 1, sub == o.commandLine.end() ? sub : sub + 1);
+  for (auto it = sub == o.commandLine.end() ? sub : sub + 1; it != o.commandLine.end(); ++it) {
+    const std::string& a = *it;
+    if (a == "--techniques" || a == "--out-dir") {
+      if (it + 1 != o.commandLine.end()) ++it;
+      continue;
+    }
+    if (a.rfind("--techniques=", 0) == 0 || a.rfind("--out-dir=", 0) == 0 || a == "--single-process") continue;
+    common.push_back(a);
+  }
+  nlohmann::json header;
+  std::vector<Point> points;
+  int result = kExitOk;
+  for (Technique tech : o.techniques) {
+    const std::string name(techniqueName(tech));
+    const std::string dir = fmt::format("{}/per-technique/{}", outDir, name);
+    std::vector<std::string> args = common;
+    for (const char* a : {"--techniques", name.c_str(), "--out-dir", dir.c_str(), "--single-process"}) args.push_back(a);
+    std::cerr << fmt::format("bench: {} in a process of its own\n", name);
+    const int code = runChild(args);
+    if (code == kExitValidation) result = kExitValidation;
+    std::vector<Point> mine;
+    std::string why = fmt::format("its bench process exited with code {}", code);
+    try {
+      std::ifstream in(dir + "/bench.json");
+      nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& pj : j.at("points")) mine.push_back(pointFromJson(pj));
+      if (header.is_null()) {
+        header = j;
+        header.erase("points");
+      }
+    } catch (const std::exception& e) {
+      why += fmt::format(" and left no readable {}/bench.json ({})", dir, e.what());
+      mine.clear();
+    }
+    if (code != kExitOk && code != kExitValidation) {
+      if (result == kExitOk) result = kExitFailure;
+      std::cerr << fmt::format("bench: {}: {}\n", name, why);
+    }
+    if (mine.empty() || (code != kExitOk && code != kExitValidation)) {
+      // Whatever the process finished stays; the rest of its points are reported as not run.
+      for (const auto& [w, h] : o.sizes)
+        for (const auto& mode : o.modes)
+          for (uint64_t n : o.lightCounts) {
+            bool have = std::any_of(mine.begin(), mine.end(), [&](const Point& p) {
+              return p.mode == mode && p.width == w && p.height == h && p.lights == n;
+            });
+            if (have) continue;
+            Point p;
+            p.technique = name;
+            p.mode = mode;
+            p.width = w;
+            p.height = h;
+            p.lights = n;
+            p.status = "not run: " + why;
+            mine.push_back(p);
+          }
+    }
+    points.insert(points.end(), mine.begin(), mine.end());
+    if (header.is_null()) header = {{"device", nlohmann::json::object()}, {"scene", ""}};
+    header["processes"] = "one bench process per technique";
+    writeBenchFiles(o, outPaths, header, points);
+  }
+  printTable(header, points);
+  std::cout << "wrote " << outDir << "/bench.json, bench.csv and chart-*.svg (per technique: " << outDir
+            << "/per-technique/)\n";
+  return result;
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
@@ -140,6 +392,8 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   addTyped(*cmd, "--max-brute-force-lights", o.maxBruteForce,
            [](const std::string& t) { return parseCount("--max-brute-force-lights", t, kMaxLights); },
            "skip vertex, normalmap and unified above this many lights (they evaluate every light everywhere)", "10000");
+  cmd->add_flag("--single-process", o.singleProcess,
+                "run every technique in this process (default: one bench process per technique, results merged)");
   cmd->add_flag("--quick", o.quick, "a small sweep for lavapipe: 256x144, 1..10000 lights, 10 frames, brute force to 1000 lights");
   addSceneOptions(*cmd, o.scene);
 }
@@ -167,13 +421,12 @@ int runBench(BenchOptions o) {
   // bench.json, bench.csv and one chart per mode and size, checked before the sweep and written
   // (all or none) before it and after every point, so a sweep cut short still leaves its results.
   const std::string outDir = o.outDir.empty() ? "." : o.outDir;
-  std::vector<std::string> outPaths = {outDir + "/bench.json", outDir + "/bench.csv"};
-  for (const auto& [w, h] : sizes)
-    for (const auto& mode : modes) outPaths.push_back(fmt::format("{}/chart-{}-{}x{}.svg", outDir, mode, w, h));
+  const std::vector<std::string> outPaths = benchOutputPaths(o);
   {
     core::OutputSet check("--out-dir", inputFiles(o.scene));
     for (const std::string& path : outPaths) check.check(path);
   }
+  if (!o.singleProcess && techniques.size() > 1) return runPerTechnique(o, outPaths);
   SceneOptions sceneOptions = o.scene;
   sceneOptions.procedural.count = 0;
   LoadedScene loaded = loadScene(sceneOptions);
@@ -208,43 +461,48 @@ int runBench(BenchOptions o) {
   }
 
   std::vector<Point> points;
-  auto writeResults = [&]() {
-    nlohmann::json j;
-    j["device"] = {{"name", dev.name}, {"type", dev.type}, {"driver", dev.driver}, {"vulkan", dev.apiVersion},
-                   {"clock", dev.gpuTimestamps ? "GPU timestamps" : "wall clock around fences"}};
-    j["scene"] = loaded.scene.name;
-    j["frames"] = frames;
-    j["warmup"] = warmup;
-    j["fixedRadius"] = fixedRadius;
-    j["coverage"] = coverage;
-    j["computeEvaluationsPerSecond"] = evalRate;
-    j["points"] = nlohmann::json::array();
-    std::string csv =
-        "mode,technique,width,height,lights,radius,frames,median_ms,min_ms,max_ms,upload_ms,cull_ms,raster_ms,"
-        "raster_lighting_ms,lighting_ms,resolve_ms,cpu_ms,mean_lights_per_pixel,max_lights_per_pixel,ideal_lighting_ms,status\n";
-    auto pass = [](const Point& p, const char* n) { auto it = p.passMedian.find(n); return it == p.passMedian.end() ? 0.0 : it->second; };
-    for (const Point& p : points) {
-      nlohmann::json pj = {{"mode", p.mode}, {"technique", p.technique}, {"width", p.width}, {"height", p.height},
-                           {"lights", p.lights}, {"radius", p.radius}, {"status", p.status}, {"frames", p.frames},
-                           {"medianMs", p.frame.median}, {"minMs", p.frame.min}, {"maxMs", p.frame.max},
-                           {"passesMedianMs", p.passMedian}, {"cpuMs", p.cpuMs},
-                           {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
-                           {"idealLightingMs", p.idealLightingMs}};
-      j["points"].push_back(pj);
-      csv += fmt::format("{},{},{},{},{},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{:.4f},\"{}\"\n",
-                         p.mode, p.technique, p.width, p.height, p.lights, p.radius, p.frames, p.frame.median, p.frame.min,
-                         p.frame.max, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), pass(p, "raster+lighting"),
-                         pass(p, "lighting"), pass(p, "resolve"), p.cpuMs, p.meanLightsPerPixel, p.maxLightsPerPixel,
-                         p.idealLightingMs, p.status);
-    }
-    auto bytes = [](const std::string& text) { return std::vector<uint8_t>(text.begin(), text.end()); };
-    std::vector<std::vector<uint8_t>> files = {bytes(j.dump(2) + "\n"), bytes(csv)};
-    for (const auto& [w, h] : sizes)
-      for (const auto& mode : modes) files.push_back(bytes(svgChart(points, mode, w, h, dev.name)));
-    core::OutputSet outputs("--out-dir", inputFiles(o.scene));
-    writeOutputs(outputs, outPaths, files);
-  };
+  nlohmann::json header = {
+      {"device", {{"name", dev.name}, {"type", dev.type}, {"driver", dev.driver}, {"vulkan", dev.apiVersion},
+                  {"clock", dev.gpuTimestamps ? "GPU timestamps" : "wall clock around fences"}}},
+      {"scene", loaded.scene.name}, {"frames", frames}, {"warmup", warmup}, {"fixedRadius", fixedRadius},
+      {"coverage", coverage}, {"computeEvaluationsPerSecond", evalRate}};
+  auto writeResults = [&]() { writeBenchFiles(o, outPaths, header, points); };
   writeResults();  // an empty sweep: a folder that cannot be written fails before the work
+  // The exact count of a point (mode, size, count, radius): the same surfaces and lights for every
+  // technique, so counted once, on deferred's frame at the light-count view's time (untimed).
+  std::map<std::string, LightCountStats> exactCounts;
+  auto exactCount = [&](Point& p, const LightSet& lights) {
+    const double tests = double(p.width) * p.height * double(p.lights);
+    const double seconds = tests / evalRate;
+    if (seconds > kMaxExactCountSeconds) {
+      p.exactStatus = fmt::format("skipped: {:.3g} pixel-light tests, about {:.0f} s at the device's rate (> {:.0f} s)",
+                                  tests, seconds, kMaxExactCountSeconds);
+      return;
+    }
+    const std::string key = fmt::format("{}/{}x{}/{}/{}", p.mode, p.width, p.height, p.lights, p.radius);
+    auto it = exactCounts.find(key);
+    if (it == exactCounts.end()) {
+      try {
+        RendererOptions eo;
+        eo.technique = Technique::Deferred;
+        eo.width = p.width;
+        eo.height = p.height;
+        eo.maxLights = p.lights;
+        auto counter = engine.createRenderer(loaded.scene, eo);
+        counter->renderFrame(loaded.camera, lights, double(warmup) / 60.0);
+        it = exactCounts.emplace(key, counter->countLightsInRange()).first;
+      } catch (const Error& e) {
+        p.exactStatus = std::string("failed: ") + e.what();
+        return;
+      }
+    }
+    p.exactStatus = "ok";
+    p.exactPairs = double(it->second.total);
+    p.exactLightsPerPixel = it->second.mean;
+    p.exactMaxLightsPerPixel = it->second.max;
+    p.exactIdealLightingMs = p.exactPairs / evalRate * 1e3;
+    p.listEfficiency = p.listPairs > 0 ? p.exactPairs / p.listPairs : 0.0;
+  };
   const size_t total = techniques.size() * counts.size() * sizes.size() * modes.size();
   size_t done = 0;
   std::map<std::string, bool> tooSlow;  // technique/size/mode whose last point ran past the budget
@@ -302,6 +560,8 @@ int runBench(BenchOptions o) {
               p.maxLightsPerPixel = uint32_t(n);
             }
             p.idealLightingMs = p.meanLightsPerPixel * double(w) * h / evalRate * 1e3;
+            p.listPairs = p.meanLightsPerPixel * double(w) * h;
+            exactCount(p, lights);
           } catch (const Error& e) {
             p.status = e.what();
           }
@@ -313,25 +573,7 @@ int runBench(BenchOptions o) {
     }
   }
   progress(total, total, "done");
-  auto pass = [](const Point& p, const char* n) { auto it = p.passMedian.find(n); return it == p.passMedian.end() ? 0.0 : it->second; };
-
-  // The table, last, so it is what a terminal shows.
-  std::cout << fmt::format("device: {} ({}); clock: {}; scene: {}; {} frames after {} warm-up\n", dev.name, dev.driver,
-                           dev.gpuTimestamps ? "GPU timestamps" : "wall clock", loaded.scene.name, frames, warmup);
-  std::cout << fmt::format("{:<9}{:<16}{:>10}{:>9}{:>8}{:>11}{:>9}{:>9}{:>9}{:>10}{:>10}{:>9}\n", "mode", "technique", "size",
-                           "lights", "radius", "median ms", "upload", "cull", "raster", "lighting", "lights/px", "ideal");
-  for (const Point& p : points) {
-    if (p.status != "ok") {
-      std::cout << fmt::format("{:<9}{:<16}{:>10}{:>9}  {}\n", p.mode, p.technique, fmt::format("{}x{}", p.width, p.height),
-                               p.lights, p.status.substr(0, 90));
-      continue;
-    }
-    double lighting = pass(p, "lighting") + pass(p, "raster+lighting");
-    std::cout << fmt::format("{:<9}{:<16}{:>10}{:>9}{:>8.2f}{:>11.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>10.3f}{:>10.1f}{:>9.3f}\n",
-                             p.mode, p.technique, fmt::format("{}x{}", p.width, p.height), p.lights, p.radius,
-                             p.frame.median, pass(p, "upload"), pass(p, "cull"), pass(p, "raster"), lighting,
-                             p.meanLightsPerPixel, p.idealLightingMs);
-  }
+  printTable(header, points);
   std::cout << "wrote " << outDir << "/bench.json, bench.csv and chart-*.svg\n";
   return reportValidation(engine) ? kExitValidation : kExitOk;
 }

@@ -20,6 +20,11 @@ struct BenchOptions {
   float coverage = 64.0f;
   uint64_t maxBruteForce = 10000;
   bool quick = false;
+  // Every technique in this process; by default bench runs itself once per technique (a fresh
+  // process each, as long runs slowed on a shared card) and merges their results.
+  bool singleProcess = false;
+  // The command line bench was started with (main's argv), to run itself per technique.
+  std::vector<std::string> commandLine;
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& options);

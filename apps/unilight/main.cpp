@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   cli::RenderOptions render;
   cli::addRenderCommand(app, render);
   cli::BenchOptions bench;
+  bench.commandLine.assign(argv, argv + argc);  // bench runs itself once per technique
   cli::addBenchCommand(app, bench);
   cli::ViewOptions view;
   cli::addViewCommand(app, view);

@@ -129,9 +129,11 @@ int runRender(const RenderOptions& o) {
     std::vector<double> frameMs;
     std::map<std::string, std::vector<double>> passMs, detailMs;
     TimingClock clock = TimingClock::WallClock;
+    uint64_t firstUploadBytes = 0, lastUploadBytes = 0;
     for (uint64_t f = 0; f < frames; ++f) {
       FrameStats s = renderer->renderFrame(loaded.camera, loaded.lights, double(f) / 60.0);
       clock = s.clock;
+      (f == 0 ? firstUploadBytes : lastUploadBytes) = s.lightUploadBytes;
       if (f == 0 && frames > 1) continue;  // frame 1 warms up caches and pipelines
       frameMs.push_back(s.frameMs);
       for (const auto& p : s.passes) passMs[p.name].push_back(p.ms);
@@ -148,6 +150,9 @@ int runRender(const RenderOptions& o) {
       for (const auto& [step, v] : detailMs) steps += fmt::format(" {} {:.3f}", step, summarize(v).median);
       std::cout << fmt::format("{:<16} steps (median ms):{}\n", "", steps);
     }
+    if (o.scene.verbose)
+      std::cout << fmt::format("{:<16} light upload: {} bytes in frame 1, {} in frame {} (positions are computed on the GPU)\n",
+                               "", firstUploadBytes, frames > 1 ? lastUploadBytes : firstUploadBytes, frames);
     if (ro.view == ViewMode::LightCount) {
       LightCountStats lc = renderer->lightCountStats();
       std::cout << fmt::format("{:<16} lights evaluated per pixel: mean {:.2f}, max {}\n", "", lc.mean, lc.max);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -56,6 +57,12 @@ struct ProceduralLightOptions {
   bool animate = true;
 };
 
+// Lights [first, first + count) of a set.
+struct LightRange {
+  uint32_t first = 0;
+  uint32_t count = 0;
+};
+
 class LightSet {
  public:
   LightSet() = default;
@@ -65,25 +72,49 @@ class LightSet {
   static LightSet procedural(const ProceduralLightOptions& options, glm::vec3 boundsMin,
                              glm::vec3 boundsMax);
 
+  // Changes. Each gives the set a new revision and records which lights it touched, so the GPU
+  // copy (GpuLights, the renderer) uploads only those: add() the appended light, set() light i,
+  // edit() the range it returns.
   void add(const PointLight& light);
+  // Replaces light i. Throws Error (InvalidArgument) for i >= size().
+  void set(size_t i, const PointLight& light);
+  // Lights [first, first + count), to change in place: the span is valid until the next add().
+  // The whole range counts as changed. Throws Error (InvalidArgument) for a range past size().
+  std::span<PointLight> edit(size_t first, size_t count);
+
   size_t size() const { return lights_.size(); }
   bool empty() const { return lights_.empty(); }
   const PointLight& operator[](size_t i) const { return lights_[i]; }
   std::span<const PointLight> lights() const { return lights_; }
 
-  // The world position of light i at time t (seconds).
+  // The world position of light i at time t (seconds): the GPU's formula (light_motion.h), in
+  // float, t included (its precision note says what that costs at large t).
   glm::vec3 positionAt(size_t i, double timeSeconds) const;
 
   // Validates every light; throws Error naming the first bad one.
   void validate() const;
-  // Identifies the content: a new value (process-wide) on construction and on every add(), kept
-  // by copies. Renderers re-upload colours and attenuation only when it changes.
+  // Validates lights [first, first + count) (the ones a change touched).
+  void validate(size_t first, size_t count) const;
+  // Identifies the content: a new value (process-wide) on construction and on every change, kept
+  // by copies.
   uint64_t revision() const { return revision_; }
+  // The lights changed between `revision` and now, sorted and merged, when `revision` is one this
+  // set (or the set it was copied from) passed through and the record reaches back to it;
+  // std::nullopt otherwise (another set, or too old: anything may differ). Empty: no change.
+  // Indices may reach past the size the set had at `revision` (lights added since).
+  std::optional<std::vector<LightRange>> changesSince(uint64_t revision) const;
 
  private:
+  struct Change {
+    uint64_t revision;  // the set's revision after the change
+    LightRange lights;
+  };
   static uint64_t nextRevision();
+  void recordChange(uint32_t first, uint32_t count);
   std::vector<PointLight> lights_;
   uint64_t revision_ = nextRevision();
+  uint64_t recordStart_ = revision_;  // the oldest revision changes_ reaches back to
+  std::vector<Change> changes_;       // since recordStart_, oldest first (bounded: kept to the newest)
 };
 
 }  // namespace unilight

@@ -31,6 +31,9 @@ struct FrameStats {
   double cpuMs = 0.0;            // host work before submit: animation, packing, CPU culling
   uint32_t listGrowths = 0;      // times the light-list pool grew (and the frame re-ran)
   uint64_t listEntries = 0;      // light-list entries written by culling this frame
+  // Light data sent host-to-device this frame: the changed lights' motion and colours (80 bytes a
+  // light) and the animation's 16 bytes of push constants (the time); 16 for lights only moving.
+  uint64_t lightUploadBytes = 0;
 };
 
 enum class ViewMode {
@@ -78,6 +81,11 @@ class Renderer {
   virtual Image readback() = 0;
   // Light-count view only: statistics over the last frame's pixels.
   virtual LightCountStats lightCountStats() = 0;
+  // The exact count of the last frame: per pixel, the lights whose range contains its surface
+  // point (rebuilt from depth), by brute force over every light on the GPU: pixels x lights tests,
+  // untimed, slow at large counts (bench's exact ideal). Throws Error (Unsupported) for
+  // visibility-compute, whose frame has no depth image.
+  virtual LightCountStats countLightsInRange() = 0;
   // Bytes of device memory this renderer holds, by use ("lights", "light lists", ...).
   virtual std::vector<std::pair<std::string, uint64_t>> memoryUsage() const = 0;
   // The technique this renderer runs: the resolved one, never Auto.

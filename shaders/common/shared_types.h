@@ -21,10 +21,11 @@ using uint = uint32_t;
 // ---- Descriptor set 0: the frame set, owned by the renderer (what every technique reads) ----
 #define UL_FRAME_SET 0
 #define UL_BINDING_FRAME 0          // uniform FrameUniforms
-#define UL_BINDING_LIGHTS 1         // readonly buffer vec4[]: world position + range per light, uploaded every frame
+#define UL_BINDING_LIGHTS 1         // buffer vec4[]: world position + range per light at the frame's time, written on the GPU from the motion (light_motion.h)
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
 #define UL_BINDING_LIGHT_PARAMS 3   // readonly buffer GpuLightParams[]: uploaded only when the light set changes
 #define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view; the resolve reads it)
+#define UL_BINDING_LIGHT_MOTION 17  // readonly buffer GpuLightMotion[]: base position, range and motion; uploaded only where the light set changed
 
 // ---- Descriptor set 2: each technique's own set, created, written and bound by the technique --
 // A technique declares only the bindings below that it uses (the culled ones hold their culler's
@@ -97,6 +98,8 @@ using uint = uint32_t;
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
+#define UL_ANIMATE_WORKGROUP 64     // lights per workgroup of GpuLights' animation pass (src/lights/animate_lights.comp)
+#define UL_EXACT_COUNT_WORKGROUP 8  // pixels per side of a workgroup of the exact light count (src/lights/exact_light_count.comp)
 
 // Specialization constant ids
 #define UL_SPEC_LIGHTS_PER_PASS 0   // normalmap: K, the lights one pass carries in interpolators
@@ -111,8 +114,8 @@ using uint = uint32_t;
 #define UL_FLAG_SPECULAR 1u
 
 // A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
-// On the GPU it lives in two arrays, so a frame uploads only what moves (16 bytes a light):
-// positionRange in UL_BINDING_LIGHTS, the rest (GpuLightParams) in UL_BINDING_LIGHT_PARAMS.
+// On the GPU it lives in arrays: positionRange in UL_BINDING_LIGHTS (written on the GPU each
+// frame from GpuLightMotion), the rest (GpuLightParams) in UL_BINDING_LIGHT_PARAMS.
 // Shaders assemble it with loadLight(i) (lighting.glsl).
 struct GpuPointLight {
   vec4 positionRange;   // xyz: world position, w: range
@@ -122,6 +125,24 @@ struct GpuPointLight {
 struct GpuLightParams {
   vec4 color;           // as GpuPointLight
   vec4 attenuation;
+};
+
+// A light's motion (LightMotion), uploaded once per change of the light set: the GPU derives the
+// frame's positions from it (lightPositionAt, light_motion.h), so an animated frame uploads only
+// the time. 48 bytes a light.
+struct GpuLightMotion {
+  vec4 basePositionRange; // xyz: base world position, w: range (the cut-off threshold's, derived once)
+  vec4 orbit;           // x: orbit radius (m), y: orbit speed (rad/s), z: orbit phase (rad), w: bob height (m)
+  vec4 bob;             // x: bob speed (rad/s), y: bob phase (rad), z, w: unused
+};
+
+// Push constants of the passes that animate lights: GpuLights' animation pass and the culler's
+// sphere pass (cull_prepare.comp), which animates in the same dispatch when `animate` is 1.
+struct LightAnimationConstants {
+  float timeSeconds;    // the frame's time, rounded to float (light_motion.h: precision)
+  uint lightCount;
+  uint animate;         // 1: positions from the motion at timeSeconds; 0: the positions buffer as given
+  uint pad;
 };
 
 struct GpuMaterial {

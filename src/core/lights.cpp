@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/light_motion_cpp.h"
 #include "core/parallel.h"
 #include "core/random.h"
 #include "unilight/error.h"
@@ -75,9 +76,71 @@ uint64_t LightSet::nextRevision() {
   return ++counter;
 }
 
+namespace {
+// Changes a set remembers: beyond them, a GPU copy that old is uploaded whole.
+constexpr size_t kMaxRecordedChanges = 4096;
+}  // namespace
+
+void LightSet::recordChange(uint32_t first, uint32_t count) {
+  revision_ = nextRevision();
+  if (changes_.size() >= kMaxRecordedChanges) {  // forget the older half
+    const size_t drop = changes_.size() / 2;
+    recordStart_ = changes_[drop - 1].revision;
+    changes_.erase(changes_.begin(), changes_.begin() + ptrdiff_t(drop));
+  }
+  changes_.push_back({revision_, {first, count}});
+}
+
 void LightSet::add(const PointLight& light) {
   lights_.push_back(light);
-  revision_ = nextRevision();
+  recordChange(uint32_t(lights_.size() - 1), 1);
+}
+
+void LightSet::set(size_t i, const PointLight& light) {
+  if (i >= lights_.size())
+    throw Error(ErrorKind::InvalidArgument, fmt::format("LightSet::set: light {} of a set of {}", i, lights_.size()));
+  lights_[i] = light;
+  recordChange(uint32_t(i), 1);
+}
+
+std::span<PointLight> LightSet::edit(size_t first, size_t count) {
+  if (first > lights_.size() || count > lights_.size() - first)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightSet::edit: lights {}..{} of a set of {}", first, first + count, lights_.size()));
+  recordChange(uint32_t(first), uint32_t(count));
+  return std::span<PointLight>(lights_).subspan(first, count);
+}
+
+std::optional<std::vector<LightRange>> LightSet::changesSince(uint64_t revision) const {
+  if (revision == revision_) return std::vector<LightRange>{};
+  // Revisions are process-wide and increase: the changes after `revision`, if it is in the record.
+  size_t from = 0;
+  if (revision != recordStart_) {
+    auto it = std::find_if(changes_.begin(), changes_.end(), [&](const Change& c) { return c.revision == revision; });
+    if (it == changes_.end()) return std::nullopt;
+    from = size_t(it - changes_.begin()) + 1;
+  }
+  std::vector<LightRange> ranges;
+  for (size_t k = from; k < changes_.size(); ++k)
+    if (changes_[k].lights.count > 0) ranges.push_back(changes_[k].lights);
+  std::sort(ranges.begin(), ranges.end(), [](LightRange a, LightRange b) { return a.first < b.first; });
+  std::vector<LightRange> merged;
+  for (LightRange r : ranges) {
+    if (!merged.empty() && r.first <= merged.back().first + merged.back().count) {
+      LightRange& m = merged.back();
+      m.count = std::max(m.first + m.count, r.first + r.count) - m.first;
+    } else {
+      merged.push_back(r);
+    }
+  }
+  return merged;
+}
+
+void LightSet::validate(size_t first, size_t count) const {
+  if (first > lights_.size() || count > lights_.size() - first)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightSet::validate: lights {}..{} of a set of {}", first, first + count, lights_.size()));
+  for (size_t i = first; i < first + count; ++i) validateLight(lights_[i], i);
 }
 
 void LightSet::validate() const {
@@ -101,15 +164,7 @@ void LightSet::validate() const {
 }
 
 glm::vec3 LightSet::positionAt(size_t i, double t) const {
-  const PointLight& l = lights_[i];
-  const LightMotion& m = l.motion;
-  if (m.orbitRadius == 0.0f && m.bobHeight == 0.0f) return l.position;
-  // Angles in double so long runs do not lose precision, then back to float.
-  double orbit = double(m.orbitPhase) + double(m.orbitSpeed) * t;
-  double bob = double(m.bobPhase) + double(m.bobSpeed) * t;
-  return l.position + glm::vec3(float(m.orbitRadius * std::cos(orbit)),
-                                float(m.bobHeight * std::sin(bob)),
-                                float(m.orbitRadius * std::sin(orbit)));
+  return glm::vec3(motion::lightPositionAt(motion::packMotion(lights_[i], 0.0f), float(t)));
 }
 
 LightSet LightSet::procedural(const ProceduralLightOptions& o, glm::vec3 lo, glm::vec3 hi) {

@@ -53,8 +53,14 @@ struct LightCuller::Impl {
   bool prepare(uint32_t lightCount);
   // Records the culling. ownBarriers: the public contract's leading and trailing barriers (the
   // renderer's passes carry their own). recorder: GPU timestamp marks of the steps, or null.
+  // animation: the renderer's lights, animated in the sphere pass (GpuLights::Impl::
+  // animationConstants): it reads `motion` and writes lights.positions first. Null: positions as given.
+  struct Animation {
+    VkBuffer motion = VK_NULL_HANDLE;
+    gpu_shared::LightAnimationConstants constants{};
+  };
   void record(VkCommandBuffer cmd, const CullLights& lights, const CullView& view, bool ownBarriers,
-              gpu::FrameRecorder* recorder);
+              gpu::FrameRecorder* recorder, const Animation* animation = nullptr);
   CullResult finishFrame();
 
   // The grid and capacities, as the renderer's FrameUniforms carry them for its shading passes.

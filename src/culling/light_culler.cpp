@@ -60,6 +60,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   std::vector<gpu::DescriptorBinding> bindings = {
       {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kCompute},
       {UL_BINDING_LIGHTS, kBuf, 1, kCompute},
+      {UL_BINDING_LIGHT_MOTION, kBuf, 1, kCompute},
       {UL_BINDING_LIGHT_INDICES, kBuf, 1, kCompute},
       {UL_BINDING_LIGHT_GRID, kBuf, 1, kCompute},
       {UL_BINDING_LIST_STATE, kBuf, 1, kCompute},
@@ -76,7 +77,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_ = gpu::DescriptorSet(device, bindings);
   VkDescriptorSetLayout sets[] = {set_.layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
-  preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, 0);
+  preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, sizeof(gs::LightAnimationConstants));
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
                                        {{UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}});
@@ -194,7 +195,7 @@ void LightCuller::Impl::writeUniforms(const CullLights& lights, const CullView& 
 }
 
 void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, const CullView& view,
-                               bool ownBarriers, gpu::FrameRecorder* recorder) {
+                               bool ownBarriers, gpu::FrameRecorder* recorder, const Animation* animation) {
   if (lights.count > 0 && !lights.positions)
     throw Error(ErrorKind::InvalidArgument, "LightCuller::record: positions buffer is VK_NULL_HANDLE");
   if (!(view.nearPlane > 0.0f) || !(view.farPlane > view.nearPlane))
@@ -205,6 +206,8 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   // Written every frame: a buffer the caller replaced may come back with the same handle value.
   // (The previous frame has completed, so the set is not in use.) No lights: nothing is read.
   set_.writeBuffer(UL_BINDING_LIGHTS, kBuf, lights.positions ? lights.positions : placeholder_.handle());
+  set_.writeBuffer(UL_BINDING_LIGHT_MOTION, kBuf, animation ? animation->motion : placeholder_.handle());
+  const gs::LightAnimationConstants animate = animation ? animation->constants : gs::LightAnimationConstants{};
   writeUniforms(lights, view);
   auto mark = [&](const char* name) {
     if (recorder) recorder->mark(cmd, name);
@@ -219,6 +222,7 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdPushConstants(cmd, preparePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(animate), &animate);
   vkCmdDispatch(cmd, std::max(1u, (lights.count + UL_CULL_WORKGROUP - 1) / UL_CULL_WORKGROUP), 1, 1);
   mark("spheres");
   if (mode == CullMode::TilesWithDepth) {

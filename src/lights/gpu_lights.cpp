@@ -1,10 +1,17 @@
+// GpuLights: the light buffers on the GPU. A light's motion, colour and attenuation are uploaded
+// when the light set changes, and only the lights that changed (LightSet::changesSince); the
+// frame's positions are computed on the GPU from the motion at the frame's time (light_motion.h),
+// so an animated frame sends only that time.
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include <fmt/format.h>
 
+#include "core/light_motion_cpp.h"
 #include "core/parallel.h"
+#include "embedded_shaders.h"
 #include "engine_access.h"
 #include "lights/gpu_lights_internal.h"
 #include "unilight/error.h"
@@ -12,90 +19,156 @@
 namespace unilight {
 namespace {
 
+namespace gs = unilight::gpu_shared;
+
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 }  // namespace
 
-GpuLights::Impl::Impl(gpu::Device& d, size_t initialCapacity) : device(d) { ensureCapacity(initialCapacity); }
+GpuLights::Impl::Impl(gpu::Device& d, size_t initialCapacity) : device(d) {
+  const gpu::DescriptorBinding bindings[] = {
+      {UL_BINDING_LIGHTS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_BINDING_LIGHT_MOTION, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+  };
+  animateSet = gpu::DescriptorSet(device, bindings);
+  VkDescriptorSetLayout layouts[] = {animateSet.layout()};
+  animatePipeline = gpu::Pipeline(device, shaders::animate_lights_comp, layouts, sizeof(gs::LightAnimationConstants));
+  ensureCapacity(initialCapacity);
+}
 
 bool GpuLights::Impl::ensureCapacity(size_t lightCount) {
   if (lightCount <= capacity && positions) return false;
   size_t newCapacity = std::max<size_t>(1024, std::bit_ceil(lightCount));
   if (positions) device.waitIdle();
   positions = gpu::Buffer(device, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
-                          "light positions");
-  positionsStaging = gpu::Buffer(device, newCapacity * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                 gpu::MemoryUse::Upload, "light positions staging");
-  params = gpu::Buffer(device, newCapacity * sizeof(gpu_shared::GpuLightParams), kStorage,
-                       gpu::MemoryUse::DeviceLocal, "light colours and attenuation");
-  paramsStaging = gpu::Buffer(device, newCapacity * sizeof(gpu_shared::GpuLightParams),
-                              VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                              "light colours and attenuation staging");
+                          "light positions (animated on the GPU)");
+  motion = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightMotion), kStorage, gpu::MemoryUse::DeviceLocal,
+                       "light motion");
+  motionStaging = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightMotion), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                              gpu::MemoryUse::Upload, "light motion staging");
+  params = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightParams), kStorage, gpu::MemoryUse::DeviceLocal,
+                       "light colours and attenuation");
+  paramsStaging = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                              gpu::MemoryUse::Upload, "light colours and attenuation staging");
   capacity = newCapacity;
-  paramsRevision = 0;  // new buffers: the next frame uploads everything
+  animateSet.writeBuffer(UL_BINDING_LIGHTS, kBuf, positions.handle());
+  animateSet.writeBuffer(UL_BINDING_LIGHT_MOTION, kBuf, motion.handle());
+  // New buffers hold nothing: the next stage uploads every light.
+  gpuRevision = stagedRevision = 0;
+  pending.clear();
+  hostPositionsValid_ = false;
   return true;
 }
 
-void GpuLights::Impl::stage(const LightSet& lights, double t, float threshold) {
-  auto* staged = static_cast<glm::vec4*>(positionsStaging.mapped());
-  core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
-      staged[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
+void GpuLights::Impl::stageLights(const LightSet& lights, LightRange r, float threshold) {
+  auto* motionOut = static_cast<gs::GpuLightMotion*>(motionStaging.mapped());
+  auto* paramsOut = static_cast<gs::GpuLightParams*>(paramsStaging.mapped());
+  core::parallelFor(r.count, 32768, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      const size_t i = r.first + k;
+      const PointLight& l = lights[i];
+      motionOut[i] = motion::packMotion(l, effectiveRange(l, threshold));
+      paramsOut[i] = {glm::vec4(l.color * l.intensity, 0.0f), glm::vec4(l.attenuation, 0.0f)};
+    }
   });
-  count = uint32_t(lights.size());
-  positionRanges = {{0u, count}};
-  paramRanges.clear();
-  // Colour and attenuation do not move: staged again only for a different light set.
-  if (lights.revision() != paramsRevision) {
-    hostParams.resize(lights.size());
-    core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
-      for (size_t i = begin; i < end; ++i)
-        hostParams[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f),
-                         glm::vec4(lights[i].attenuation, 0.0f)};
-    });
-    std::memcpy(paramsStaging.mapped(), hostParams.data(), hostParams.size() * sizeof(gpu_shared::GpuLightParams));
-    stagedRevision = lights.revision();  // recorded as uploaded only once the frame completes
-    paramRanges = {{0u, count}};
-  }
+  addPending(r);
 }
 
-void GpuLights::Impl::stageRange(const LightSet& lights, size_t first, size_t n, double t, float threshold) {
+void GpuLights::Impl::addPending(LightRange r) {
+  if (r.count == 0) return;
+  pending.push_back(r);
+  std::sort(pending.begin(), pending.end(), [](LightRange a, LightRange b) { return a.first < b.first; });
+  std::vector<LightRange> merged;
+  for (LightRange p : pending) {
+    if (!merged.empty() && p.first <= merged.back().first + merged.back().count)
+      merged.back().count = std::max(merged.back().first + merged.back().count, p.first + p.count) - merged.back().first;
+    else
+      merged.push_back(p);
+  }
+  pending = std::move(merged);
+}
+
+void GpuLights::Impl::stage(const LightSet& lights, float threshold) {
+  if (lights.size() > kMaxLights)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("{} lights requested; at most {} are supported", lights.size(), kMaxLights));
+  ensureCapacity(lights.size());
+  std::optional<std::vector<LightRange>> changed;
+  if (stagedRevision != 0 && threshold == stagedThreshold) changed = lights.changesSince(stagedRevision);
+  if (changed && changed->empty() && lights.size() == count) return;  // the GPU has these lights
+  if (!changed) changed = std::vector<LightRange>{{0u, uint32_t(lights.size())}};
+  for (LightRange r : *changed) lights.validate(r.first, r.count);  // nothing staged if one is bad
+  for (LightRange r : *changed) stageLights(lights, r, threshold);
+  count = uint32_t(lights.size());
+  stagedRevision = lights.revision();
+  stagedThreshold = threshold;
+  hostPositionsValid_ = false;
+}
+
+void GpuLights::Impl::stageRange(const LightSet& lights, size_t first, size_t n, float threshold) {
   if (lights.size() != count || first > count || n > count - first)
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("GpuLights::stageRange: lights {}..{} of a set of {} (the staged set has {})", first,
                             first + n, lights.size(), count));
-  auto* staged = static_cast<glm::vec4*>(positionsStaging.mapped());
-  hostParams.resize(count);
-  for (size_t i = first; i < first + n; ++i) {
-    staged[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
-    hostParams[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f), glm::vec4(lights[i].attenuation, 0.0f)};
-  }
-  std::memcpy(static_cast<gpu_shared::GpuLightParams*>(paramsStaging.mapped()) + first, hostParams.data() + first,
-              n * sizeof(gpu_shared::GpuLightParams));
-  positionRanges.push_back({uint32_t(first), uint32_t(n)});
-  paramRanges.push_back({uint32_t(first), uint32_t(n)});
+  if (threshold != stagedThreshold)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("GpuLights::stageRange: threshold {} differs from the staged lights' {}: stage() them",
+                            threshold, stagedThreshold));
+  lights.validate(first, n);
+  stageLights(lights, {uint32_t(first), uint32_t(n)}, threshold);
   stagedRevision = lights.revision();
+  hostPositionsValid_ = false;
+}
+
+void GpuLights::Impl::setTime(double t) {
+  if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, fmt::format("GpuLights: time {} must be finite", t));
+  if (float(t) != time) hostPositionsValid_ = false;
+  time = float(t);
 }
 
 void GpuLights::Impl::recordCopies(VkCommandBuffer cmd) {
-  auto copy = [&](const gpu::Buffer& from, const gpu::Buffer& to, VkDeviceSize stride,
-                  const std::vector<std::pair<uint32_t, uint32_t>>& ranges) {
-    for (const auto& [first, n] : ranges) {
-      if (n == 0) continue;
-      VkBufferCopy region{first * stride, first * stride, n * stride};
-      vkCmdCopyBuffer(cmd, from.handle(), to.handle(), 1, &region);
-    }
-  };
-  copy(positionsStaging, positions, sizeof(glm::vec4), positionRanges);
-  copy(paramsStaging, params, sizeof(gpu_shared::GpuLightParams), paramRanges);
+  std::vector<VkBufferCopy> motionRegions, paramRegions;
+  uint64_t bytes = 0;
+  for (LightRange r : pending) {
+    motionRegions.push_back({r.first * sizeof(gs::GpuLightMotion), r.first * sizeof(gs::GpuLightMotion),
+                             r.count * sizeof(gs::GpuLightMotion)});
+    paramRegions.push_back({r.first * sizeof(gs::GpuLightParams), r.first * sizeof(gs::GpuLightParams),
+                            r.count * sizeof(gs::GpuLightParams)});
+    bytes += uint64_t(r.count) * (sizeof(gs::GpuLightMotion) + sizeof(gs::GpuLightParams));
+  }
+  if (!pending.empty()) {
+    vkCmdCopyBuffer(cmd, motionStaging.handle(), motion.handle(), uint32_t(motionRegions.size()), motionRegions.data());
+    vkCmdCopyBuffer(cmd, paramsStaging.handle(), params.handle(), uint32_t(paramRegions.size()), paramRegions.data());
+  }
+  // The frame's time reaches the animation as push constants, here or in the culler's sphere pass.
+  uploadBytes = bytes + sizeof(gs::LightAnimationConstants);
+}
+
+void GpuLights::Impl::recordAnimate(VkCommandBuffer cmd) {
+  const gs::LightAnimationConstants constants = animationConstants();
+  VkDescriptorSet set = animateSet.set();
+  gpu::dispatchCompute(cmd, animatePipeline, {{0, set}},
+                       std::max(1u, (count + UL_ANIMATE_WORKGROUP - 1) / UL_ANIMATE_WORKGROUP), 1, 1, &constants,
+                       sizeof(constants));
 }
 
 void GpuLights::Impl::uploadCompleted() {
-  if (!paramRanges.empty()) paramsRevision = stagedRevision;
-  positionRanges.clear();
-  paramRanges.clear();
+  gpuRevision = stagedRevision;
+  pending.clear();
+}
+
+const std::vector<glm::vec4>& GpuLights::Impl::hostPositions() {
+  if (hostPositionsValid_) return hostPositions_;
+  hostPositions_.resize(count);
+  const auto* m = static_cast<const gs::GpuLightMotion*>(motionStaging.mapped());
+  core::parallelFor(count, 32768, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) hostPositions_[i] = motion::lightPositionAt(m[i], time);
+  });
+  hostPositionsValid_ = true;
+  return hostPositions_;
 }
 
 // ---- The public class ---------------------------------------------------------------------
@@ -106,24 +179,34 @@ GpuLights::GpuLights(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 GpuLights::~GpuLights() = default;
 
 bool GpuLights::stage(const LightSet& lights, double t, float threshold) {
-  lights.validate();
   if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, "GpuLights::stage: time must be finite");
+  if (!(threshold > 0.0f && threshold < 1.0f))
+    throw Error(ErrorKind::InvalidArgument, fmt::format("GpuLights::stage: threshold {} is outside (0, 1)", threshold));
   const bool grew = impl_->ensureCapacity(lights.size());
-  impl_->stage(lights, t, threshold);
+  impl_->stage(lights, threshold);
+  impl_->setTime(t);
   return grew;
 }
 
 void GpuLights::stageRange(const LightSet& lights, size_t first, size_t n, double t, float threshold) {
-  lights.validate();
-  impl_->stageRange(lights, first, n, t, threshold);
+  impl_->stageRange(lights, first, n, threshold);
+  impl_->setTime(t);
 }
 
+void GpuLights::setTime(double t) { impl_->setTime(t); }
+
 void GpuLights::recordUpload(VkCommandBuffer cmd) {
-  // The previous frame's shader reads of these buffers before the copies overwrite them.
+  // The previous frame's shader reads of these buffers before the copies and the animation
+  // overwrite them.
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                     VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   impl_->recordCopies(cmd);
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  impl_->recordAnimate(cmd);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
@@ -131,8 +214,10 @@ void GpuLights::recordUpload(VkCommandBuffer cmd) {
 
 void GpuLights::uploadCompleted() { impl_->uploadCompleted(); }
 uint32_t GpuLights::count() const { return impl_->count; }
-uint64_t GpuLights::revision() const { return impl_->paramsRevision; }
+uint64_t GpuLights::revision() const { return impl_->gpuRevision; }
+uint64_t GpuLights::uploadedBytes() const { return impl_->uploadBytes; }
 VkBuffer GpuLights::positions() const { return impl_->positions.handle(); }
 VkBuffer GpuLights::params() const { return impl_->params.handle(); }
+VkBuffer GpuLights::motion() const { return impl_->motion.handle(); }
 
 }  // namespace unilight

@@ -3,6 +3,7 @@
 // (renderer.cpp) owns all of it but the technique's own set, which the technique points it at.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -28,7 +29,11 @@ struct RenderContext {
 
   // Scene
   gpu::Buffer* vertices = nullptr;
-  gpu::Buffer* lightPositions = nullptr;  // vec4 per light: world position + range, this frame's
+  // vec4 per light: world position + range at the frame's time, written on the GPU from
+  // lightMotion: by the culler's sphere pass for culled techniques (TechniqueCuller), by GpuLights'
+  // animation pass in the upload pass for the others. Read it only after that.
+  gpu::Buffer* lightPositions = nullptr;
+  gpu::Buffer* lightMotion = nullptr;  // GpuLightMotion per light, uploaded where the set changed
   gpu::Buffer* indices = nullptr;
   const std::vector<gpu::Image>* textures = nullptr;  // the scene's textures, in its order
   VkSampler materialSampler = VK_NULL_HANDLE;
@@ -68,8 +73,11 @@ struct RenderContext {
   // This frame
   gs::FrameUniforms frame{};
   glm::mat4 clipFromView{1.0f};  // host only: the culler's projection (no shader reads it)
-  const glm::vec4* framePositions = nullptr;  // animated light positions + ranges, as uploaded
   uint32_t lightCount = 0;
+  gs::LightAnimationConstants lightAnimation{};  // the frame's time and light count, for the culler
+  // The frame's light positions + ranges computed on the host with the GPU's formula, for a
+  // technique that culls on the CPU (computed on the first call of a frame).
+  std::function<const glm::vec4*()> hostLightPositions;
   uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }
   // Times the work recorded into cmd since its pass began or the last mark (FrameRecorder::mark).
   gpu::FrameRecorder* recorder = nullptr;

@@ -11,6 +11,7 @@
 #include "core/parallel.h"
 #include "embedded_shaders.h"
 #include "gpu/vk_check.h"
+#include "lights/exact_light_count.h"
 #include "techniques/heatmap_legend.h"
 
 namespace unilight::techniques {
@@ -85,6 +86,8 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
+  ctx_.lightMotion = &lights_->motion;
+  ctx_.hostLightPositions = [this] { return lights_->hostPositions().data(); };
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
   ctx_.materialSampler = materialSampler_.handle();
@@ -176,9 +179,12 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
-  lights_->stage(lights, t, options_.lightThreshold);
-  ctx_.framePositions = lights_->stagedPositions();
+  // Only what changed since the last frame's set (nothing, for the same lights moving): the
+  // positions at t are computed on the GPU.
+  lights_->stage(lights, options_.lightThreshold);
+  lights_->setTime(t);
   ctx_.lightCount = uint32_t(lights.size());
+  ctx_.lightAnimation = lights_->animationConstants();
 }
 
 void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
@@ -221,6 +227,13 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
   lights_->recordCopies(cmd);  // the upload pass's own barriers order it
+  // A culled technique's culler animates the lights in its sphere pass; the others read the
+  // positions GpuLights' animation pass writes here (the next pass's barrier orders the reads).
+  if (!technique_->culler()) {
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    lights_->recordAnimate(cmd);
+  }
   if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
 }
 
@@ -238,7 +251,6 @@ void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
 FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {
   validateCamera(camera);
   if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, "frame time must be finite");
-  lights.validate();
   if (technique_->evaluatesAllLights()) {
     double points = options_.technique == unilight::Technique::Vertex ? double(scene_.vertices.size())
                                                    : double(options_.width) * options_.height;
@@ -273,6 +285,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }
   lights_->uploadCompleted();
+  stats.lightUploadBytes = lights_->uploadBytes;
   stats.clock = recorder_->clock();
   stats.frameMs = 0.0;
   for (const PassTiming& p : stats.passes) stats.frameMs += p.ms;
@@ -305,9 +318,11 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   CullingCapture out;
   out.culling = culler->snapshot(device_);
   out.frame = ctx_.frame;
+  // The positions the GPU computed and culled with, read back.
+  const std::vector<glm::vec4> positions = readLightPositions();
   out.lights.resize(ctx_.lightCount);
   for (uint32_t i = 0; i < ctx_.lightCount; ++i)
-    out.lights[i] = {ctx_.framePositions[i], lights_->hostParams[i].color, lights_->hostParams[i].attenuation};
+    out.lights[i] = {positions[i], lights_->stagedParams(i).color, lights_->stagedParams(i).attenuation};
   size_t pixels = size_t(options_.width) * options_.height;
   const gpu::Buffer* visibility = technique_->visibilityBuffer();
   std::vector<uint8_t> bytes =
@@ -317,6 +332,25 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   out.depth.resize(pixels);
   for (size_t i = 0; i < pixels; ++i)  // the visibility buffer's depth bits are the high word
     std::memcpy(&out.depth[i], visibility ? &words[i * 2 + 1] : &words[i], 4);
+  return out;
+}
+
+LightCountStats TechniqueRenderer::countLightsInRange() {
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
+  if (technique_->visibilityBuffer())
+    throw Error(ErrorKind::Unsupported,
+                fmt::format("'{}' keeps its depth in its visibility buffer, not a depth image: count the lights "
+                            "in range with another technique (the surfaces are the same)",
+                            techniqueName(options_.technique)));
+  return unilight::countLightsInRange(device_, {&frameUniforms_, &lights_->positions, ctx_.lightCount, &depth_,
+                                                pointSampler_.handle(), options_.width, options_.height});
+}
+
+std::vector<glm::vec4> TechniqueRenderer::readLightPositions() {
+  std::vector<glm::vec4> out(ctx_.lightCount);
+  if (out.empty()) return out;
+  std::vector<uint8_t> bytes = gpu::readBuffer(device_, lights_->positions, out.size() * sizeof(glm::vec4));
+  std::memcpy(out.data(), bytes.data(), bytes.size());
   return out;
 }
 
@@ -342,8 +376,8 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
   std::vector<std::pair<std::string, uint64_t>> out = {
       {"scene geometry", vertices_.size() + indices_.size()},
       {"textures", textureBytes},
-      {"lights (device + staging)",
-       lights_->positions.size() + lights_->positionsStaging.size() + lights_->params.size() +
+      {"lights (positions, motion and params on the device, motion and params staging)",
+       lights_->positions.size() + lights_->motion.size() + lights_->motionStaging.size() + lights_->params.size() +
            lights_->paramsStaging.size()},
       {"targets (HDR, depth, display, light counts)",
        hdr_.bytes() + depth_.bytes() + display_.bytes() + lightCount_.size()},

@@ -23,6 +23,7 @@ class TechniqueRenderer : public Renderer {
   FrameStats renderFrame(const Camera& camera, const LightSet& lights, double timeSeconds) override;
   Image readback() override;
   LightCountStats lightCountStats() override;
+  LightCountStats countLightsInRange() override;
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
   unilight::Technique technique() const override { return options_.technique; }
   RenderTarget displayImage() const override;
@@ -32,10 +33,12 @@ class TechniqueRenderer : public Renderer {
   struct CullingCapture {
     CullingSnapshot culling;
     gs::FrameUniforms frame{};
-    std::vector<gs::GpuPointLight> lights;  // as uploaded (animated, ranges resolved)
+    std::vector<gs::GpuPointLight> lights;  // as the GPU animated them (ranges resolved)
     std::vector<float> depth;               // reverse-Z depth per pixel, rows top to bottom
   };
   CullingCapture captureCulling();
+  // Tests: the last frame's light positions + ranges as the GPU computed them (slow: waits).
+  std::vector<glm::vec4> readLightPositions();
 
  private:
   void uploadScene();
@@ -55,8 +58,8 @@ class TechniqueRenderer : public Renderer {
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
   std::vector<gpu::Image> textures_;
   gpu::Sampler materialSampler_, pointSampler_;
-  // Lights: positions + ranges (16 bytes) staged and copied every frame; colour and attenuation
-  // (32 bytes) copied only when the light set's revision changes (the public GpuLights).
+  // Lights (the public GpuLights): motion (48 bytes) and colour and attenuation (32 bytes) copied
+  // only for the lights the set changed; positions + ranges computed on the GPU every frame.
   std::unique_ptr<GpuLights::Impl> lights_;
   gpu::Image hdr_, depth_, display_;
   gpu::Buffer lightCount_;

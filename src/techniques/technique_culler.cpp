@@ -32,7 +32,10 @@ void TechniqueCuller::prepare(RenderContext& ctx) {
 void TechniqueCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
   const CullView view{ctx.frame.viewFromWorld, ctx.clipFromView, ctx.frame.projection.x,
                       ctx.frame.projection.y};
-  culler_->impl().record(cmd, {ctx.lightPositions->handle(), ctx.lightCount}, view, false, ctx.recorder);
+  // The sphere pass animates the renderer's lights (their positions are written there, for the
+  // shading passes after it).
+  const LightCuller::Impl::Animation animation{ctx.lightMotion->handle(), ctx.lightAnimation};
+  culler_->impl().record(cmd, {ctx.lightPositions->handle(), ctx.lightCount}, view, false, ctx.recorder, &animation);
 }
 
 bool TechniqueCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {

@@ -29,14 +29,19 @@ class UnifiedCulledTechnique final : public LightingTechnique {
   // Host work: test every light against every chunk's box, in light order.
   void prepare(RenderContext& ctx) override {
     const auto& draws = ctx.scene->draws;
+    // The host's positions, the GPU's formula and float angles: only sin and cos differ between
+    // the two (about 1e-7 of the motion's amplitude on lavapipe and NVIDIA; Vulkan allows 2^-11),
+    // so spheres are grown by 1e-5 (relative and in metres) to keep every light the GPU's position
+    // may need; a light kept beyond its range adds nothing (the shader's cut-off).
+    const glm::vec4* positions = ctx.hostLightPositions();
     drawLights_.resize(draws.size());
     perDraw_.resize(draws.size());
     core::parallelFor(draws.size(), 1, [&](size_t begin, size_t end) {
       for (size_t d = begin; d < end; ++d) {
         perDraw_[d].clear();
         for (uint32_t i = 0; i < ctx.lightCount; ++i) {
-          const glm::vec4& pr = ctx.framePositions[i];
-          if (core::sphereTouchesBox(glm::vec3(pr), pr.w, draws[d].bounds)) perDraw_[d].push_back(i);
+          const glm::vec4& pr = positions[i];
+          if (core::sphereTouchesBox(glm::vec3(pr), pr.w * (1.0f + 1e-5f) + 1e-5f, draws[d].bounds)) perDraw_[d].push_back(i);
         }
       }
     });
