@@ -1,6 +1,7 @@
 // unilight: per-pixel lighting of a static scene by any number of dynamic point lights, on Vulkan.
 #pragma once
 
+#include "unilight/deferred_lighting.h"
 #include "unilight/device_context.h"
 #include "unilight/engine.h"
 #include "unilight/error.h"

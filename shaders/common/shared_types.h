@@ -44,6 +44,12 @@ using uint = uint32_t;
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
 
+// ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
+// Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
+// lights there), holding the set-0 and set-2 numbers above that the lighting reads: FRAME (its own
+// uniforms), LIGHTS, LIGHT_PARAMS, LIGHT_COUNT, LIGHT_INDICES, LIGHT_GRID, DEPTH, GBUFFER_*, HDR_OUT.
+#define UL_DEFERRED_SET 0
+
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
 #define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB

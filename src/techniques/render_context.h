@@ -29,6 +29,7 @@ struct RenderContext {
   // Scene
   gpu::Buffer* vertices = nullptr;
   gpu::Buffer* lightPositions = nullptr;  // vec4 per light: world position + range, this frame's
+  gpu::Buffer* lightParams = nullptr;     // GpuLightParams per light (the frame set's LIGHT_PARAMS)
   gpu::Buffer* indices = nullptr;
   const std::vector<gpu::Image>* textures = nullptr;  // the scene's textures, in its order
   VkSampler materialSampler = VK_NULL_HANDLE;

@@ -85,6 +85,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
+  ctx_.lightParams = &lights_->params;
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
   ctx_.materialSampler = materialSampler_.handle();

@@ -13,6 +13,12 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
 void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
                              const gpu::Buffer* visibility) {
   outputs_ = &outputs;
+  createCuller(ctx, mode, visibility);
+}
+
+void TechniqueCuller::create(RenderContext& ctx, CullMode mode) { createCuller(ctx, mode, nullptr); }
+
+void TechniqueCuller::createCuller(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility) {
   const CullDepthSource source = mode == CullMode::Clusters ? CullDepthSource::None
                                  : visibility               ? CullDepthSource::VisibilityBuffer
                                                             : CullDepthSource::Image;
@@ -21,11 +27,11 @@ void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorS
   // tile_depth.comp declares both sources: the depth image is bound with the visibility buffer too.
   if (source != CullDepthSource::None) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
-  culler_->impl().bindOutputs(*outputs_);
+  if (outputs_) culler_->impl().bindOutputs(*outputs_);
 }
 
 void TechniqueCuller::prepare(RenderContext& ctx) {
-  if (culler_->impl().prepare(ctx.lightCount)) culler_->impl().bindOutputs(*outputs_);
+  if (culler_->impl().prepare(ctx.lightCount) && outputs_) culler_->impl().bindOutputs(*outputs_);
   culler_->impl().writeGrid(ctx.frame);
 }
 
@@ -39,7 +45,7 @@ bool TechniqueCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   const CullResult r = culler_->impl().finishFrame();
   stats.listEntries = r.entries;
   if (!r.recordAgain) return false;
-  culler_->impl().bindOutputs(*outputs_);  // the grown lists
+  if (outputs_) culler_->impl().bindOutputs(*outputs_);  // the grown lists
   prepare(ctx);
   ++stats.listGrowths;
   return true;

@@ -22,6 +22,10 @@ class TechniqueCuller {
   // buffer, not the depth image.
   void create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
               const gpu::Buffer* visibility = nullptr);
+  // For a technique that reads the lists through output() (deferred, through DeferredLighting).
+  void create(RenderContext& ctx, CullMode mode);
+  // The public culler's output: the lists of the last record(), moved by growth.
+  const CullOutput& output() const { return culler_->output(); }
   // Sizes the culler for this frame's lights and sets the grid and capacities in ctx.frame (call
   // before the frame uniforms are uploaded).
   void prepare(RenderContext& ctx);
@@ -33,6 +37,7 @@ class TechniqueCuller {
   CullingSnapshot snapshot(gpu::Device& device) const { return culler_->impl().snapshot(device); }
 
  private:
+  void createCuller(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility);
   std::unique_ptr<unilight::LightCuller> culler_;
   gpu::DescriptorSet* outputs_ = nullptr;
 };

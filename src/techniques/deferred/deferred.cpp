@@ -1,9 +1,11 @@
 // deferred — raster writes a G-buffer (albedo + shininess, world normal + specular strength,
-// world position, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled does); a
-// compute pass then does all the per-pixel lighting, one workgroup per tile with the tile's
-// lights staged in shared memory. On GPUs whose fragment units are a small slice of the chip
-// (the H100's are on 2 of 66 TPCs) this keeps the light loop on every SM.
+// world position, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled
+// does); then unilight::DeferredLighting, the public component (deferred_lighting.cpp), does all
+// the per-pixel lighting, one workgroup per tile with the tile's lights staged in shared memory.
+// On GPUs whose fragment units are a small slice of the chip (the H100's are on 2 of 66 TPCs) this
+// keeps the light loop on every SM.
 #include "embedded_shaders.h"
+#include "techniques/deferred/deferred_lighting_internal.h"
 #include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
 
@@ -21,28 +23,12 @@ class DeferredTechnique final : public LightingTechnique {
     gpu::ImageDesc positionDesc = desc;
     positionDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
     position_ = gpu::createImageInLayout(device, positionDesc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer position");
-    sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
-    // Its own set, read by the lighting pass: the culler's lists, depth, the G-buffer, the HDR target.
-    constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-    std::vector<gpu::DescriptorBinding> bindings = TechniqueCuller::outputBindings(kCompute);
-    for (uint32_t b : {UL_BINDING_DEPTH, UL_BINDING_GBUFFER_ALBEDO, UL_BINDING_GBUFFER_NORMAL, UL_BINDING_GBUFFER_POSITION})
-      bindings.push_back({b, kTex, 1, kCompute});
-    bindings.push_back({UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kCompute});
-    set_ = gpu::DescriptorSet(device, bindings);
-    set_.writeImage(UL_BINDING_DEPTH, kTex, ctx.depth->view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    set_.writeImage(UL_BINDING_GBUFFER_ALBEDO, kTex, albedo_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    set_.writeImage(UL_BINDING_GBUFFER_NORMAL, kTex, normal_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    set_.writeImage(UL_BINDING_GBUFFER_POSITION, kTex, position_.view(), sampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-    set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
-                    VK_IMAGE_LAYOUT_GENERAL);
-    ctx.techniqueSet = &set_;
-
-    culler_.create(ctx, CullMode::TilesWithDepth, set_);
+    // No set of its own: the culler owns its set, and the lighting its own (DeferredLighting).
+    culler_.create(ctx, CullMode::TilesWithDepth);
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
                                  {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
-    lighting_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, ctx.setLayouts(), 0,
-                              {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+    lighting_ = std::make_unique<DeferredLighting::Impl>(
+        device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
@@ -51,9 +37,16 @@ class DeferredTechnique final : public LightingTechnique {
     VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view()};
     drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
-    VkCommandBuffer cmd = recorder.beginPass("lighting");
-    gpu::dispatchCompute(cmd, lighting_, {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_TECHNIQUE_SET, set_.set()}},
-                         ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
+    DeferredFrame frame;
+    frame.gbuffer = {.depth = ctx.depth->view(), .position = position_.view(), .normal = normal_.view(),
+                     .albedo = albedo_.view()};
+    frame.target = ctx.hdr->view();
+    frame.lists = culler_.output();
+    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle()};
+    frame.shading = {glm::vec3(ctx.frame.cameraPosition), ctx.frame.shading.x,
+                     (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u};
+    if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();
+    lighting_->record(recorder.beginPass("lighting"), frame, false);  // the pass carries the barriers
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -67,9 +60,8 @@ class DeferredTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::Image albedo_, normal_, position_;
-  gpu::Sampler sampler_;
-  gpu::DescriptorSet set_;
-  gpu::Pipeline gbuffer_, lighting_;
+  gpu::Pipeline gbuffer_;
+  std::unique_ptr<DeferredLighting::Impl> lighting_;
 };
 
 }  // namespace

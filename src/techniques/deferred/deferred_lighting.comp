@@ -2,18 +2,19 @@
 // deferred, lighting half: all per-pixel lighting in compute, one 16x16 workgroup per tile. The
 // tile's list is staged through shared memory UL_SHADE_BATCH lights at a time, so each light is
 // read from memory once per tile and evaluated by all 256 pixels from on-chip storage.
+// Every binding is in the one set of unilight::DeferredLighting (UL_DEFERRED_SET, shared_types.h).
 #include "lighting.glsl"
-#define UL_CULLING_SET UL_TECHNIQUE_SET  // this pass reads its culler's lists in the technique's set
+#define UL_CULLING_SET UL_DEFERRED_SET  // the culler's lists, as the caller passes them
 #include "culling.glsl"
 #include "light_lists.glsl"
 #include "tile_light_loop.glsl"
 
 layout(local_size_x = UL_TILE_SIZE, local_size_y = UL_TILE_SIZE) in;
-layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_DEPTH) uniform sampler2D depthImage;
-layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
-layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
-layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_POSITION) uniform sampler2D gbufferPosition;
-layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
+layout(set = UL_DEFERRED_SET, binding = UL_BINDING_DEPTH) uniform sampler2D depthImage;
+layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
+layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
+layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_POSITION) uniform sampler2D gbufferPosition;
+layout(set = UL_DEFERRED_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
 
 void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
