@@ -91,9 +91,16 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   state_ = gpu::Buffer(device, sizeof(gs::ListState), kStorage, gpu::MemoryUse::DeviceLocal, "list state");
   stateReadback_ = gpu::Buffer(device, sizeof(gs::ListState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                gpu::MemoryUse::Readback, "list state readback");
-  // tile_depth.comp declares both depth sources; the one not in use names this.
+  // tile_depth.comp declares both depth sources; the one not in use names the culler's own
+  // placeholder (the buffer also stands for an absent light buffer when there are no lights).
   placeholder_ = gpu::Buffer(device, 16, kStorage, gpu::MemoryUse::DeviceLocal, "unused depth source");
   depthSampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+  if (source == CullDepthSource::VisibilityBuffer) {
+    placeholderDepth_ = gpu::createImageInLayout(
+        device, {1, 1, 1, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT}, VK_IMAGE_LAYOUT_GENERAL,
+        "unused depth image");
+    setDepthImage(placeholderDepth_.view(), VK_IMAGE_LAYOUT_GENERAL);
+  }
   set_.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.handle());
   set_.writeBuffer(UL_BINDING_TILE_DEPTH, kBuf, tileDepth_.handle());
   set_.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
