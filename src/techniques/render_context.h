@@ -34,6 +34,7 @@ struct RenderContext {
   // animation pass in the upload pass for the others. Read it only after that.
   gpu::Buffer* lightPositions = nullptr;
   gpu::Buffer* lightMotion = nullptr;  // GpuLightMotion per light, uploaded where the set changed
+  gpu::Buffer* lightParams = nullptr;  // GpuLightParams per light (the frame set's LIGHT_PARAMS)
   gpu::Buffer* indices = nullptr;
   const std::vector<gpu::Image>* textures = nullptr;  // the scene's textures, in its order
   VkSampler materialSampler = VK_NULL_HANDLE;

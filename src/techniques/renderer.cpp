@@ -87,6 +87,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;
+  ctx_.lightParams = &lights_->params;
   ctx_.hostLightPositions = [this] { return lights_->hostPositions().data(); };
   ctx_.indices = &indices_;
   ctx_.textures = &textures_;
