@@ -54,6 +54,7 @@ struct Point {
   uint32_t exactMaxLightsPerPixel = 0;
   double exactIdealLightingMs = 0;  // exactPairs / rate
   double listEfficiency = 0;        // exactPairs / listPairs
+  double evaluationsPerSecond = 0;  // the rate both ideals use: this point's bench process measured it
 
   double pass(const char* name) const {
     auto it = passMedian.find(name);
@@ -74,7 +75,7 @@ nlohmann::json toJson(const Point& p) {
           {"medianMs", p.frame.median}, {"minMs", p.frame.min}, {"maxMs", p.frame.max},
           {"passesMedianMs", p.passMedian}, {"cpuMs", p.cpuMs},
           {"meanLightsPerPixel", p.meanLightsPerPixel}, {"maxLightsPerPixel", p.maxLightsPerPixel},
-          {"idealLightingMs", p.idealLightingMs},
+          {"idealLightingMs", p.idealLightingMs}, {"evaluationsPerSecond", p.evaluationsPerSecond},
           {"exactStatus", p.exactStatus}, {"listPairs", p.listPairs}, {"exactPairs", p.exactPairs},
           {"exactLightsPerPixel", p.exactLightsPerPixel}, {"exactMaxLightsPerPixel", p.exactMaxLightsPerPixel},
           {"exactIdealLightingMs", p.exactIdealLightingMs}, {"listEfficiency", ratio(p.exactPairs, p.listPairs)},
@@ -102,6 +103,7 @@ Point pointFromJson(const nlohmann::json& j) {
   p.meanLightsPerPixel = j.at("meanLightsPerPixel");
   p.maxLightsPerPixel = j.at("maxLightsPerPixel");
   p.idealLightingMs = j.at("idealLightingMs");
+  p.evaluationsPerSecond = j.at("evaluationsPerSecond");
   p.exactStatus = j.at("exactStatus");
   p.listPairs = j.at("listPairs");
   p.exactPairs = j.at("exactPairs");
@@ -516,6 +518,7 @@ int runBench(BenchOptions o) {
           p.width = w;
           p.height = h;
           p.lights = n;
+          p.evaluationsPerSecond = evalRate;
           p.radius = mode == "fixed" ? fixedRadius : radiusForCoverage(coverage, n, loaded.scene.bounds);
           progress(done, total, fmt::format("{} {} {}x{} {} lights", mode, p.technique, w, h, n));
           std::string key = fmt::format("{}/{}x{}/{}", p.technique, w, h, mode);

@@ -78,8 +78,10 @@ class LightSet {
   void add(const PointLight& light);
   // Replaces light i. Throws Error (InvalidArgument) for i >= size().
   void set(size_t i, const PointLight& light);
-  // Lights [first, first + count), to change in place: the span is valid until the next add().
-  // The whole range counts as changed. Throws Error (InvalidArgument) for a range past size().
+  // Lights [first, first + count), to change in place now: the whole range counts as changed
+  // (and is validated when next staged). Writes through the span after the next stage (GpuLights,
+  // Renderer::renderFrame) are not seen: call edit() again. The span is invalidated by add().
+  // Throws Error (InvalidArgument) for a range past size().
   std::span<PointLight> edit(size_t first, size_t count);
 
   size_t size() const { return lights_.size(); }
