@@ -140,16 +140,15 @@ Report compareLists(const Capture& c, const Lists& lists, const std::vector<core
   return r;
 }
 
-// Every covered pixel's list (as light_lists.glsl's listIndexOf picks it) holds every light whose
-// range reaches the pixel's position by more than kPixelShrink.
+// Every covered pixel's list (as light_lists.glsl's listIndexOf picks it) holds every light that
+// reaches the pixel's position by more than kPixelShrink: within a point light's range, within a
+// spot's range and cone (core::lightReachesPoint).
 Report checkPixels(const Capture& c, const Lists& lists) {
   Report r;
   const gs::FrameUniforms& f = c.frame;
   const uint32_t width = uint32_t(f.viewport.x), height = uint32_t(f.viewport.y);
   const uint32_t tileSize = c.culling.tileSize, tilesX = c.culling.tilesX, tilesY = c.culling.tilesY;
   const size_t n = c.lights.size();
-  std::vector<core::ViewSphere> spheres;
-  for (const gs::GpuPointLight& l : c.lights) spheres.push_back(core::viewSphereOf(f, l));
   std::vector<std::vector<uint8_t>> member(lists.size(), std::vector<uint8_t>(n, 0));
   for (size_t k = 0; k < lists.size(); ++k)
     for (uint32_t i : lists[k])
@@ -160,6 +159,7 @@ Report checkPixels(const Capture& c, const Lists& lists) {
       if (!(d > 0.0)) continue;  // reverse-Z: 0 is the sky
       ++r.pixels;
       const glm::dvec3 p = core::viewPositionFromDepth(f, glm::dvec2(px, py) + 0.5, d);
+      const glm::dvec3 world(glm::dmat4(f.worldFromView) * glm::dvec4(p, 1.0));
       const size_t tile = size_t(py / tileSize) * tilesX + px / tileSize;
       size_t list = tile, alternative = tile;
       if (clustered(c)) {
@@ -177,15 +177,11 @@ Report checkPixels(const Capture& c, const Lists& lists) {
         }
       }
       for (uint32_t i = 0; i < n; ++i) {
-        const double reach = spheres[i].radius * (1.0 - kPixelShrink);
-        const glm::dvec3 v = p - spheres[i].centre;
-        const double dist2 = glm::dot(v, v);
-        if (!(dist2 < reach * reach)) continue;
+        if (!core::lightReachesPoint(c.lights[i], world, kPixelShrink)) continue;
         ++r.litPixelLights;
         if (member[list][i] || member[alternative][i]) continue;
         r.fail("pixel (" + std::to_string(px) + ", " + std::to_string(py) + ") at view " + str(p) + " uses " +
-               listName(c, list) + describeTileDepth(c, tile) + ", which misses " + describeLight(c, i) +
-               " at distance " + std::to_string(std::sqrt(dist2)));
+               listName(c, list) + describeTileDepth(c, tile) + ", which misses " + describeLight(c, i));
       }
     }
   return r;
@@ -387,6 +383,77 @@ TEST_P(CullingListsTest, SkyTilesAndLongDepthRanges) {
     EXPECT_GT(emptyTiles, 0u) << "the view must have empty tiles";
   }
   expectListsMatchReference(c);
+}
+
+// Spot lights are culled by their cone's bounding sphere, directional lights not at all (they are
+// added to every pixel outside the lists): every spot that reaches a pixel through its cone is in
+// the pixel's list, no directional light is in any, and the spots hold far fewer entries than
+// their range spheres would.
+TEST_P(CullingListsTest, SpotLightsByTheirConeAndDirectionalLightsInNoList) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const Camera cam = *scene.camera;
+  const CameraMatrices m = cameraMatrices(cam, scene.bounds, kW, kH);
+  std::vector<PointLight> v;
+  for (int k = 0; k < 48; ++k) {
+    // 1.5 m above the floor where the ray through a spread of pixels meets it, pointing down,
+    // sideways or at the camera; cones from 3 to 85 degrees.
+    const std::optional<glm::dvec3> floor = unprojectToPlaneY(m, 4.0 + (k * 29) % (kW - 8), kH * 0.45 + (k * 13) % (kH / 2));
+    PointLight l = staticLight(floor ? glm::vec3(*floor) + glm::vec3(0, 1.5f, 0) : worldAt(cam, kW / 2, kH / 2, 10.0),
+                               k % 4 == 3 ? 6.0f : 2.5f);
+    l.type = LightType::Spot;
+    const glm::vec3 towardCamera = glm::normalize(cam.position - l.position);
+    l.direction = k % 3 == 0 ? glm::vec3(0, -1, 0) : (k % 3 == 1 ? glm::vec3(1, -0.3f, 0.2f) : towardCamera);
+    l.outerConeAngle = 0.05f + 1.43f * float(k % 8) / 7.0f;
+    l.innerConeAngle = 0.5f * l.outerConeAngle;
+    if (k % 2) l.falloff = LightFalloff::InverseSquareWindow;
+    v.push_back(l);
+    if (k % 16 == 0) {
+      PointLight sun;
+      sun.type = LightType::Directional;
+      sun.direction = {0.2f, -1.0f, 0.1f * float(k)};
+      v.push_back(sun);
+    }
+  }
+  // 16 narrow spots 1 m above the floor, pointing up: their range spheres reach the floor, their
+  // cones do not.
+  const size_t firstUpward = v.size();
+  for (int k = 0; k < 16; ++k) {
+    const std::optional<glm::dvec3> floor = unprojectToPlaneY(m, 6.0 + (k * 37) % (kW - 12), kH * 0.55 + (k * 11) % (kH / 3));
+    if (!floor) continue;
+    PointLight l = staticLight(glm::vec3(*floor) + glm::vec3(0, 1.0f, 0), 3.0f);
+    l.type = LightType::Spot;
+    l.direction = {0.1f * float(k % 3), 1.0f, 0.3f};
+    l.outerConeAngle = 0.2f;
+    v.push_back(l);
+  }
+  ASSERT_GE(v.size() - firstUpward, 12u);
+  const LightSet lights(v);
+  const Capture c = renderAndCapture(scene, cam, lights);
+  expectListsMatchReference(c);
+  auto narrow = [&](uint32_t i) { return i >= firstUpward; };
+  size_t gpuEntries = 0;
+  for (const std::vector<uint32_t>& list : c.culling.lists)
+    for (uint32_t i : list) {
+      EXPECT_NE(lights[i].type, LightType::Directional) << "directional light " << i << " in a list";
+      gpuEntries += narrow(i);
+    }
+  // Reference lists (the same exact test for both bounds) with the cone's spheres and with range spheres.
+  size_t coneEntries = 0;
+  for (const core::ReferenceLightList& list : core::referenceLightLists(c.frame, c.lights, tileDepthOf(c)))
+    for (uint32_t i : list.required) coneEntries += narrow(i);
+  // The same spots culled as point lights of their range: the cone's sphere must save much.
+  std::vector<gs::GpuPointLight> asRangeSpheres = c.lights;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (v[i].type == LightType::Spot) asRangeSpheres[i].positionRange = glm::vec4(v[i].position, v[i].range);
+  size_t rangeEntries = 0;
+  for (const core::ReferenceLightList& list : core::referenceLightLists(c.frame, asRangeSpheres, tileDepthOf(c)))
+    for (uint32_t i : list.required) rangeEntries += narrow(i);
+  std::printf("%s: the upward spots need %zu list entries by their cones' spheres (the GPU wrote %zu), %zu by "
+              "their range spheres\n",
+              GetParam().c_str(), coneEntries, gpuEntries, rangeEntries);
+  EXPECT_GT(coneEntries, 0u);
+  EXPECT_LT(double(coneEntries), 0.6 * double(rangeEntries));
+  EXPECT_LT(gpuEntries, rangeEntries) << "the lists must be culled by the cones' spheres, not the ranges'";
 }
 
 // The lists' ordered compaction (ordered_append.glsl: subgroup ballots and prefix sums) at this

@@ -5,6 +5,7 @@
 // next frame fits. The caller's validation layer (with synchronization validation) stays silent.
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -149,7 +150,7 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
   EXPECT_TRUE(lights.stage(many, 0.0)) << "1500 lights do not fit 1024: the buffers grow";
   EXPECT_FALSE(lights.stage(a, 0.0));
   auto readBack = [&] {
-    auto positions = f.caller.hostBuffer(64 * 16), params = f.caller.hostBuffer(64 * 32);
+    auto positions = f.caller.hostBuffer(64 * 16), params = f.caller.hostBuffer(64 * sizeof(gs::GpuLightParams));
     f.caller.submit([&](VkCommandBuffer cmd) {
       lights.recordUpload(cmd);
       CallerDevice::barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -161,24 +162,25 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
                             VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     });
     lights.uploadCompleted();
-    std::vector<glm::vec4> out(64 * 3);
-    std::memcpy(out.data(), positions->mapped, 64 * 16);
-    std::memcpy(out.data() + 64, params->mapped, 64 * 32);
-    return out;  // positions, then colour and attenuation pairs
+    std::pair<std::vector<glm::vec4>, std::vector<gs::GpuLightParams>> out{std::vector<glm::vec4>(64),
+                                                                           std::vector<gs::GpuLightParams>(64)};
+    std::memcpy(out.first.data(), positions->mapped, 64 * 16);
+    std::memcpy(out.second.data(), params->mapped, 64 * sizeof(gs::GpuLightParams));
+    return out;  // positions, then colours, attenuation, directions and cones
   };
-  const std::vector<glm::vec4> first = readBack();
+  const auto [first, firstParams] = readBack();
   EXPECT_EQ(lights.count(), 64u);
   EXPECT_EQ(lights.revision(), a.revision());
   for (size_t i = 0; i < 64; ++i) {
     EXPECT_EQ(first[i], glm::vec4(a.positionAt(i, 0.0), effectiveRange(a[i]))) << i;
-    EXPECT_EQ(first[64 + 2 * i], glm::vec4(a[i].color * a[i].intensity, 0.0f)) << i;
+    EXPECT_EQ(firstParams[i].color, glm::vec4(a[i].color * a[i].intensity, 0.0f)) << i;
   }
   lights.stageRange(b, 10, 10, 0.0);
-  const std::vector<glm::vec4> second = readBack();
+  const auto [second, secondParams] = readBack();
   for (size_t i = 0; i < 64; ++i) {
     const LightSet& expected = i >= 10 && i < 20 ? b : a;
     EXPECT_EQ(second[i], glm::vec4(expected.positionAt(i, 0.0), effectiveRange(expected[i]))) << i;
-    EXPECT_EQ(second[64 + 2 * i], glm::vec4(expected[i].color * expected[i].intensity, 0.0f)) << i;
+    EXPECT_EQ(secondParams[i].color, glm::vec4(expected[i].color * expected[i].intensity, 0.0f)) << i;
   }
   EXPECT_EQ(lights.revision(), b.revision());
   try {

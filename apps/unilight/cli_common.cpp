@@ -206,7 +206,8 @@ std::string describeLights(const SceneOptions& o, const Scene& scene, const Ligh
                           ? fmt::format("{} from {}{}", lights.size() - own, o.lightsFile,
                                         o.procedural.animate ? "" : " (motion off)")
                           : fmt::format("{} procedural (seed {})", lights.size() - own, o.procedural.seed);
-  return own == 0 ? first : fmt::format("{} + {} from the scene", first, own);
+  const std::string sources = own == 0 ? first : fmt::format("{} + {} from the scene", first, own);
+  return fmt::format("{} ({})", sources, describeLightTypes(lights.lights()));  // the light types' part
 }
 
 LoadedScene loadScene(const SceneOptions& o) {

@@ -89,7 +89,7 @@ LoadedScene loadScene(const SceneOptions& o);
 // The lights of a run: the file's (--lights-file), or the procedural set of `count` lights of
 // `radius` (the rest from o.procedural), and in both cases the scene's own lights after them.
 LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, float radius);
-// "64 procedural (seed 1) + 2 from the scene", "12 from lights.json", ...
+// "64 procedural (seed 1) + 2 from the scene (64 point, 2 spot)", "12 from lights.json (12 point)", ...
 std::string describeLights(const SceneOptions& o, const Scene& scene, const LightSet& lights);
 
 // The engine for a run. A missing validation layer, driver or device feature is a runtime

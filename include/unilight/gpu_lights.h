@@ -1,6 +1,7 @@
-// Point lights on the GPU, in the two arrays unilight's shaders and culler read: positions (a vec4
-// a light: world xyz, range w), uploaded every frame because lights move, and colour x intensity
-// and attenuation (GpuLightParams, 32 bytes), uploaded only when the light set's revision changes.
+// Lights on the GPU, in the two arrays unilight's shaders and culler read: positions (a vec4 a
+// light: the sphere culling tests, a point light's world xyz and range w, a spot's cone bound),
+// uploaded every frame because lights move, and colour x intensity, attenuation, type, direction
+// and cone (GpuLightParams, 80 bytes), uploaded only when the light set's revision changes.
 //
 //   unilight::GpuLights gpuLights(engine);
 //   gpuLights.stage(lights, timeSeconds);          // host: animate, derive ranges, pack

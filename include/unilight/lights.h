@@ -1,8 +1,10 @@
-// Point lights: what a light is, how it moves, and the procedural light sets of the built-in scene.
+// Lights: what a light is (point, spot or directional), how it moves, and the procedural light sets
+// of the built-in scene.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,8 +22,28 @@ struct LightMotion {
   float bobPhase = 0.0f;      // radians
 };
 
-// A point light with the article's attenuation, att = 1 / (A0 + A1 d + A2 d^2). range == 0 means
-// "derive it": the distance at which the light's brightest channel falls to the cut-off threshold.
+// The three kinds of light of glTF's KHR_lights_punctual.
+enum class LightType : uint32_t {
+  Point = 0,        // shines in every direction from its position
+  Spot = 1,         // shines along `direction` from its position, in a cone (innerConeAngle, outerConeAngle)
+  Directional = 2,  // shines along `direction` from infinitely far: no position, no falloff, no range
+};
+
+// How a point or spot light falls off with distance d.
+enum class LightFalloff : uint32_t {
+  // The article's attenuation, att = 1 / (A0 + A1 d + A2 d^2), cut off at the range: procedural
+  // lights and lights files.
+  Attenuation = 0,
+  // glTF's inverse square with the specification's recommended window at the range,
+  // att = clamp(1 - (d / range)^4, 0, 1)^2 / d^2 (glTF lights with a range; needs range > 0).
+  InverseSquareWindow = 1,
+};
+
+// A light. The name is the seed's; spot and directional lights are PointLights of another `type`.
+// Point and spot lights: colour x intensity is in the file's units (glTF: candela), attenuated with
+// distance by `falloff`; range == 0 means "derive it": the distance at which the light's brightest
+// channel falls to the cut-off threshold. Directional lights: colour x intensity is the illuminance
+// (glTF: lux) of every surface facing them; position, attenuation, range and motion are unused.
 struct PointLight {
   glm::vec3 position{0.0f};
   glm::vec3 color{1.0f};
@@ -29,6 +51,14 @@ struct PointLight {
   glm::vec3 attenuation{0.0f, 1.0f, 0.0f};  // A0, A1, A2; default inverse-linear
   float range = 0.0f;
   LightMotion motion;
+  LightType type = LightType::Point;
+  LightFalloff falloff = LightFalloff::Attenuation;
+  // Spot and directional: the direction the light travels in (world space; normalised on upload).
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};
+  // Spot: full intensity within innerConeAngle of `direction`, none beyond outerConeAngle, a smooth
+  // blend between (radians; 0 <= inner < outer <= pi / 2; glTF's defaults).
+  float innerConeAngle = 0.0f;
+  float outerConeAngle = 0.785398163f;  // pi / 4
 };
 
 // Default cut-off: a light ends where it would add less than 1/256 to any channel, under one
@@ -38,13 +68,29 @@ inline constexpr float kDefaultLightThreshold = 1.0f / 256.0f;
 inline constexpr float kUnboundedRange = 1.0e30f;
 // Largest light set the engine accepts.
 inline constexpr uint64_t kMaxLights = 1u << 20;  // 1,048,576
+// Directional lights reach every pixel, outside the culled lists: the frame uniforms carry their
+// indices (shared_types.h, UL_MAX_DIRECTIONAL_LIGHTS), so a light set has at most this many.
+inline constexpr uint32_t kMaxDirectionalLights = 16;
 
-// The range a light uses: its explicit range, or the one derived from attenuation and threshold.
+const char* lightTypeName(LightType type);  // "point", "spot", "directional"
+
+// The range a light uses: its explicit range, or the one derived from its falloff and threshold.
+// Directional lights: kUnboundedRange.
 float effectiveRange(const PointLight& light, float threshold = kDefaultLightThreshold);
 
 // Throws Error(InvalidArgument) naming the light and the field when a value is NaN, infinite,
-// negative where it must not be, or when A0 = A1 = A2 = 0.
+// negative where it must not be, when A0 = A1 = A2 = 0, when a spot or directional light's direction
+// is zero, when a spot's cone angles are not 0 <= inner < outer <= pi / 2, or when the glTF window
+// falloff has no range.
 void validateLight(const PointLight& light, size_t index);
+
+// How many lights of each type a set holds (the banner's "200 point, 50 spot, 6 directional").
+struct LightTypeCounts {
+  size_t point = 0, spot = 0, directional = 0;
+};
+LightTypeCounts countLightTypes(std::span<const PointLight> lights);
+// "200 point, 50 spot, 6 directional": the types present, in that order ("no lights" for none).
+std::string describeLightTypes(std::span<const PointLight> lights);
 
 // Options of the procedural light set placed in a scene's volume.
 struct ProceduralLightOptions {

@@ -13,17 +13,30 @@ layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer Material
 
 GpuPointLight loadLight(uint i) {
   GpuLightParams p = lightParams[i];
-  return GpuPointLight(lightPositions[i], p.color, p.attenuation);
+  return GpuPointLight(lightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
 }
 
 bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
 
+// World-space evaluation of a loaded light at P.
+void accumulateLightAt(GpuPointLight l, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
+                       inout vec3 diffuse, inout vec3 specularSum) {
+  accumulateLight(l, P - lightPosition(l), l.direction.xyz, N, V, specular, shininess, diffuse, specularSum);
+}
+
 // World-space evaluation of light i at P (the unified loop body).
 void accumulateLightWorld(uint i, vec3 P, vec3 N, vec3 V, float shininess,
                           inout vec3 diffuse, inout vec3 specularSum) {
-  GpuPointLight l = loadLight(i);
-  accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                       l.positionRange.w, specularEnabled(), shininess, diffuse, specularSum);
+  accumulateLightAt(loadLight(i), P, N, V, specularEnabled(), shininess, diffuse, specularSum);
+}
+
+// Directional lights reach every pixel and no culled list holds them: the culled techniques add
+// them with this loop before their list's (the brute-force techniques meet them in their own loop).
+uint directionalLight(uint k) { return frame.directionalLights[k / 4u][k % 4u]; }
+void accumulateDirectionalLights(vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuse,
+                                 inout vec3 specularSum) {
+  for (uint k = 0u; k < frame.counts.y; ++k)
+    accumulateLightWorld(directionalLight(k), P, N, V, shininess, diffuse, specularSum);
 }
 
 #endif

@@ -1,10 +1,18 @@
-// The one point-light equation of unilight, shared word for word by every shader (through
+// The one light equation of unilight, shared word for word by every shader (through
 // lighting.glsl) and by the C++ reference used in tests (src/core/lighting_reference.h).
 //
-// For a surface point P with normal N, and a light at Pl with colour x intensity c and attenuation
-// factors A0, A1, A2 (the article, "Let There Be Light!", 2005):
-//   d = |P - Pl|,  L = (P - Pl) / d,  att = 1 / (A0 + A1 d + A2 d^2),  C = att * max(N . -L, 0) * c
-// Beyond the light's range it adds nothing: every technique applies this same cut-off, which is what
+// It is two functions, so that the seam between them is one call: sampleLight, what a light gives
+// a surface point (the direction towards the light and the radiance arriving from it), and
+// accumulateLightSample, the surface's response to it.
+//
+// A point light at Pl with colour x intensity c lights P at distance d = |P - Pl| with c x att(d):
+//   the article's attenuation ("Let There Be Light!", 2005): att = 1 / (A0 + A1 d + A2 d^2), or
+//   glTF's inverse square with its recommended window: att = clamp(1 - (d / range)^4, 0, 1)^2 / d^2
+//   (KHR_lights_punctual; intensity in candela).
+// A spot light is a point light times glTF's cone factor clamp(cos(angle) * scale + offset, 0, 1)^2,
+// angle between its direction and P - Pl: 1 within the inner cone, 0 beyond the outer one, smooth
+// between. A directional light gives c (glTF: lux) along its direction everywhere.
+// Beyond a light's range it adds nothing: every technique applies this same cut-off, which is what
 // lets the culled techniques reproduce the brute-force loop exactly. Blinn-Phong specular is the
 // optional extra the article left to the reader.
 #ifndef UNILIGHT_POINT_LIGHT_H
@@ -13,27 +21,87 @@
 #ifdef __cplusplus
 #define UL_FN inline
 #define UL_INOUT(T) T&
+using ::unilight::gpu_shared::GpuPointLight;  // include shared_types.h first
 #else
 #define UL_FN
 #define UL_INOUT(T) inout T
 #endif
 
-// toLightSpaceP: P - Pl, in any orthonormal frame in which N and V are also given (world space for
-// the unified techniques, tangent space for normalmap). Adds the light's terms to diffuse/specular.
+// What a light gives a surface point: the unit vector from the point towards the light, and the
+// radiance arriving along it (zero beyond the range, outside a spot's cone, or at the light).
+struct LightSample {
+  vec3 toLight;
+  vec3 radiance;
+};
+
+// A light's own position and range (its positionRange is the culling sphere: for a spot, the
+// bounding sphere of its cone, centred cone.w along its direction).
+UL_FN vec3 lightPosition(GpuPointLight l) {
+  return l.kind.x == UL_LIGHT_SPOT ? vec3(l.positionRange) - vec3(l.direction) * l.cone.w : vec3(l.positionRange);
+}
+UL_FN float lightRange(GpuPointLight l) { return l.kind.x == UL_LIGHT_SPOT ? l.cone.z : l.positionRange.w; }
+
+// toP: P - lightPosition(l); axis: the light's direction; both in one orthonormal frame (world
+// space, or tangent space for normalmap). Directional lights read only axis.
+UL_FN LightSample sampleLight(GpuPointLight l, vec3 toP, vec3 axis) {
+  LightSample s;
+  s.toLight = vec3(0.0f);
+  s.radiance = vec3(0.0f);
+  if (l.kind.x == UL_LIGHT_DIRECTIONAL) {
+    s.toLight = -axis;
+    s.radiance = vec3(l.color);
+    return s;
+  }
+  float d = length(toP);
+  float range = lightRange(l);
+  if (!(d < range) || d <= 0.0f) return s;
+  s.toLight = -toP / d;
+  float att;
+  if (l.kind.y == UL_FALLOFF_WINDOW) {
+    float x = d / range;
+    float window = clamp(1.0f - x * x * x * x, 0.0f, 1.0f);
+    att = window * window / (d * d);
+  } else {
+    att = 1.0f / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);
+  }
+  if (l.kind.x == UL_LIGHT_SPOT) {
+    float cone = clamp(dot(axis, -s.toLight) * l.cone.x + l.cone.y, 0.0f, 1.0f);
+    att *= cone * cone;
+  }
+  s.radiance = vec3(l.color) * att;
+  return s;
+}
+
+// The surface's response to a light sample: Lambert diffuse, and Blinn-Phong specular when asked.
+UL_FN void accumulateLightSample(LightSample s, vec3 N, vec3 V, bool specular, float shininess,
+                                 UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
+  float nDotL = max(dot(N, s.toLight), 0.0f);
+  diffuse += s.radiance * nDotL;
+  if (specular && nDotL > 0.0f) {
+    vec3 H = normalize(V + s.toLight);
+    specularSum += s.radiance * pow(max(dot(N, H), 0.0f), shininess);
+  }
+}
+
+// A light's terms at a surface point, added to diffuse and specularSum (toP and axis as sampleLight's).
+UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, vec3 N, vec3 V, bool specular,
+                           float shininess, UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
+  accumulateLightSample(sampleLight(l, toP, axis), N, V, specular, shininess, diffuse, specularSum);
+}
+
+// The seed's point light with the article's attenuation, from its parts (toP = P - Pl): for
+// callers that keep their own light arrays (unilight/glsl/lights.glsl's users, examples/).
 UL_FN void accumulatePointLight(vec3 toP, vec3 N, vec3 V, vec3 lightColor, vec4 attenuation,
                                 float range, bool specular, float shininess,
                                 UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
-  float d = length(toP);
-  if (!(d < range) || d <= 0.0f) return;
-  vec3 L = toP / d;
-  float nDotL = max(dot(N, -L), 0.0f);
-  float att = 1.0f / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
-  vec3 radiance = lightColor * att;
-  diffuse += radiance * nDotL;
-  if (specular && nDotL > 0.0f) {
-    vec3 H = normalize(V - L);
-    specularSum += radiance * pow(max(dot(N, H), 0.0f), shininess);
-  }
+  GpuPointLight l;
+  l.positionRange = vec4(0.0f, 0.0f, 0.0f, range);
+  l.color = vec4(lightColor, 0.0f);
+  l.attenuation = attenuation;
+  l.direction = vec4(0.0f);
+  l.cone = vec4(0.0f);
+  l.kind = uvec4(UL_LIGHT_POINT, UL_FALLOFF_ATTENUATION, 0u, 0u);
+  accumulateLight(l, toP, vec3(0.0f), N, V, specular, shininess, diffuse, specularSum);
 }
 
 // Final colour of a lit surface: albedo x (ambient + diffuse) + specular strength x specular.

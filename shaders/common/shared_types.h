@@ -110,18 +110,38 @@ using uint = uint32_t;
 // Frame flags (FrameUniforms.flags.x)
 #define UL_FLAG_SPECULAR 1u
 
-// A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
-// On the GPU it lives in two arrays, so a frame uploads only what moves (16 bytes a light):
-// positionRange in UL_BINDING_LIGHTS, the rest (GpuLightParams) in UL_BINDING_LIGHT_PARAMS.
-// Shaders assemble it with loadLight(i) (lighting.glsl).
+// Light types (GpuLightParams.kind.x) and falloffs (kind.y): unilight::LightType, LightFalloff.
+#define UL_LIGHT_POINT 0u
+#define UL_LIGHT_SPOT 1u
+#define UL_LIGHT_DIRECTIONAL 2u
+#define UL_FALLOFF_ATTENUATION 0u   // att = 1 / (A0 + A1 d + A2 d^2), cut off at the range
+#define UL_FALLOFF_WINDOW 1u        // glTF: att = clamp(1 - (d / range)^4, 0, 1)^2 / d^2
+// Directional lights reach every pixel, so no list holds them: FrameUniforms carries their indices.
+#define UL_MAX_DIRECTIONAL_LIGHTS 16
+// A directional light's culling sphere is a point this far from the origin (metres): it touches no
+// tile or cluster, and its view-space coordinates stay far inside a float's range.
+#define UL_UNCULLED_DISTANCE 1.0e30
+
+// A light (point, spot or directional). On the GPU it lives in two arrays, so a frame uploads only
+// what moves (16 bytes a light): positionRange in UL_BINDING_LIGHTS, the rest (GpuLightParams) in
+// UL_BINDING_LIGHT_PARAMS. Shaders assemble it with loadLight(i) (lighting.glsl), and take its
+// position and range with lightPosition / lightRange (point_light.h): positionRange is the sphere
+// the culling passes test, which is the light's own position and range only for point lights.
 struct GpuPointLight {
-  vec4 positionRange;   // xyz: world position, w: range
-  vec4 color;           // rgb: colour x intensity, a: unused
+  vec4 positionRange;   // xyz, w: the culling sphere's centre and radius (point: position, range)
+  vec4 color;           // rgb: colour x intensity (directional: the illuminance), a: unused
   vec4 attenuation;     // x: A0, y: A1, z: A2 (att = 1 / (A0 + A1 d + A2 d^2)), w: unused
+  vec4 direction;       // xyz: unit direction the light travels in (spot, directional), w: unused
+  vec4 cone;            // spot: x, y: cone scale and offset (factor clamp(cos * x + y, 0, 1)^2),
+                        // z: range, w: distance from the light's position to the sphere's centre
+  uvec4 kind;           // x: UL_LIGHT_*, y: UL_FALLOFF_*, z, w: unused
 };
-struct GpuLightParams {
-  vec4 color;           // as GpuPointLight
+struct GpuLightParams {  // GpuPointLight without positionRange; all zero is a seed point light
+  vec4 color;
   vec4 attenuation;
+  vec4 direction;
+  vec4 cone;
+  uvec4 kind;
 };
 
 struct GpuMaterial {
@@ -142,12 +162,14 @@ struct FrameUniforms {
   vec4 projection;      // x: near, y: far, z: tan(fovY/2) * aspect, w: tan(fovY/2)
   vec4 shading;         // x: ambient, y, z, w: unused (exposure and the heat-map scale are the resolve's push constants)
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
-  uvec4 counts;         // x: light count, y, z, w: unused (the light-list grid is cullGrid's)
+  uvec4 counts;         // x: light count, y: directional lights (directionalLights), z, w: unused
   uvec4 flags;          // x: UL_FLAG_*, y, z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
   uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
+  // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
+  uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };
 
 // Per-tile view-space depth bounds from the depth buffer (tiled and deferred).

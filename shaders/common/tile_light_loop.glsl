@@ -19,6 +19,7 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
   bool spec = specularEnabled();
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
+  if (covered) accumulateDirectionalLights(P, N, V, shininess, diffuse, specularSum);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
@@ -26,9 +27,7 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        GpuPointLight l = sLights[j];
-        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                             l.positionRange.w, spec, shininess, diffuse, specularSum);
+        accumulateLightAt(sLights[j], P, N, V, spec, shininess, diffuse, specularSum);
       }
     }
     barrier();

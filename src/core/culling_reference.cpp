@@ -47,6 +47,29 @@ ViewSphere viewSphereOf(const gs::FrameUniforms& frame, const gs::GpuPointLight&
   return {glm::dvec3(c), double(light.positionRange.w)};
 }
 
+bool lightReachesPoint(const gs::GpuPointLight& l, glm::dvec3 P, double shrink) {
+  const glm::dvec3 axis(l.direction);
+  glm::dvec3 position(l.positionRange);
+  double range = l.positionRange.w;
+  switch (l.kind.x) {
+    case UL_LIGHT_DIRECTIONAL:
+      return false;
+    case UL_LIGHT_SPOT:
+      position -= axis * double(l.cone.w);  // point_light.h's lightPosition
+      range = l.cone.z;
+      break;
+    default:
+      break;
+  }
+  const glm::dvec3 toP = P - position;
+  const double d = glm::length(toP), reach = range * (1.0 - shrink);
+  if (!(d < reach)) return false;
+  if (l.kind.x != UL_LIGHT_SPOT) return true;
+  // The cone factor's zero: cos(angle) * scale + offset = 0, so cos(outer) = -offset / scale.
+  const double cosOuter = -double(l.cone.y) / double(l.cone.x);
+  return d > 0.0 && glm::dot(axis, toP) / d > cosOuter + shrink;
+}
+
 glm::dvec3 viewPositionFromDepth(const gs::FrameUniforms& frame, glm::dvec2 pixelCentre, double depth) {
   const glm::dvec2 ndc = pixelCentre * glm::dvec2(frame.viewport.z, frame.viewport.w) * 2.0 - 1.0;
   const glm::dvec4 v = glm::dmat4(frame.viewFromClip) * glm::dvec4(ndc, depth, 1.0);

@@ -27,12 +27,18 @@ void appendLightsTouchingBox(const Aabb& box, const gpu_shared::GpuPointLight* l
 // every light whose exact sphere touches the region the list's pixels lie in, and nothing whose
 // sphere misses the box the GPU culls against.
 
-// A light's range sphere in view space, as given (not grown).
+// A light's culling sphere in view space, as uploaded (not grown): a point light's range sphere, a
+// spot's cone bound, a directional light's unreachable point (core/gpu_light.h).
 struct ViewSphere {
   glm::dvec3 centre{0.0};
   double radius = 0.0;
 };
 ViewSphere viewSphereOf(const gpu_shared::FrameUniforms& frame, const gpu_shared::GpuPointLight& light);
+
+// Does the light (as uploaded) light world point P, by more than `shrink` (relative)? Point: P
+// within its range; spot: within its range and its outer cone (the exact cone, not its sphere);
+// directional: false, as no list holds it (every pixel adds it outside the lists).
+bool lightReachesPoint(const gpu_shared::GpuPointLight& light, glm::dvec3 P, double shrink);
 
 // The view-space position of a pixel centre with reverse-Z depth value `depth` (culling.glsl's
 // viewPositionFromDepth); its positive view depth is -z.

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/gpu_light.h"
 #include "shared_types.h"
 #include "unilight/lights.h"
 
@@ -21,10 +22,9 @@ inline vec3 shadePoint(vec3 P, vec3 N, vec3 V, vec3 albedo, const LightSet& ligh
                        float specularStrength) {
   vec3 diffuse(0.0f), spec(0.0f);
   for (size_t i = 0; i < lights.size(); ++i) {
-    const PointLight& l = lights[i];
-    accumulatePointLight(P - lights.positionAt(i, t), N, V, l.color * l.intensity,
-                         vec4(l.attenuation, 0.0f), effectiveRange(l, threshold), specular,
-                         shininess, diffuse, spec);
+    const vec3 position = lights.positionAt(i, t);
+    const GpuPointLight l = core::gpuLight(lights[i], position, threshold);
+    accumulateLight(l, P - position, vec3(l.direction), N, V, specular, shininess, diffuse, spec);
   }
   return composeSurface(albedo, ambient, diffuse, spec, specularStrength);
 }

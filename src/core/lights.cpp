@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -27,11 +28,22 @@ glm::vec3 hueToRgb(float h) {
 
 }  // namespace
 
+const char* lightTypeName(LightType type) {
+  switch (type) {
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+    case LightType::Directional: return "directional";
+  }
+  return "unknown";
+}
+
 float effectiveRange(const PointLight& light, float threshold) {
+  if (light.type == LightType::Directional) return kUnboundedRange;
   if (light.range > 0.0f) return light.range;
   float brightest = std::max({light.color.r, light.color.g, light.color.b}) * light.intensity;
   if (brightest <= 0.0f) return 0.0f;
-  // Solve A2 d^2 + A1 d + A0 = brightest / threshold for the smallest d > 0.
+  // Solve A2 d^2 + A1 d + A0 = brightest / threshold for the smallest d > 0 (the window falloff
+  // always has a range; without one, glTF's inverse square is A2 = 1).
   double k = double(brightest) / double(threshold);
   double a0 = light.attenuation.x, a1 = light.attenuation.y, a2 = light.attenuation.z;
   double c = a0 - k;
@@ -51,6 +63,10 @@ void validateLight(const PointLight& l, size_t index) {
   auto fail = [&](const std::string& what) {
     throw Error(ErrorKind::InvalidArgument, fmt::format("light {}: {}", index, what));
   };
+  if (l.type != LightType::Point && l.type != LightType::Spot && l.type != LightType::Directional)
+    fail(fmt::format("type {} is not point (0), spot (1) or directional (2)", uint32_t(l.type)));
+  if (l.falloff != LightFalloff::Attenuation && l.falloff != LightFalloff::InverseSquareWindow)
+    fail(fmt::format("falloff {} is not attenuation (0) or the glTF window (1)", uint32_t(l.falloff)));
   if (!finite3(l.position)) fail("position " + str3(l.position) + " is not finite");
   if (!finite3(l.color) || l.color.r < 0 || l.color.g < 0 || l.color.b < 0)
     fail("colour " + str3(l.color) + " must be finite and >= 0");
@@ -63,9 +79,43 @@ void validateLight(const PointLight& l, size_t index) {
     fail("attenuation A0 = A1 = A2 = 0 divides by zero (att = 1 / (A0 + A1 d + A2 d^2))");
   if (std::isnan(l.range) || std::isinf(l.range) || l.range < 0)
     fail(fmt::format("range {} must be finite and > 0 (or 0 to derive it)", l.range));
+  if (l.falloff == LightFalloff::InverseSquareWindow && l.type != LightType::Directional && !(l.range > 0))
+    fail("the glTF window falloff needs a range > 0");
+  if (l.type != LightType::Point) {
+    // Squared length in double: a finite float vector's can overflow a float.
+    const double lengthSquared = glm::dot(glm::dvec3(l.direction), glm::dvec3(l.direction));
+    if (!finite3(l.direction) || !(lengthSquared > 1e-24))
+      fail("direction " + str3(l.direction) + " must be finite and not zero");
+  }
+  if (l.type == LightType::Spot) {
+    const float inner = l.innerConeAngle, outer = l.outerConeAngle;
+    constexpr float kHalfPi = 1.57079633f;
+    if (!std::isfinite(inner) || !std::isfinite(outer) || !(inner >= 0.0f) || !(inner < outer) ||
+        !(outer <= kHalfPi))
+      fail(fmt::format("cone angles inner {} and outer {} must satisfy 0 <= inner < outer <= pi/2 (radians)",
+                       inner, outer));
+  }
   const LightMotion& m = l.motion;
   for (float v : {m.orbitRadius, m.orbitSpeed, m.orbitPhase, m.bobHeight, m.bobSpeed, m.bobPhase})
     if (!std::isfinite(v)) fail("motion parameters must be finite");
+}
+
+LightTypeCounts countLightTypes(std::span<const PointLight> lights) {
+  LightTypeCounts counts;
+  for (const PointLight& l : lights) {
+    if (l.type == LightType::Spot) ++counts.spot;
+    else if (l.type == LightType::Directional) ++counts.directional;
+    else ++counts.point;
+  }
+  return counts;
+}
+
+std::string describeLightTypes(std::span<const PointLight> lights) {
+  const LightTypeCounts counts = countLightTypes(lights);
+  std::string out;
+  for (auto [n, name] : {std::pair{counts.point, "point"}, {counts.spot, "spot"}, {counts.directional, "directional"}})
+    if (n > 0) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", n, name);
+  return out.empty() ? "no lights" : out;
 }
 
 LightSet::LightSet(std::vector<PointLight> lights) : lights_(std::move(lights)) {}

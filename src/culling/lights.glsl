@@ -3,8 +3,8 @@
 // LightCuller's output, then loop over a pixel's list with the one point-light equation:
 //
 //   #define UL_LIGHTS_SET 0
-//   #define UL_LIGHTS_BINDING_POSITIONS 0  // vec4[]: world xyz + range     (CullLights::positions)
-//   #define UL_LIGHTS_BINDING_PARAMS 1     // GpuLightParams[]: colour, A0..A2
+//   #define UL_LIGHTS_BINDING_POSITIONS 0  // vec4[]: culling sphere (point: xyz + range) (CullLights::positions)
+//   #define UL_LIGHTS_BINDING_PARAMS 1     // GpuLightParams[]: colour, A0..A2, type, direction, cone
 //   #define UL_LIGHTS_BINDING_LISTS 2      // uint[]                         (CullOutput::lists)
 //   #define UL_LIGHTS_BINDING_COUNTS 3     // uint[]                         (CullOutput::counts)
 //   #define UL_LIGHTS_BINDING_GRID 4       // uniform                        (CullOutput::grid)
@@ -53,17 +53,18 @@ uint ulListOf(uvec2 pixel, float viewDepth) {
 }
 
 // Adds every light of `list` at world position P (normal N, view vector V) to diffuse and
-// specularSum, with unilight's point-light equation (point_light.h).
+// specularSum, with unilight's light equation (point_light.h). Point and spot lights only:
+// directional lights reach every pixel and are in no list; add them with accumulateLight(l, vec3(0),
+// l.direction.xyz, ...) from your own array.
 void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                         inout vec3 diffuse, inout vec3 specularSum) {
   uint base = list * ulCull.cullCapacity.y;
   uint n = ulLightListCounts[list];
   for (uint k = 0u; k < n; ++k) {
     uint i = ulLightLists[base + k];
-    vec4 positionRange = ulLightPositions[i];
     GpuLightParams p = ulLightParams[i];
-    accumulatePointLight(P - positionRange.xyz, N, V, p.color.rgb, p.attenuation, positionRange.w, specular,
-                         shininess, diffuse, specularSum);
+    GpuPointLight l = GpuPointLight(ulLightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
+    accumulateLight(l, P - lightPosition(l), p.direction.xyz, N, V, specular, shininess, diffuse, specularSum);
   }
 }
 

@@ -8,10 +8,17 @@
 namespace unilight::gpu_shared {
 using unilight::Vertex;
 
-static_assert(sizeof(GpuPointLight) == 48);
+static_assert(sizeof(GpuPointLight) == 96);
 static_assert(offsetof(GpuPointLight, color) == 16);
 static_assert(offsetof(GpuPointLight, attenuation) == 32);
-static_assert(sizeof(GpuLightParams) == 32);
+static_assert(offsetof(GpuPointLight, direction) == 48);
+static_assert(offsetof(GpuPointLight, cone) == 64);
+static_assert(offsetof(GpuPointLight, kind) == 80);
+static_assert(sizeof(GpuLightParams) == 80);
+static_assert(offsetof(GpuLightParams, direction) == 32);
+static_assert(offsetof(GpuLightParams, cone) == 48);
+static_assert(offsetof(GpuLightParams, kind) == 64);
+static_assert(UL_MAX_DIRECTIONAL_LIGHTS % 4 == 0, "FrameUniforms packs directional indices four a uvec4");
 static_assert(sizeof(RasterTriangle) == 64);
 static_assert(offsetof(RasterTriangle, depth) == 32);
 static_assert(sizeof(RasterState) == 32);
@@ -19,7 +26,8 @@ static_assert(offsetof(RasterState, pieces) == 16);
 static_assert(offsetof(GpuLightParams, attenuation) == 16);
 static_assert(sizeof(GpuMaterial) == 48);
 static_assert(offsetof(GpuMaterial, textures) == 32);
-static_assert(sizeof(FrameUniforms) == 4 * 64 + 10 * 16);
+static_assert(sizeof(FrameUniforms) == 4 * 64 + 10 * 16 + UL_MAX_DIRECTIONAL_LIGHTS * 4);
+static_assert(offsetof(FrameUniforms, directionalLights) == 256 + 10 * 16);
 static_assert(offsetof(FrameUniforms, cullCapacity) == 256 + 8 * 16);
 static_assert(sizeof(TileDepth) == 16);
 static_assert(offsetof(FrameUniforms, viewFromClip) == 2 * 64);

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/gpu_light.h"
 #include "core/parallel.h"
 #include "engine_access.h"
 #include "lights/gpu_lights_internal.h"
@@ -42,18 +43,17 @@ void GpuLights::Impl::stage(const LightSet& lights, double t, float threshold) {
   auto* staged = static_cast<glm::vec4*>(positionsStaging.mapped());
   core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i)
-      staged[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
+      staged[i] = core::gpuLightSphere(lights[i], lights.positionAt(i, t), threshold);
   });
   count = uint32_t(lights.size());
   positionRanges = {{0u, count}};
   paramRanges.clear();
-  // Colour and attenuation do not move: staged again only for a different light set.
+  // Colour, attenuation and the cones do not move: staged again only for a different light set.
   if (lights.revision() != paramsRevision) {
     hostParams.resize(lights.size());
     core::parallelFor(lights.size(), 32768, [&](size_t begin, size_t end) {
       for (size_t i = begin; i < end; ++i)
-        hostParams[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f),
-                         glm::vec4(lights[i].attenuation, 0.0f)};
+        hostParams[i] = core::gpuLightParams(lights[i], threshold);
     });
     std::memcpy(paramsStaging.mapped(), hostParams.data(), hostParams.size() * sizeof(gpu_shared::GpuLightParams));
     stagedRevision = lights.revision();  // recorded as uploaded only once the frame completes
@@ -69,8 +69,8 @@ void GpuLights::Impl::stageRange(const LightSet& lights, size_t first, size_t n,
   auto* staged = static_cast<glm::vec4*>(positionsStaging.mapped());
   hostParams.resize(count);
   for (size_t i = first; i < first + n; ++i) {
-    staged[i] = glm::vec4(lights.positionAt(i, t), effectiveRange(lights[i], threshold));
-    hostParams[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0.0f), glm::vec4(lights[i].attenuation, 0.0f)};
+    staged[i] = core::gpuLightSphere(lights[i], lights.positionAt(i, t), threshold);
+    hostParams[i] = core::gpuLightParams(lights[i], threshold);
   }
   std::memcpy(static_cast<gpu_shared::GpuLightParams*>(paramsStaging.mapped()) + first, hostParams.data() + first,
               n * sizeof(gpu_shared::GpuLightParams));

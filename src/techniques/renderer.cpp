@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/gpu_light.h"
 #include "core/parallel.h"
 #include "embedded_shaders.h"
 #include "gpu/vk_check.h"
@@ -176,6 +177,7 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
+  directionalLights_ = core::packDirectionalLights(lights.lights(), ctx_.frame);  // throws before staging
   lights_->stage(lights, t, options_.lightThreshold);
   ctx_.framePositions = lights_->stagedPositions();
   ctx_.lightCount = uint32_t(lights.size());
@@ -215,7 +217,7 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   const float logDepth = std::log(farPlane / nearPlane);
   f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
                              float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
-  f.counts = glm::uvec4(ctx_.lightCount, 0u, 0u, 0u);  // the list grid is the culler's (cullGrid)
+  f.counts = glm::uvec4(ctx_.lightCount, directionalLights_, 0u, 0u);  // the list grid is the culler's (cullGrid)
   f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
 }
 
@@ -307,7 +309,7 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   out.frame = ctx_.frame;
   out.lights.resize(ctx_.lightCount);
   for (uint32_t i = 0; i < ctx_.lightCount; ++i)
-    out.lights[i] = {ctx_.framePositions[i], lights_->hostParams[i].color, lights_->hostParams[i].attenuation};
+    out.lights[i] = core::gpuLight(ctx_.framePositions[i], lights_->hostParams[i]);
   size_t pixels = size_t(options_.width) * options_.height;
   const gpu::Buffer* visibility = technique_->visibilityBuffer();
   std::vector<uint8_t> bytes =

@@ -55,11 +55,12 @@ class TechniqueRenderer : public Renderer {
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
   std::vector<gpu::Image> textures_;
   gpu::Sampler materialSampler_, pointSampler_;
-  // Lights: positions + ranges (16 bytes) staged and copied every frame; colour and attenuation
-  // (32 bytes) copied only when the light set's revision changes (the public GpuLights).
+  // Lights: culling spheres (16 bytes) staged and copied every frame; colour, attenuation, type and
+  // cone (80 bytes) copied only when the light set's revision changes (the public GpuLights).
   std::unique_ptr<GpuLights::Impl> lights_;
   gpu::Image hdr_, depth_, display_;
   gpu::Buffer lightCount_;
+  uint32_t directionalLights_ = 0;  // frame.counts.y: how many of ctx_.frame.directionalLights are set
   gpu::DescriptorSet frameSet_, resolveSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
   gpu::Pipeline resolvePipeline_;

@@ -274,7 +274,7 @@ TEST(GltfLoader, FirstPerspectiveCamera) {
   EXPECT_NE(warnings[0].find("not perspective"), std::string::npos);
 }
 
-TEST(GltfLoader, PunctualPointLightsSpotAndDirectionalSkipped) {
+TEST(GltfLoader, PunctualLightsOfEachType) {
   TempDir dir;
   GltfBuilder b = GltfBuilder::triangle();
   b.json["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -282,23 +282,98 @@ TEST(GltfLoader, PunctualPointLightsSpotAndDirectionalSkipped) {
   b.json["extensions"]["KHR_lights_punctual"]["lights"] = {
       {{"type", "point"}, {"color", {1, 0.5, 0.25}}, {"intensity", 5}, {"range", 10}},
       {{"type", "point"}},
-      {{"type", "spot"}, {"spot", {{"outerConeAngle", 0.5}}}},
-      {{"type", "directional"}}};
-  for (int light = 0; light < 4; ++light)
-    b.addRootNode(-1, {{"translation", {light, 2, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}});
+      {{"type", "spot"}, {"intensity", 40}, {"range", 6}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.5}}}},
+      {{"type", "directional"}, {"intensity", 3}, {"range", 7}},
+      {{"type", "spot"}, {"spot", nlohmann::json::object()}}};  // glTF requires "spot"; its angles default
+  // Lights 2 and 4 hang under nodes turned 90 degrees about x (-Z becomes -Y: pointing down);
+  // light 3 is turned 90 degrees about y (-Z becomes -X), and scaled, which must not matter.
+  const double h = std::sqrt(0.5);
+  for (int light = 0; light < 5; ++light) {
+    nlohmann::json node = {{"translation", {light, 2, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", light}}}}}};
+    if (light == 2 || light == 4) node["rotation"] = {-h, 0, 0, h};
+    if (light == 3) {
+      node["rotation"] = {0, h, 0, h};
+      node["scale"] = {3, 3, 3};
+    }
+    b.addRootNode(-1, node);
+  }
   std::vector<std::string> warnings;
   Scene scene = loadGltfScene(b.writeGltf(dir), {.warnings = &warnings});
-  ASSERT_EQ(scene.lights.size(), 2u);
+  ASSERT_EQ(scene.lights.size(), 5u);
   const PointLight& first = scene.lights[0];
+  EXPECT_EQ(first.type, LightType::Point);
   expectNear(first.position, {0, 2, 0});
   expectNear(first.color, {1, 0.5f, 0.25f});
-  EXPECT_EQ(first.intensity, 5.0f);
-  EXPECT_EQ(first.attenuation, glm::vec3(0, 0, 1));  // glTF's inverse-square falloff
+  EXPECT_EQ(first.intensity, 5.0f);  // candela, as the file says
   EXPECT_EQ(first.range, 10.0f);
+  EXPECT_EQ(first.falloff, LightFalloff::InverseSquareWindow);  // glTF's window at its range
   EXPECT_EQ(scene.lights[1].color, glm::vec3(1.0f));
   EXPECT_EQ(scene.lights[1].range, 0.0f);  // no range in the file: derived from the threshold
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("skipped 1 spot and 1 directional"), std::string::npos) << warnings[0];
+  EXPECT_EQ(scene.lights[1].falloff, LightFalloff::Attenuation);
+  EXPECT_EQ(scene.lights[1].attenuation, glm::vec3(0, 0, 1));  // glTF's inverse square, 1 / d^2
+  const PointLight& spot = scene.lights[2];
+  EXPECT_EQ(spot.type, LightType::Spot);
+  expectNear(spot.position, {2, 2, 0});
+  expectNear(spot.direction, {0, -1, 0});
+  EXPECT_FLOAT_EQ(spot.innerConeAngle, 0.2f);
+  EXPECT_FLOAT_EQ(spot.outerConeAngle, 0.5f);
+  EXPECT_EQ(spot.falloff, LightFalloff::InverseSquareWindow);
+  const PointLight& sun = scene.lights[3];
+  EXPECT_EQ(sun.type, LightType::Directional);
+  expectNear(sun.direction, {-1, 0, 0});
+  EXPECT_EQ(sun.intensity, 3.0f);  // lux
+  EXPECT_EQ(sun.range, 0.0f);      // glTF: range is for point and spot lights only
+  EXPECT_EQ(scene.lights[4].innerConeAngle, 0.0f);  // the specification's defaults
+  EXPECT_NEAR(scene.lights[4].outerConeAngle, 0.785398f, 1e-6f);
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+}
+
+// A scene with one light of the given JSON, under a node with the given extra properties.
+std::string writeOneLight(const TempDir& dir, const nlohmann::json& light, nlohmann::json node = nlohmann::json::object()) {
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {light};
+  node["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
+  b.addRootNode(-1, node);
+  return b.writeGltf(dir);
+}
+
+TEST(GltfLoader, BadSpotAndDirectionalLightsAreErrors) {
+  TempDir dir;
+  struct Case {
+    nlohmann::json light, node;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{{"type", "spot"}, {"spot", {{"innerConeAngle", 0.6}, {"outerConeAngle", 0.5}}}}, nlohmann::json::object(),
+       "cone angles inner 0.6 and outer 0.5 must satisfy 0 <= inner < outer <= pi/2"},
+      {{{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}}, nlohmann::json::object(), "outer 2 must satisfy"},
+      {{{"type", "spot"}, {"spot", {{"innerConeAngle", -0.1}}}}, nlohmann::json::object(), "inner -0.1"},
+      {{{"type", "spot"}, {"spot", nlohmann::json::object()}, {"range", -1}}, nlohmann::json::object(),
+       "range -1 must be > 0"},
+      {{{"type", "spot"}}, nlohmann::json::object(), "Spot light description not found"},  // tinygltf's check
+      {{{"type", "point"}, {"range", 0}}, nlohmann::json::object(), ""},  // 0: tinygltf's "absent"; accepted
+      {{{"type", "directional"}}, {{"scale", {1, 1, 0}}}, "gives the directional light no direction"},
+      {{{"type", "area"}}, nlohmann::json::object(), "unknown type 'area'"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.light.dump());
+    const std::string path = writeOneLight(dir, c.light, c.node);
+    if (c.message.empty()) {
+      EXPECT_EQ(loadGltfScene(path).lights.size(), 1u);
+      continue;
+    }
+    EXPECT_UNILIGHT_ERROR(loadGltfScene(path), ErrorKind::InvalidFile, {path, c.message});
+  }
+}
+
+TEST(GltfLoader, MoreDirectionalLightsThanTheFrameCarriesIsAnError) {
+  TempDir dir;
+  GltfBuilder b = GltfBuilder::triangle();
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}}};
+  for (uint32_t i = 0; i <= kMaxDirectionalLights; ++i)
+    b.addRootNode(-1, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  const std::string path = b.writeGltf(dir);
+  EXPECT_UNILIGHT_ERROR(loadGltfScene(path), ErrorKind::InvalidFile, {path, "more than 16 directional lights"});
 }
 
 // A scene whose only light has the given intensity.

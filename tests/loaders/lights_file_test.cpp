@@ -46,6 +46,44 @@ TEST(LightsFile, FullAndDefaultLights) {
   EXPECT_EQ(lights[1].position, glm::vec3(0, 1, 0));
 }
 
+TEST(LightsFile, SpotAndDirectionalLights) {
+  TempDir dir;
+  std::string path = dir.write("typed.json", std::string(R"({"lights": [
+    {"type": "spot", "position": [0, 3, 0], "direction": [0, -2, 0], "innerConeAngle": 0.25,
+     "outerConeAngle": 0.5, "falloff": "gltf", "range": 8},
+    {"type": "directional", "direction": [1, -1, 0], "intensity": 2},
+    {"type": "spot"},
+    {"type": "point", "falloff": "attenuation"}
+  ]})"));
+  LightSet lights = loadLightsFile(path);
+  ASSERT_EQ(lights.size(), 4u);
+  EXPECT_EQ(lights[0].type, LightType::Spot);
+  EXPECT_EQ(lights[0].direction, glm::vec3(0, -2, 0));  // normalised on upload, kept as written
+  EXPECT_EQ(lights[0].innerConeAngle, 0.25f);
+  EXPECT_EQ(lights[0].outerConeAngle, 0.5f);
+  EXPECT_EQ(lights[0].falloff, LightFalloff::InverseSquareWindow);
+  EXPECT_EQ(lights[1].type, LightType::Directional);
+  EXPECT_EQ(lights[1].direction, glm::vec3(1, -1, 0));
+  const PointLight defaults;
+  EXPECT_EQ(lights[2].direction, defaults.direction);  // straight down
+  EXPECT_EQ(lights[2].innerConeAngle, 0.0f);
+  EXPECT_EQ(lights[2].outerConeAngle, defaults.outerConeAngle);
+  EXPECT_EQ(lights[2].falloff, LightFalloff::Attenuation);
+  EXPECT_EQ(lights[3].type, LightType::Point);
+  const LightTypeCounts counts = countLightTypes(lights.lights());
+  EXPECT_EQ(counts.point, 1u);
+  EXPECT_EQ(counts.spot, 2u);
+  EXPECT_EQ(counts.directional, 1u);
+}
+
+TEST(LightsFile, MoreDirectionalLightsThanTheFrameCarries) {
+  TempDir dir;
+  std::string json = R"({"lights": [{})";
+  for (uint32_t i = 0; i <= kMaxDirectionalLights; ++i) json += R"(, {"type": "directional"})";
+  std::string path = dir.write("suns.json", json + "]}");
+  EXPECT_UNILIGHT_ERROR(loadLightsFile(path), kInvalid, {path, "lights[17]: more than 16 directional lights"});
+}
+
 TEST(LightsFile, EmptyListIsValid) {
   TempDir dir;
   EXPECT_TRUE(loadLightsFile(dir.write("none.json", std::string(R"({"lights": []})"))).empty());
@@ -93,6 +131,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ZeroAttenuation", R"({"lights": [{"attenuation": [0, 0, 0]}]})", {"light 0", "A0 = A1 = A2 = 0"}},
         BadCase{"NegativeRange", R"({"lights": [{"range": -2}]})", {"light 0: range -2"}},
         BadCase{"HugeNumberIsInfinite", R"({"lights": [{"position": [1e300, 0, 0]}]})", {"light 0: position", "not finite"}},
+        BadCase{"UnknownType", R"({"lights": [{"type": "area"}]})", {"lights[0].type", "'area' is not one of 'point', 'spot', 'directional'"}},
+        BadCase{"TypeNotString", R"({"lights": [{"type": 1}]})", {"lights[0].type", "got a number"}},
+        BadCase{"UnknownFalloff", R"({"lights": [{"falloff": "linear"}]})", {"lights[0].falloff", "'linear'", "'gltf'"}},
+        BadCase{"WindowWithoutRange", R"({"lights": [{"falloff": "gltf"}]})", {"light 0", "window falloff needs a range"}},
+        BadCase{"DirectionWrongLength", R"({"lights": [{"type": "spot", "direction": [0, 1]}]})", {"lights[0].direction", "of 2 elements"}},
+        BadCase{"ZeroDirection", R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})", {"light 0: direction (0, 0, 0)", "not zero"}},
+        BadCase{"InfiniteDirection", R"({"lights": [{"type": "spot", "direction": [1e39, 0, 0]}]})", {"light 0: direction", "finite"}},
+        BadCase{"DirectionOnPoint", R"({"lights": [{"direction": [0, -1, 0]}]})", {"lights[0].direction", "a point light has no direction"}},
+        BadCase{"ConeOnDirectional", R"({"lights": [{"type": "directional", "outerConeAngle": 0.5}]})", {"lights[0].outerConeAngle", "only a spot light has a cone", "'directional'"}},
+        BadCase{"InnerNotBelowOuter", R"({"lights": [{"type": "spot", "innerConeAngle": 0.5, "outerConeAngle": 0.5}]})", {"light 0: cone angles inner 0.5 and outer 0.5", "inner < outer"}},
+        BadCase{"OuterBeyondHalfPi", R"({"lights": [{"type": "spot", "outerConeAngle": 1.6}]})", {"light 0: cone angles", "outer 1.6"}},
+        BadCase{"NegativeInner", R"({"lights": [{"type": "spot", "innerConeAngle": -0.1}]})", {"light 0: cone angles inner -0.1"}},
+        BadCase{"ConeAngleString", R"({"lights": [{"type": "spot", "innerConeAngle": "wide"}]})", {"lights[0].innerConeAngle: expected a number, got string"}},
         BadCase{"DeepNesting", R"({"lights": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]})", {"nests deeper"}}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 

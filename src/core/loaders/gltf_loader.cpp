@@ -8,7 +8,7 @@
 //   4. count what flattening will allocate and refuse it past the limits, before reading any
 //      vertex;
 //   5. bake each mesh instance into world space, then split each material's triangles into
-//      chunks; decode the textures the materials use; camera and point lights last.
+//      chunks; decode the textures the materials use; camera and lights last.
 // docs/gltf-loader.md lists what is supported, skipped with a warning, or refused.
 #include "unilight/loaders.h"
 
@@ -744,14 +744,16 @@ std::optional<Camera> firstPerspectiveCamera(const tinygltf::Model& model, const
   return std::nullopt;
 }
 
-// KHR_lights_punctual point lights. glTF's point light falls off as intensity / d^2: attenuation
-// (A0, A1, A2) = (0, 0, 1) is exactly that under att = 1 / (A0 + A1 d + A2 d^2). Its range, where
-// given, becomes the light's explicit range (glTF fades the light smoothly to zero at the range;
-// unilight cuts it there); without one the range is derived from the cut-off threshold.
+// KHR_lights_punctual: point, spot and directional lights in the specification's units (point and
+// spot intensity in candela, directional in lux), at and along their nodes' world transforms (a
+// light shines down its node's -Z). A point or spot light with a range falls off as glTF's
+// recommended window, clamp(1 - (d / range)^4, 0, 1)^2 / d^2 (LightFalloff::InverseSquareWindow);
+// without one as the plain inverse square, attenuation (A0, A1, A2) = (0, 0, 1), cut off where it
+// falls under the threshold (the range is derived).
 LightSet punctualLights(const tinygltf::Model& model, const std::vector<NodeInstance>& nodes,
-                        const std::string& fileName, Warnings& warnings) {
+                        const std::string& fileName) {
   std::vector<PointLight> lights;
-  size_t spot = 0, directional = 0;
+  uint32_t directional = 0;
   for (const NodeInstance& instance : nodes) {
     const auto& extensions = model.nodes[size_t(instance.node)].extensions;
     auto it = extensions.find("KHR_lights_punctual");
@@ -764,14 +766,26 @@ LightSet punctualLights(const tinygltf::Model& model, const std::vector<NodeInst
                                      "lights", instance.node, model.lights.size()));
     auto index = int(number);
     const tinygltf::Light& source = model.lights[size_t(index)];
-    if (source.type == "spot") { ++spot; continue; }
-    if (source.type == "directional") { ++directional; continue; }
-    if (source.type != "point")
-      failFile(fileName, fmt::format("light {}: unknown type {}", index, quoteForMessage(source.type)));
-    if (lights.size() >= kMaxLights)
-      failFile(fileName, fmt::format("more than {} point lights", kMaxLights));
+    const std::string where = fmt::format("node {} (KHR_lights_punctual light {})", instance.node, index);
     PointLight light;
+    if (source.type == "point") light.type = LightType::Point;
+    else if (source.type == "spot") light.type = LightType::Spot;
+    else if (source.type == "directional") light.type = LightType::Directional;
+    else failFile(fileName, fmt::format("light {}: unknown type {}", index, quoteForMessage(source.type)));
+    if (lights.size() >= kMaxLights) failFile(fileName, fmt::format("more than {} lights", kMaxLights));
+    if (light.type == LightType::Directional && ++directional > kMaxDirectionalLights)
+      failFile(fileName, fmt::format("{}: more than {} directional lights (each lights every pixel; at most {} "
+                                     "are supported)",
+                                     where, kMaxDirectionalLights, kMaxDirectionalLights));
     light.position = narrowToFloat(glm::dvec3(instance.worldFromNode[3]));
+    if (light.type != LightType::Point) {
+      const glm::dvec3 forward = glm::dmat3(instance.worldFromNode) * glm::dvec3(0.0, 0.0, -1.0);
+      const double length = glm::length(forward);
+      if (!(length > 1e-12) || !std::isfinite(length))
+        failFile(fileName, fmt::format("{}: the node's transform gives the {} light no direction", where,
+                                       source.type));
+      light.direction = narrowToFloat(forward / length);
+    }
     if (!source.color.empty()) {
       if (source.color.size() != 3 || !allFinite(source.color))
         failFile(fileName, fmt::format("light {}: color must be 3 finite numbers", index));
@@ -779,17 +793,23 @@ LightSet punctualLights(const tinygltf::Model& model, const std::vector<NodeInst
     }
     light.intensity = narrowToFloat(source.intensity);
     light.attenuation = glm::vec3(0.0f, 0.0f, 1.0f);
-    light.range = narrowToFloat(source.range);  // tinygltf: 0 when absent (infinite) -> derived
+    if (light.type != LightType::Directional) {  // glTF: range is "supported only for point and spot lights"
+      if (source.range < 0.0 || !std::isfinite(source.range))
+        failFile(fileName, fmt::format("{}: range {} must be > 0 (or absent: infinite)", where, source.range));
+      light.range = narrowToFloat(source.range);  // tinygltf: 0 when absent (infinite) -> derived
+      if (light.range > 0.0f) light.falloff = LightFalloff::InverseSquareWindow;
+    }
+    if (light.type == LightType::Spot) {
+      light.innerConeAngle = narrowToFloat(source.spot.innerConeAngle);
+      light.outerConeAngle = narrowToFloat(source.spot.outerConeAngle);
+    }
     try {
       validateLight(light, lights.size());
     } catch (const Error& e) {
-      failFile(fileName, fmt::format("node {} (KHR_lights_punctual light {}): {}", instance.node, index, e.what()));
+      failFile(fileName, fmt::format("{}: {}", where, e.what()));
     }
     lights.push_back(light);
   }
-  if (spot + directional > 0)
-    warnings.add(fmt::format("skipped {} spot and {} directional light(s): only point lights are "
-                             "supported", spot, directional));
   return LightSet(std::move(lights));
 }
 
@@ -873,10 +893,11 @@ Scene buildScene(const tinygltf::Model& model, const std::string& fileName, cons
   for (const DrawChunk& draw : scene.draws) scene.bounds.extend(draw.bounds);
   checkSceneExtent(scene.bounds, "the scene's bounds", fileName);
   scene.camera = firstPerspectiveCamera(model, nodes, scene.bounds, fileName, warnings);
-  scene.lights = punctualLights(model, nodes, fileName, warnings);
+  scene.lights = punctualLights(model, nodes, fileName);
   for (size_t i = 0; i < scene.lights.size(); ++i) {
+    if (scene.lights[i].type == LightType::Directional) continue;  // no position: it shines from infinity
     const glm::vec3 p = scene.lights[i].position;
-    checkSceneExtent(Aabb{p, p}, fmt::format("point light {}", i), fileName);
+    checkSceneExtent(Aabb{p, p}, fmt::format("{} light {}", lightTypeName(scene.lights[i].type), i), fileName);
   }
   return scene;
 }

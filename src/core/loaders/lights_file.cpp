@@ -77,11 +77,50 @@ LightMotion parseMotion(const Json& value, const std::string& path, const std::s
   return motion;
 }
 
+// A string naming one of `names` (whose index is the enum's value).
+template <typename Enum, size_t N>
+Enum choice(const Json& value, const std::array<const char*, N>& names, const std::string& path,
+            const std::string& where) {
+  std::string expected;
+  for (const char* name : names) expected += std::string(expected.empty() ? "" : ", ") + "'" + name + "'";
+  if (!value.is_string())
+    failFile(path, fmt::format("{}: expected one of {}, got {}", where, expected, typeOf(value)));
+  const std::string& text = value.get_ref<const std::string&>();
+  for (size_t i = 0; i < N; ++i)
+    if (text == names[i]) return Enum(i);
+  failFile(path, fmt::format("{}: {} is not one of {}", where, quoteForMessage(text, 80), expected));
+}
+
+constexpr std::array<const char*, 3> kTypeNames = {"point", "spot", "directional"};  // LightType's order
+constexpr std::array<const char*, 2> kFalloffNames = {"attenuation", "gltf"};         // LightFalloff's
+
 PointLight parseLight(const Json& value, size_t index, const std::string& path) {
   const std::string where = fmt::format("lights[{}]", index);
   if (!value.is_object()) failFile(path, fmt::format("{}: expected an object, got {}", where, typeOf(value)));
-  rejectUnknownKeys(value, {"position", "color", "intensity", "attenuation", "range", "motion"}, path, where);
+  rejectUnknownKeys(value,
+                    {"type", "position", "direction", "color", "intensity", "attenuation", "falloff", "range",
+                     "innerConeAngle", "outerConeAngle", "motion"},
+                    path, where);
   PointLight light;
+  if (auto it = value.find("type"); it != value.end())
+    light.type = choice<LightType>(*it, kTypeNames, path, where + ".type");
+  if (auto it = value.find("falloff"); it != value.end())
+    light.falloff = choice<LightFalloff>(*it, kFalloffNames, path, where + ".falloff");
+  if (auto it = value.find("direction"); it != value.end())
+    light.direction = vector3(*it, path, where + ".direction");
+  if (auto it = value.find("innerConeAngle"); it != value.end())
+    light.innerConeAngle = number(*it, path, where + ".innerConeAngle");
+  if (auto it = value.find("outerConeAngle"); it != value.end())
+    light.outerConeAngle = number(*it, path, where + ".outerConeAngle");
+  if (light.type != LightType::Spot)  // a cone on another light is a mistake, not a no-op
+    for (const char* key : {"innerConeAngle", "outerConeAngle"})
+      if (value.contains(key))
+        failFile(path, fmt::format("{}.{}: only a spot light has a cone (type is '{}')", where, key,
+                                   lightTypeName(light.type)));
+  if (light.type == LightType::Point && value.contains("direction"))
+    failFile(path, fmt::format("{}.direction: a point light has no direction (give \"type\": \"spot\" or "
+                               "\"directional\")",
+                               where));
   if (auto it = value.find("position"); it != value.end()) light.position = vector3(*it, path, where + ".position");
   if (auto it = value.find("color"); it != value.end()) light.color = vector3(*it, path, where + ".color");
   if (auto it = value.find("intensity"); it != value.end()) light.intensity = number(*it, path, where + ".intensity");
@@ -103,7 +142,7 @@ PointLight parseLight(const Json& value, size_t index, const std::string& path) 
 // not a gigabyte of JSON nodes, and the count limit stops the parse at light kMaxLights + 1.
 class LightsSax : public nlohmann::json_sax<Json> {
  public:
-  // A fully specified light has 25 values (docs/lights-file.md); room for some slack, not a tree.
+  // A fully specified light has 30 values (docs/lights-file.md); room for some slack, not a tree.
   static constexpr size_t kMaxValuesPerLight = 64;
 
   explicit LightsSax(const std::string& path) : path_(path) {}
@@ -157,7 +196,7 @@ class LightsSax : public nlohmann::json_sax<Json> {
 
   void countValue() {
     if (++values_ > kMaxValuesPerLight)
-      failFile(path_, fmt::format("lights[{}]: more than {} JSON values; a light has at most 25", lights_.size(),
+      failFile(path_, fmt::format("lights[{}]: more than {} JSON values; a fully specified light has 30", lights_.size(),
                                   kMaxValuesPerLight));
   }
 
@@ -181,6 +220,10 @@ class LightsSax : public nlohmann::json_sax<Json> {
   void completeLight() {
     lights_.push_back(parseLight(light_, lights_.size(), path_));
     light_ = Json();
+    if (lights_.back().type == LightType::Directional && ++directional_ > kMaxDirectionalLights)
+      failFile(path_, fmt::format("lights[{}]: more than {} directional lights (each lights every pixel; at "
+                                  "most {} are supported)",
+                                  lights_.size() - 1, kMaxDirectionalLights, kMaxDirectionalLights));
   }
 
   bool value(Json v) {
@@ -255,6 +298,7 @@ class LightsSax : public nlohmann::json_sax<Json> {
   std::vector<Json*> stack_;
   std::string pendingKey_;
   size_t values_ = 0;
+  uint32_t directional_ = 0;
 };
 
 }  // namespace

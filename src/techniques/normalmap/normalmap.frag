@@ -8,6 +8,7 @@ layout(constant_id = UL_SPEC_LIGHTS_PER_PASS) const uint K = UL_DEFAULT_LIGHTS_P
 layout(location = 0) in vec2 vUv;
 layout(location = 1) in vec3 vViewTangent;
 layout(location = 2) in vec3 vToPTangent[UL_MAX_LIGHTS_PER_PASS];
+layout(location = 2 + UL_MAX_LIGHTS_PER_PASS) in vec3 vTangentFrame[3];
 layout(location = 0) out vec4 outColor;
 
 void main() {
@@ -18,8 +19,10 @@ void main() {
   for (uint k = 0u; k < K; ++k) {
     if (k >= draw.lightCount) break;
     GpuPointLight l = loadLight(draw.firstLight + k);
-    accumulatePointLight(vToPTangent[k], n, V, l.color.rgb, l.attenuation, l.positionRange.w,
-                         specularEnabled(), m.params.y, diffuse, specularSum);
+    // The light's direction (spot, directional) in this fragment's tangent frame.
+    vec3 axis = normalize(vec3(dot(vTangentFrame[0], l.direction.xyz), dot(vTangentFrame[1], l.direction.xyz),
+                               dot(vTangentFrame[2], l.direction.xyz)));
+    accumulateLight(l, vToPTangent[k], axis, n, V, specularEnabled(), m.params.y, diffuse, specularSum);
   }
   // The first pass also carries the ambient term; later passes add only their lights.
   float ambient = (draw.drawFlags & 1u) != 0u ? frame.shading.x : 0.0;

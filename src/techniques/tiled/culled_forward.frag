@@ -22,6 +22,7 @@ void main() {
   uint count = lightListCounts[list];
   uint base = list * frame.cullCapacity.y;
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  accumulateDirectionalLights(s.P, s.N, s.V, s.shininess, diffuse, specularSum);
   for (uint k = 0u; k < count; ++k)
     accumulateLightWorld(lightLists[base + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
   recordLightCount(pixel, count);

@@ -16,6 +16,7 @@ layout(location = 0) out vec4 outColor;
 void main() {
   SurfacePoint s = surfacePoint();
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  accumulateDirectionalLights(s.P, s.N, s.V, s.shininess, diffuse, specularSum);
   for (uint k = 0u; k < draw.lightCount; ++k)
     accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
   if (kCountLights != 0u) {
