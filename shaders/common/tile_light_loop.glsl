@@ -1,24 +1,34 @@
 // The shading loop of the techniques that light in compute (deferred, visibility,
-// visibility-compute): a workgroup is one tile; it stages the tile's list in shared memory
-// UL_SHADE_BATCH lights at a time, so each light is read once per tile, and every covered pixel sums
-// them in list order (the brute-force order). Include after the light-list bindings
-// (lightListCounts, lightLists), lighting.glsl and light_lists.glsl; call from uniform control flow
-// (it has barriers).
+// visibility-compute): a workgroup is one tile, and every covered pixel sums the tile's list in
+// list order (the brute-force order), so each light is read once per tile, not once per pixel.
+// Two ways to hand a light to the tile's pixels, picked per device (TechniqueCuller::
+// tileShadingSpecialization) and giving the same image:
+//  - shared memory (kShadeLanes 0): the workgroup stages UL_SHADE_BATCH lights, a barrier, then
+//    every pixel reads them;
+//  - subgroup lanes (kShadeLanes n): lane j of each subgroup loads light first + j and broadcasts
+//    it to the others, no barrier. On lavapipe (llvmpipe runs a subgroup as one 8-wide SIMD
+//    register) a load inside a loop is one scalar load per lane and component, so staging cost 12
+//    x 8 loads per light and subgroup; lanes cost 12, and a broadcast is one extract.
+// Specular is a specialization constant where the technique knows it (kSpecular 0 or 1): llvmpipe
+// runs both sides of every branch, so a specular term switched off by a uniform still cost its
+// pow per evaluation.
+// Include after the light-list bindings (lightListCounts, lightLists), lighting.glsl and
+// light_lists.glsl; call from uniform control flow (barriers, subgroup broadcasts).
 #ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
 #define UNILIGHT_TILE_LIGHT_LOOP_GLSL
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+
+layout(constant_id = UL_SPEC_SHADE_LANES) const uint kShadeLanes = 0u;
+layout(constant_id = UL_SPEC_SPECULAR) const uint kSpecular = 2u;
 
 shared GpuPointLight sLights[UL_SHADE_BATCH];
 
-// Sums the tile's lights at P into diffuse and specularSum (covered pixels only); returns the
-// list's length, the lights each covered pixel evaluated.
-uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse,
-                          out vec3 specularSum) {
-  uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
-  uint count = lightListCounts[list];
-  uint base = list * frame.cullCapacity.y;
-  bool spec = specularEnabled();
-  diffuse = vec3(0.0);
-  specularSum = vec3(0.0);
+bool tileSpecular() { return kSpecular == 2u ? specularEnabled() : kSpecular == 1u; }
+
+void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec3 N, vec3 V, float shininess,
+                                inout vec3 diffuse, inout vec3 specularSum) {
+  bool spec = tileSpecular();
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
@@ -33,6 +43,47 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
     }
     barrier();
   }
+}
+
+// One statement per lane: a broadcast's lane must be a constant. Those with j >= kShadeLanes fold
+// away when the pipeline is compiled.
+#define UL_SHADE_LANE(j)                                                                            \
+  if (j < kShadeLanes && j < batch) {                                                               \
+    vec4 pr = subgroupBroadcast(mine.positionRange, j);                                             \
+    vec3 c = subgroupBroadcast(mine.color.rgb, j);                                                  \
+    vec4 a = vec4(subgroupBroadcast(mine.attenuation.xyz, j), 0.0);                                 \
+    accumulatePointLight(P - pr.xyz, N, V, c, a, pr.w, spec, shininess, diffuse, specularSum);      \
+  }
+
+void accumulateTileLightsLanes(uint count, uint base, vec3 P, vec3 N, vec3 V, float shininess,
+                               inout vec3 diffuse, inout vec3 specularSum) {
+  bool spec = tileSpecular();
+  uint lanes = min(kShadeLanes, gl_SubgroupSize);
+  for (uint first = 0u; first < count; first += lanes) {
+    // Lanes past the list's end load its last light, which no statement below reads.
+    GpuPointLight mine = loadLight(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)]);
+    uint batch = min(lanes, count - first);
+    UL_SHADE_LANE(0u) UL_SHADE_LANE(1u) UL_SHADE_LANE(2u) UL_SHADE_LANE(3u)
+    UL_SHADE_LANE(4u) UL_SHADE_LANE(5u) UL_SHADE_LANE(6u) UL_SHADE_LANE(7u)
+    UL_SHADE_LANE(8u) UL_SHADE_LANE(9u) UL_SHADE_LANE(10u) UL_SHADE_LANE(11u)
+    UL_SHADE_LANE(12u) UL_SHADE_LANE(13u) UL_SHADE_LANE(14u) UL_SHADE_LANE(15u)
+  }
+}
+#undef UL_SHADE_LANE
+
+// Sums the tile's lights at P into diffuse and specularSum; returns the list's length, the lights
+// each covered pixel evaluated. With lanes, uncovered pixels evaluate them too (a broadcast needs
+// every lane), and their sums are never used.
+uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specularSum) {
+  uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
+  uint count = lightListCounts[list];
+  uint base = list * frame.cullCapacity.y;
+  diffuse = vec3(0.0);
+  specularSum = vec3(0.0);
+  if (kShadeLanes == 0u)
+    accumulateTileLightsShared(count, base, covered, P, N, V, shininess, diffuse, specularSum);
+  else
+    accumulateTileLightsLanes(count, base, P, N, V, shininess, diffuse, specularSum);
   return count;
 }
 

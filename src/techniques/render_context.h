@@ -25,6 +25,7 @@ struct RenderContext {
   const Scene* scene = nullptr;
   RendererOptions options;
   uint64_t initialListCapacity = 0;  // tests (testing.h): light-list and compute-raster capacity; 0 = automatic
+  int32_t shadeLanes = -1;           // tests (testing.h): tile light loop path; -1 = the device's pick
 
   // Scene
   gpu::Buffer* vertices = nullptr;

@@ -1,5 +1,7 @@
 #include "techniques/technique_culler.h"
 
+#include <algorithm>
+
 namespace unilight::techniques {
 
 std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStageFlags stages) {
@@ -8,6 +10,19 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
                      UL_BINDING_COARSE_LISTS, UL_BINDING_TILE_DEPTH, UL_BINDING_VIEW_SPHERES})
     bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages});
   return bindings;
+}
+
+std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {
+  const gpu::Device& device = *ctx.device;
+  uint32_t lanes = 0;
+  if (ctx.shadeLanes >= 0)
+    lanes = uint32_t(ctx.shadeLanes);
+  else if (device.info().type == "CPU")
+    lanes = device.subgroupSize();
+  lanes = std::min<uint32_t>(lanes, UL_MAX_SHADE_LANES);
+  return {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
+          {UL_SPEC_SPECULAR, ctx.options.specular ? 1u : 0u},
+          {UL_SPEC_SHADE_LANES, lanes}};
 }
 
 void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,

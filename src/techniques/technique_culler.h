@@ -17,6 +17,10 @@ class TechniqueCuller {
  public:
   // The bindings of the culler's outputs, for the technique to put in its own set.
   static std::vector<gpu::DescriptorBinding> outputBindings(VkShaderStageFlags stages);
+  // The specialization of a shading pass that loops over the lists with tile_light_loop.glsl: the
+  // light-count view, specular, and how lights reach the tile's pixels (subgroup lanes on CPU
+  // devices, measured faster on lavapipe; shared memory elsewhere; ctx.shadeLanes overrides).
+  static std::vector<gpu::SpecializationValue> tileShadingSpecialization(const RenderContext& ctx);
   // outputs: the technique's set, holding outputBindings(); the culler keeps it written (the
   // lists move when they grow). visibility: TilesWithDepth reads the compute rasterizer's
   // buffer, not the depth image.

@@ -12,6 +12,9 @@ struct RendererTestingOptions {
   // Culled techniques: the initial light-list capacity (and the compute raster's block capacity),
   // so a test can make every list overflow at once; 0 = automatic.
   uint64_t initialListCapacity = 0;
+  // Techniques shading with tile_light_loop.glsl: how a light reaches the tile's pixels (0: shared
+  // memory, n: n subgroup lanes), so a test can compare the paths; -1 = the device's pick.
+  int32_t shadeLanes = -1;
 };
 
 // Engine::createRenderer with the knobs above.

@@ -42,7 +42,7 @@ class DeferredTechnique final : public LightingTechnique {
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
                                  {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
     lighting_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, ctx.setLayouts(), 0,
-                              {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+                              TechniqueCuller::tileShadingSpecialization(ctx));
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }

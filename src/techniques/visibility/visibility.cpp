@@ -83,7 +83,7 @@ class VisibilityTechnique final : public LightingTechnique {
     }
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
     shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
-                           ctx.setLayouts(shadeSet_.layout()), 0, {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+                           ctx.setLayouts(shadeSet_.layout()), 0, TechniqueCuller::tileShadingSpecialization(ctx));
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }

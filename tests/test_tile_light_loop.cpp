@@ -1,0 +1,51 @@
+// The tile light loop (shaders/common/tile_light_loop.glsl) hands each light of a tile's list to
+// the tile's pixels either through shared memory or through subgroup lanes, picked per device.
+// Both must give the same image, bit for bit (the same lights summed in the same order), for every
+// technique that shades with it, with specular on and off, and with lists longer than one step of
+// lanes and not a multiple of it; the device's own pick must equal brute force (unified).
+#include "gpu_test_util.h"
+#include "techniques/testing.h"
+
+namespace unilight::test {
+namespace {
+
+constexpr uint32_t kW = 96, kH = 64;
+
+class TileLightLoopTest : public GpuTest {
+ protected:
+  Image renderWith(const Scene& scene, RendererOptions o, const LightSet& lights, int32_t shadeLanes) {
+    auto r = techniques::createRendererForTesting(engine(), scene, o, {.shadeLanes = shadeLanes});
+    r->renderFrame(*scene.camera, lights, 0.0);
+    return r->readback();
+  }
+};
+
+TEST_F(TileLightLoopTest, SharedMemoryAndSubgroupLanesGiveTheSameImage) {
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  // 203 lights of 6 m: lists of tens to a couple of hundred lights, most not a multiple of 4 or 8.
+  const LightSet lights =
+      LightSet::procedural({.count = 203, .seed = 11, .radius = 6.0f}, scene.bounds.min, scene.bounds.max);
+  // visibility shades with the same code as visibility-compute (visibility_shade.glsl).
+  for (bool specular : {false, true}) {
+    RendererOptions o{.width = kW, .height = kH, .specular = specular};
+    o.technique = Technique::Unified;
+    const Image reference = renderWith(scene, o, lights, -1);
+    for (const char* t : {"deferred", "visibility-compute"}) {
+      if (engine().unsupportedReason(tech(t))) continue;
+      SCOPED_TRACE(::testing::Message() << t << (specular ? ", specular" : ", diffuse only"));
+      o.technique = tech(t);
+      const Image shared = renderWith(scene, o, lights, 0);
+      EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, shared, 10), size_t(kW) * kH / 4)
+          << "the lights must light a good part of the view (else the test shows nothing)";
+      EXPECT_TRUE(matchesUnified(t, reference, shared)) << "shared-memory path against brute force";
+      // 4: the smallest subgroup unilight runs on; 8: lavapipe's pick (its subgroup).
+      for (int32_t lanes : {4, 8}) {
+        const Image img = renderWith(scene, o, lights, lanes);
+        EXPECT_EQ(pixelsOver(shared, img, 0), 0u) << lanes << " lanes differ from shared memory";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace unilight::test
