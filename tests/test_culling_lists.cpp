@@ -20,6 +20,7 @@
 #include "gpu/device.h"
 #include "gpu_test_util.h"
 #include "techniques/renderer.h"
+#include "techniques/testing.h"
 
 namespace unilight::test {
 namespace {
@@ -258,8 +259,9 @@ PointLight staticLight(glm::vec3 position, float range) {
 
 // Renders two frames (lights move with time; the capture is of the last) and reads back the lists.
 Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& technique, const Camera& cam,
-                         const LightSet& lights) {
-  auto renderer = engine.createRenderer(scene, {.technique = tech(technique), .width = kW, .height = kH});
+                         const LightSet& lights, const techniques::RendererTestingOptions& testing = {}) {
+  auto renderer = techniques::createRendererForTesting(
+      engine, scene, {.technique = tech(technique), .width = kW, .height = kH}, testing);
   renderer->renderFrame(cam, lights, 0.0);
   renderer->renderFrame(cam, lights, 1.0 / 60.0);
   auto* culled = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
@@ -269,8 +271,9 @@ Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& 
 
 class CullingListsTest : public GpuTest, public ::testing::WithParamInterface<std::string> {
  protected:
-  Capture renderAndCapture(const Scene& scene, const Camera& cam, const LightSet& lights) {
-    return test::renderAndCapture(engine(), scene, GetParam(), cam, lights);
+  Capture renderAndCapture(const Scene& scene, const Camera& cam, const LightSet& lights,
+                           const techniques::RendererTestingOptions& testing = {}) {
+    return test::renderAndCapture(engine(), scene, GetParam(), cam, lights, testing);
   }
 
   // Everything this file checks, on one capture.
@@ -424,6 +427,19 @@ TEST_P(CullingListsTest, CompactionAtTheDeviceSubgroupSize) {
     const size_t big = n - (n + 1) / 3;
     for (const auto& list : c.culling.lists) full += list.size() >= big;
     EXPECT_GT(full, 0u);
+  }
+}
+
+// The culling workgroups a device does not pick, on this one: the wide GPU groups (lavapipe picks
+// one subgroup) and two subgroups, with two coarse segments and lists that end steps part-full.
+TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const LightSet lights = LightSet::procedural({.count = 5000, .seed = 21, .radius = 1.5f}, scene.bounds.min,
+                                               scene.bounds.max);
+  const uint32_t s = gpu::Device(gpu::DeviceOptions{}).subgroupSize();
+  for (int32_t group : {0, int32_t(s), int32_t(2 * s)}) {
+    SCOPED_TRACE(::testing::Message() << "culling workgroup " << group << " (0: the wide GPU groups)");
+    expectListsMatchReference(renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group}));
   }
 }
 

@@ -106,6 +106,7 @@ using uint = uint32_t;
 #define UL_SPEC_SHADE_LANES 4       // tile light loop: 0 lights staged in shared memory, n: n lanes of a subgroup hold them
 #define UL_SPEC_SPECULAR 5          // tile light loop: 0 off, 1 on, 2 the frame's UL_FLAG_SPECULAR
 #define UL_MAX_SHADE_LANES 16       // tile light loop: the most subgroup lanes one step broadcasts
+#define UL_SPEC_CULL_GROUP 6        // coarse and fine culling: invocations of a workgroup (default UL_COARSE_WORKGROUP, UL_CULL_WORKGROUP)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

@@ -7,7 +7,7 @@
 #include "culling.glsl"
 #include "ordered_append.glsl"
 
-layout(local_size_x = UL_COARSE_WORKGROUP) in;
+layout(local_size_x = UL_COARSE_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;  // as cull_lists.comp
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 
 void main() {

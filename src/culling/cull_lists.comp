@@ -6,7 +6,9 @@
 #include "culling.glsl"
 #include "ordered_append.glsl"
 
-layout(local_size_x = UL_CULL_WORKGROUP) in;
+// On CPU devices one subgroup (the culler picks): a workgroup's barriers cost llvmpipe a switch
+// between its subgroups each, and one subgroup has none to switch to.
+layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 
 void main() {

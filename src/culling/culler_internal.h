@@ -42,8 +42,10 @@ struct LightCuller::Impl {
   using CullMode = techniques::CullMode;
   using CullDepthSource = techniques::CullDepthSource;
 
-  // initialListCapacity: tests (techniques/testing.h); 0 = automatic.
-  Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity);
+  // initialListCapacity, workgroupSize: tests (techniques/testing.h); 0 and -1 = automatic
+  // (workgroupSize 0: the wide GPU workgroups, n: n invocations).
+  Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
+       int32_t workgroupSize = -1);
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);

@@ -41,7 +41,8 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 
 }  // namespace
 
-LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity)
+LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
+                        int32_t workgroupSize)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -77,11 +78,27 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   VkDescriptorSetLayout sets[] = {set_.layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
   preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, 0);
+  // Workgroups of one subgroup on CPU devices: lavapipe runs a workgroup's subgroups as coroutines
+  // and every barrier switches between them (a fine-culling barrier per 64 lights, three per tile
+  // of tile depth); with one subgroup there is nothing to switch to. GPUs keep the wide groups
+  // (UL_*_WORKGROUP). The lists are the same either way: both passes append in light order.
+  if (workgroupSize > 0 && !std::has_single_bit(uint32_t(workgroupSize)))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightCuller: culling workgroup size {} is not a power of two", workgroupSize));
+  const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.info().type == "CPU");
+  const uint32_t group = workgroupSize > 0 ? uint32_t(workgroupSize) : device.subgroupSize();
+  std::vector<gpu::SpecializationValue> coarseSpec = spec, listsSpec = spec;
+  std::vector<gpu::SpecializationValue> depthSpec = {
+      {UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}};
+  if (oneSubgroup) {
+    coarseSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_COARSE_WORKGROUP)});
+    listsSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_CULL_WORKGROUP)});
+    depthSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_TILE_SIZE * UL_TILE_SIZE)});
+  }
   if (source != CullDepthSource::None)
-    tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
-                                       {{UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}});
-  coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
-  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
+    tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
+  coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
+  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, listsSpec);
 
   uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::MemoryUse::Upload, "culling uniforms");

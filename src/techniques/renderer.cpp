@@ -84,6 +84,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.options = options_;
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.shadeLanes = testing.shadeLanes;
+  ctx_.cullGroup = testing.cullGroup;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.indices = &indices_;

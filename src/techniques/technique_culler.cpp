@@ -32,7 +32,8 @@ void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorS
                                  : visibility               ? CullDepthSource::VisibilityBuffer
                                                             : CullDepthSource::Image;
   culler_ = std::make_unique<unilight::LightCuller>(std::make_unique<unilight::LightCuller::Impl>(
-      *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity));
+      *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity,
+      ctx.cullGroup));
   // tile_depth.comp declares both sources: the depth image is bound with the visibility buffer too.
   if (source != CullDepthSource::None) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
