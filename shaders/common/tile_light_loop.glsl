@@ -36,9 +36,7 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        GpuPointLight l = sLights[j];
-        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                             l.positionRange.w, spec, shininess, diffuse, specularSum);
+        accumulateLightAt(sLights[j], P, N, V, spec, shininess, diffuse, specularSum);
       }
     }
     barrier();
@@ -47,12 +45,12 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec
 
 // One statement per lane: a broadcast's lane must be a constant. Those with j >= kShadeLanes fold
 // away when the pipeline is compiled.
-#define UL_SHADE_LANE(j)                                                                            \
-  if (j < kShadeLanes && j < batch) {                                                               \
-    vec4 pr = subgroupBroadcast(mine.positionRange, j);                                             \
-    vec3 c = subgroupBroadcast(mine.color.rgb, j);                                                  \
-    vec4 a = vec4(subgroupBroadcast(mine.attenuation.xyz, j), 0.0);                                 \
-    accumulatePointLight(P - pr.xyz, N, V, c, a, pr.w, spec, shininess, diffuse, specularSum);      \
+#define UL_SHADE_LANE(j)                                                                               \
+  if (j < kShadeLanes && j < batch) {                                                                  \
+    GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j), \
+                                    subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j), \
+                                    subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));  \
+    accumulateLightAt(l, P, N, V, spec, shininess, diffuse, specularSum);                              \
   }
 
 void accumulateTileLightsLanes(uint count, uint base, vec3 P, vec3 N, vec3 V, float shininess,
@@ -80,6 +78,7 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
   uint base = list * frame.cullCapacity.y;
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
+  if (covered) accumulateDirectionalLights(P, N, V, shininess, diffuse, specularSum);
   if (kShadeLanes == 0u)
     accumulateTileLightsShared(count, base, covered, P, N, V, shininess, diffuse, specularSum);
   else

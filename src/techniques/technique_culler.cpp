@@ -1,7 +1,5 @@
 #include "techniques/technique_culler.h"
 
-#include <algorithm>
-
 namespace unilight::techniques {
 
 std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStageFlags stages) {
@@ -12,36 +10,38 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
   return bindings;
 }
 
+TileShading TechniqueCuller::tileShading(const RenderContext& ctx) {
+  return {ctx.shadeLanes, ctx.options.specular ? 1 : 0};
+}
+
 std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {
-  const gpu::Device& device = *ctx.device;
-  uint32_t lanes = 0;
-  if (ctx.shadeLanes >= 0)
-    lanes = uint32_t(ctx.shadeLanes);
-  else if (device.info().type == "CPU")
-    lanes = device.subgroupSize();
-  lanes = std::min<uint32_t>(lanes, UL_MAX_SHADE_LANES);
-  return {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()},
-          {UL_SPEC_SPECULAR, ctx.options.specular ? 1u : 0u},
-          {UL_SPEC_SHADE_LANES, lanes}};
+  std::vector<gpu::SpecializationValue> out = tileShading(ctx).specialization(*ctx.device);
+  out.push_back({UL_SPEC_COUNT_LIGHTS, ctx.countLights()});
+  return out;
 }
 
 void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
                              const gpu::Buffer* visibility) {
   outputs_ = &outputs;
+  createCuller(ctx, mode, visibility);
+}
+
+void TechniqueCuller::create(RenderContext& ctx, CullMode mode) { createCuller(ctx, mode, nullptr); }
+
+void TechniqueCuller::createCuller(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility) {
   const CullDepthSource source = mode == CullMode::Clusters ? CullDepthSource::None
                                  : visibility               ? CullDepthSource::VisibilityBuffer
                                                             : CullDepthSource::Image;
   culler_ = std::make_unique<unilight::LightCuller>(std::make_unique<unilight::LightCuller::Impl>(
       *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity,
       ctx.cullGroup));
-  // tile_depth.comp declares both sources: the depth image is bound with the visibility buffer too.
-  if (source != CullDepthSource::None) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
+  if (source == CullDepthSource::Image) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
-  culler_->impl().bindOutputs(*outputs_);
+  if (outputs_) culler_->impl().bindOutputs(*outputs_);
 }
 
 void TechniqueCuller::prepare(RenderContext& ctx) {
-  if (culler_->impl().prepare(ctx.lightCount)) culler_->impl().bindOutputs(*outputs_);
+  if (culler_->impl().prepare(ctx.lightCount) && outputs_) culler_->impl().bindOutputs(*outputs_);
   culler_->impl().writeGrid(ctx.frame);
 }
 
@@ -55,7 +55,7 @@ bool TechniqueCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   const CullResult r = culler_->impl().finishFrame();
   stats.listEntries = r.entries;
   if (!r.recordAgain) return false;
-  culler_->impl().bindOutputs(*outputs_);  // the grown lists
+  if (outputs_) culler_->impl().bindOutputs(*outputs_);  // the grown lists
   prepare(ctx);
   ++stats.listGrowths;
   return true;

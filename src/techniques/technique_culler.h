@@ -10,6 +10,7 @@
 
 #include "culling/culler_internal.h"
 #include "techniques/technique.h"
+#include "techniques/tile_shading.h"
 
 namespace unilight::techniques {
 
@@ -17,15 +18,19 @@ class TechniqueCuller {
  public:
   // The bindings of the culler's outputs, for the technique to put in its own set.
   static std::vector<gpu::DescriptorBinding> outputBindings(VkShaderStageFlags stages);
-  // The specialization of a shading pass that loops over the lists with tile_light_loop.glsl: the
-  // light-count view, specular, and how lights reach the tile's pixels (subgroup lanes on CPU
-  // devices, measured faster on lavapipe; shared memory elsewhere; ctx.shadeLanes overrides).
+  // A shading pass that loops over the lists with tile_light_loop.glsl: its lanes (ctx.shadeLanes,
+  // tests) and the renderer's fixed specular; with the light-count view, its specialization.
+  static TileShading tileShading(const RenderContext& ctx);
   static std::vector<gpu::SpecializationValue> tileShadingSpecialization(const RenderContext& ctx);
   // outputs: the technique's set, holding outputBindings(); the culler keeps it written (the
   // lists move when they grow). visibility: TilesWithDepth reads the compute rasterizer's
   // buffer, not the depth image.
   void create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
               const gpu::Buffer* visibility = nullptr);
+  // For a technique that reads the lists through output() (deferred, through DeferredLighting).
+  void create(RenderContext& ctx, CullMode mode);
+  // The public culler's output: the lists of the last record(), moved by growth.
+  const CullOutput& output() const { return culler_->output(); }
   // Sizes the culler for this frame's lights and sets the grid and capacities in ctx.frame (call
   // before the frame uniforms are uploaded).
   void prepare(RenderContext& ctx);
@@ -37,6 +42,7 @@ class TechniqueCuller {
   CullingSnapshot snapshot(gpu::Device& device) const { return culler_->impl().snapshot(device); }
 
  private:
+  void createCuller(RenderContext& ctx, CullMode mode, const gpu::Buffer* visibility);
   std::unique_ptr<unilight::LightCuller> culler_;
   gpu::DescriptorSet* outputs_ = nullptr;
 };
