@@ -33,7 +33,10 @@ class LibraryApiTest : public GpuTest {};
 TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   const Scene scene = makeCourtyardScene({.textureSize = 32});
   const bool cpu = engine().device().type == "CPU";
-  EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
+  // docs/library.md's table: on CPU devices tiled below 6,000 lights, deferred from there.
+  EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(5999, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(6000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
   EXPECT_EQ(engine().unsupportedReason(Technique::Auto, &scene), std::nullopt);
   EXPECT_EQ(engine().unsupportedReason(Technique::Deferred, &scene), std::nullopt);
   // Over the visibility shading pass's 24 textures: both visibility techniques refuse, auto falls back.
@@ -50,9 +53,11 @@ TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
       EXPECT_EQ(e.kind(), ErrorKind::Unsupported) << e.what();
     }
   }
-  EXPECT_EQ(engine().resolveAuto(1000, &many), Technique::Deferred);
+  // (On CPU devices the pick at these counts is tiled, which takes any number of textures.)
+  const Technique fallback = cpu ? Technique::Tiled : Technique::Deferred;
+  EXPECT_EQ(engine().resolveAuto(1000, &many), fallback);
   auto renderer = engine().createRenderer(many, {.width = 16, .height = 16});
-  EXPECT_EQ(renderer->technique(), Technique::Deferred);
+  EXPECT_EQ(renderer->technique(), fallback);
 }
 
 TEST_F(LibraryApiTest, EngineOnTheCallersDeviceRendersTheSameImageAndLeavesTheDeviceAlone) {
