@@ -1,14 +1,15 @@
 // The shading loop of the techniques that light in compute (deferred, visibility,
 // visibility-compute): a workgroup is one tile, and every covered pixel sums the tile's list in
 // list order (the brute-force order), so each light is read once per tile, not once per pixel.
-// Two ways to hand a light to the tile's pixels, picked per device (TechniqueCuller::
-// tileShadingSpecialization) and giving the same image:
+// Two ways to hand a light to the tile's pixels, picked per device (TileShading,
+// src/techniques/tile_shading.h) and giving the same image:
 //  - shared memory (kShadeLanes 0): the workgroup stages UL_SHADE_BATCH lights, a barrier, then
 //    every pixel reads them;
 //  - subgroup lanes (kShadeLanes n): lane j of each subgroup loads light first + j and broadcasts
 //    it to the others, no barrier. On lavapipe (llvmpipe runs a subgroup as one 8-wide SIMD
-//    register) a load inside a loop is one scalar load per lane and component, so staging cost 12
-//    x 8 loads per light and subgroup; lanes cost 12, and a broadcast is one extract.
+//    register) a load inside a loop is one scalar load per lane and component, so staging cost a
+//    light's components x 8 loads per light and subgroup; lanes cost its components, and a
+//    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
 // Specular is a specialization constant where the technique knows it (kSpecular 0 or 1): llvmpipe
 // runs both sides of every branch, so a specular term switched off by a uniform still cost its
 // pow per evaluation.
