@@ -10,6 +10,7 @@
 
 #include "culling/culler_internal.h"
 #include "techniques/technique.h"
+#include "techniques/tile_shading.h"
 
 namespace unilight::techniques {
 
@@ -17,6 +18,10 @@ class TechniqueCuller {
  public:
   // The bindings of the culler's outputs, for the technique to put in its own set.
   static std::vector<gpu::DescriptorBinding> outputBindings(VkShaderStageFlags stages);
+  // A shading pass that loops over the lists with tile_light_loop.glsl: its lanes (ctx.shadeLanes,
+  // tests) and the renderer's fixed specular; with the light-count view, its specialization.
+  static TileShading tileShading(const RenderContext& ctx);
+  static std::vector<gpu::SpecializationValue> tileShadingSpecialization(const RenderContext& ctx);
   // outputs: the technique's set, holding outputBindings(); the culler keeps it written (the
   // lists move when they grow). visibility: TilesWithDepth reads the compute rasterizer's
   // buffer, not the depth image.

@@ -26,7 +26,8 @@ void invalid(const std::string& what) {
 
 }  // namespace
 
-DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) : device(d), options(o) {
+DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, const techniques::TileShading& shading)
+    : device(d), options(o) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
   if (o.width == 0 || o.height == 0 || o.width > maxDim || o.height > maxDim)
     throw Error(ErrorKind::InvalidArgument, fmt::format("DeferredLighting: size {}x{} is outside 1x1 .. {}x{}",
@@ -61,8 +62,9 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) :
   sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
   VkDescriptorSetLayout layouts[] = {set_.layout()};
   static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
-  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0,
-                            {{UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u}});
+  std::vector<gpu::SpecializationValue> spec = shading.specialization(device);
+  spec.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
+  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
 }
 
 void DeferredLighting::Impl::check(const DeferredFrame& f) const {
