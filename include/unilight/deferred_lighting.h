@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -55,6 +56,9 @@ struct DeferredGBuffer {
 struct DeferredLights {
   VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: world xyz, range w
   VkBuffer params = VK_NULL_HANDLE;     // GpuLightParams a light (unilight/glsl/shared_types.h)
+  // The indices of the directional lights in those buffers (no list holds them: every pixel adds
+  // them before its tile's list), at most UL_MAX_DIRECTIONAL_LIGHTS (16).
+  std::span<const uint32_t> directional;
 };
 
 struct DeferredShading {

@@ -43,7 +43,9 @@ class DeferredTechnique final : public LightingTechnique {
                      .albedo = albedo_.view()};
     frame.target = ctx.hdr->view();
     frame.lists = culler_.output();
-    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle()};
+    uint32_t directional[UL_MAX_DIRECTIONAL_LIGHTS];
+    for (uint32_t k = 0; k < ctx.frame.counts.y; ++k) directional[k] = ctx.frame.directionalLights[k / 4][k % 4];
+    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle(), {directional, ctx.frame.counts.y}};
     frame.shading = {glm::vec3(ctx.frame.cameraPosition), ctx.frame.shading.x,
                      (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u};
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();

@@ -75,6 +75,9 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
   if (!g.albedo) invalid("gbuffer.albedo is VK_NULL_HANDLE");
   if (!f.target) invalid("target is VK_NULL_HANDLE");
   if (!f.lights.positions || !f.lights.params) invalid("lights.positions or lights.params is VK_NULL_HANDLE");
+  if (f.lights.directional.size() > UL_MAX_DIRECTIONAL_LIGHTS)
+    invalid(fmt::format("lights.directional holds {} indices; at most {} directional lights are supported",
+                        f.lights.directional.size(), UL_MAX_DIRECTIONAL_LIGHTS));
   const CullOutput& l = f.lists;
   if (!l.lists || !l.counts) invalid("lists.lists or lists.counts is VK_NULL_HANDLE (pass culler.output())");
   if (l.slices != 1 || l.tileSize != UL_TILE_SIZE || l.tilesX != tilesX_ || l.tilesY != tilesY_)
@@ -110,6 +113,8 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
                          1.0f / float(options.height));
   u.shading = glm::vec4(f.shading.ambient, 0.0f, 0.0f, 0.0f);
   u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
+  u.counts.y = uint32_t(f.lights.directional.size());
+  for (size_t k = 0; k < f.lights.directional.size(); ++k) u.directionalLights[k / 4][k % 4] = f.lights.directional[k];
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));
