@@ -1,5 +1,5 @@
 # `cmake --install build --prefix P` installs the library as a CMake package and a pkg-config file:
-#   P/include/unilight/*.h                 the public API
+#   P/include/unilight/*.h, techniques.inc  the public API
 #   P/include/unilight/glsl/*              GLSL includes for the caller's own shaders
 #   P/lib/libunilight*.a                   the library (static) and the layers it is built from
 #   P/lib/cmake/unilight/                  unilightConfig.cmake + version file: unilight::unilight
@@ -13,7 +13,7 @@ install(TARGETS ${UNILIGHT_INSTALLED_TARGETS} EXPORT unilightTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/unilight" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
- FILES_MATCHING PATTERN "*.h")
+ FILES_MATCHING PATTERN "*.h" PATTERN "*.inc")
 # GLSL for the caller's shaders: the culled lights' loop, the point-light equation (GLSL and C++
 # in one header) and the shared struct layouts it reads.
 install(FILES "${PROJECT_SOURCE_DIR}/src/culling/lights.glsl"

@@ -1,5 +1,6 @@
-// The lighting techniques, as a typed ID. Names are the CLI's ("visibility-compute"); the list and
-// its descriptions come from the library's one registry, so CLI, viewer and tests agree.
+// The lighting techniques, as a typed ID. Names are the CLI's ("visibility-compute"); the list
+// (unilight/techniques.inc) and its descriptions come from the library's one registry, so CLI,
+// viewer and tests agree.
 #pragma once
 
 #include <cstdint>
@@ -10,16 +11,10 @@
 namespace unilight {
 
 enum class Technique : uint32_t {
-  Auto,               // resolved by Engine::resolveAuto: the fastest measured on this kind of device
-  Vertex,             // per-vertex lighting, every light
-  Normalmap,          // normal-mapped forward passes, K lights a pass
-  Unified,            // the article's per-pixel loop over every light (brute force)
-  UnifiedCulled,      // the per-pixel loop over per-draw light lists culled on the CPU
-  Tiled,              // Forward+: depth pre-pass, 16x16 tiles culled in compute
-  Clustered,          // 32x32 tiles x 24 depth slices culled in compute, no pre-pass
-  Deferred,           // G-buffer raster, tiled culling and lighting in compute
-  Visibility,         // visibility buffer, tiled culling, attribute fetch and lighting in compute
-  VisibilityCompute,  // visibility, with the raster in compute too (64-bit atomics)
+  Auto,  // resolved by Engine::resolveAuto: the fastest measured on this kind of device
+#define UNILIGHT_TECHNIQUE(id) id,
+#include "unilight/techniques.inc"  // Vertex, Normalmap, ..., VisibilityCompute: one line each
+#undef UNILIGHT_TECHNIQUE
 };
 
 // "auto", "vertex", ..., "visibility-compute".

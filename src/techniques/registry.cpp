@@ -1,4 +1,5 @@
-// name -> factory for every technique; the CLI, the bench and the tests all read this list.
+// name -> factory for every technique; the CLI, the bench and the tests all read this list. The
+// list is unilight/techniques.inc; each entry's name, description and factory are its folder's.
 #include <algorithm>
 #include <optional>
 #include <span>
@@ -9,47 +10,15 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<LightingTechnique> createVertexTechnique();
-std::unique_ptr<LightingTechnique> createNormalMapTechnique();
-std::unique_ptr<LightingTechnique> createUnifiedTechnique();
-std::unique_ptr<LightingTechnique> createUnifiedCulledTechnique();
-std::unique_ptr<LightingTechnique> createTiledTechnique();
-std::unique_ptr<LightingTechnique> createClusteredTechnique();
-std::unique_ptr<LightingTechnique> createDeferredTechnique();
-std::unique_ptr<LightingTechnique> createVisibilityTechnique();
-std::unique_ptr<LightingTechnique> createVisibilityComputeTechnique();
-
 const std::vector<TechniqueInfo>& registry() {
-  using T = unilight::Technique;
+  auto entry = [](unilight::Technique id, TechniqueInfo info) {
+    info.id = id;
+    return info;
+  };
   static const std::vector<TechniqueInfo> kTechniques = {
-      {T::Vertex, "vertex", "per-vertex lighting: the vertex shader loops over all lights", false,
-       createVertexTechnique},
-      {T::Normalmap, "normalmap",
-       "tangent-space normal mapping, K lights a pass in interpolators, ceil(N/K) additive passes", false,
-       createNormalMapTechnique},
-      {T::Unified, "unified", "the article's unified per-pixel loop over every light in one pass (brute force)",
-       false, createUnifiedTechnique},
-      {T::UnifiedCulled, "unified-culled",
-       "the unified loop over per-object light lists culled on the CPU against each draw's bounds", true,
-       createUnifiedCulledTechnique},
-      {T::Tiled, "tiled",
-       "Forward+: depth pre-pass, lights culled per 16x16 tile (depth bounds, 2.5D mask) in compute", true,
-       createTiledTechnique},
-      {T::Clustered, "clustered",
-       "lights culled per 32x32 tile x 24 exponential depth slices in compute; no depth pre-pass", true,
-       createClusteredTechnique},
-      {T::Deferred, "deferred",
-       "G-buffer raster, then tiled culling and all lighting in compute (the fast path where "
-       "fragment units are scarce)",
-       true, createDeferredTechnique},
-      {T::Visibility, "visibility",
-       "visibility buffer (triangle ids only in raster), then tiled culling and all attribute "
-       "fetch, texturing and lighting in compute",
-       true, createVisibilityTechnique},
-      {T::VisibilityCompute, "visibility-compute",
-       "visibility, with the raster in compute too (exact integer edge functions, 64-bit "
-       "atomics): no pass on the graphics units",
-       true, createVisibilityComputeTechnique},
+#define UNILIGHT_TECHNIQUE(id) entry(unilight::Technique::id, describe##id()),
+#include "unilight/techniques.inc"
+#undef UNILIGHT_TECHNIQUE
   };
   return kTechniques;
 }

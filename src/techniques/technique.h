@@ -41,12 +41,17 @@ class LightingTechnique {
 };
 
 struct TechniqueInfo {
-  unilight::Technique id;
-  std::string name;
-  std::string description;
-  bool culled;
-  std::unique_ptr<LightingTechnique> (*create)();
+  unilight::Technique id;   // set by the registry, from the technique's line in techniques.inc
+  std::string name;         // the CLI's name
+  std::string description;  // one line
+  bool culled = false;      // culls lights (supports the light-count view)
+  std::unique_ptr<LightingTechnique> (*create)() = nullptr;
 };
+
+// Each technique's folder defines its entry: describeVertex(), ..., describeVisibilityCompute().
+#define UNILIGHT_TECHNIQUE(id) TechniqueInfo describe##id();
+#include "unilight/techniques.inc"
+#undef UNILIGHT_TECHNIQUE
 
 // name -> factory, shared by the CLI, the bench and the tests.
 const std::vector<TechniqueInfo>& registry();

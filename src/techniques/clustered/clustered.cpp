@@ -40,6 +40,14 @@ class ClusteredTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createClusteredTechnique() { return std::make_unique<ClusteredTechnique>(); }
+TechniqueInfo describeClustered() {
+  return {.name = "clustered",
+          .description = "lights culled per 32x32 tile x 24 exponential depth slices in compute; no "
+                         "depth pre-pass",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<ClusteredTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

@@ -66,6 +66,14 @@ class DeferredTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createDeferredTechnique() { return std::make_unique<DeferredTechnique>(); }
+TechniqueInfo describeDeferred() {
+  return {.name = "deferred",
+          .description = "G-buffer raster, then tiled culling and all lighting in compute (the fast path "
+                         "where fragment units are scarce)",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<DeferredTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

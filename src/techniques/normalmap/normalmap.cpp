@@ -58,6 +58,14 @@ class NormalMapTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createNormalMapTechnique() { return std::make_unique<NormalMapTechnique>(); }
+TechniqueInfo describeNormalmap() {
+  return {.name = "normalmap",
+          .description = "tangent-space normal mapping, K lights a pass in interpolators, ceil(N/K) "
+                         "additive passes",
+          .culled = false,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<NormalMapTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

@@ -41,6 +41,14 @@ class TiledTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createTiledTechnique() { return std::make_unique<TiledTechnique>(); }
+TechniqueInfo describeTiled() {
+  return {.name = "tiled",
+          .description = "Forward+: depth pre-pass, lights culled per 16x16 tile (depth bounds, 2.5D "
+                         "mask) in compute",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<TiledTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

@@ -6,8 +6,13 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<LightingTechnique> createUnifiedTechnique() {
-  return std::make_unique<SinglePassTechnique>(shaders::surface_vert, shaders::unified_frag);
+TechniqueInfo describeUnified() {
+  return {.name = "unified",
+          .description = "the article's unified per-pixel loop over every light in one pass (brute force)",
+          .culled = false,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<SinglePassTechnique>(shaders::surface_vert, shaders::unified_frag);
+          }};
 }
 
 }  // namespace unilight::techniques

@@ -88,6 +88,14 @@ class UnifiedCulledTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createUnifiedCulledTechnique() { return std::make_unique<UnifiedCulledTechnique>(); }
+TechniqueInfo describeUnifiedCulled() {
+  return {.name = "unified-culled",
+          .description = "the unified loop over per-object light lists culled on the CPU against each "
+                         "draw's bounds",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<UnifiedCulledTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

@@ -6,8 +6,13 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<LightingTechnique> createVertexTechnique() {
-  return std::make_unique<SinglePassTechnique>(shaders::vertex_vert, shaders::vertex_frag);
+TechniqueInfo describeVertex() {
+  return {.name = "vertex",
+          .description = "per-vertex lighting: the vertex shader loops over all lights",
+          .culled = false,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<SinglePassTechnique>(shaders::vertex_vert, shaders::vertex_frag);
+          }};
 }
 
 }  // namespace unilight::techniques

@@ -133,6 +133,14 @@ class VisibilityTechnique final : public LightingTechnique {
 std::unique_ptr<LightingTechnique> createVisibilityBufferTechnique(bool computeRaster) {
   return std::make_unique<VisibilityTechnique>(computeRaster);
 }
-std::unique_ptr<LightingTechnique> createVisibilityTechnique() { return createVisibilityBufferTechnique(false); }
+TechniqueInfo describeVisibility() {
+  return {.name = "visibility",
+          .description = "visibility buffer (triangle ids only in raster), then tiled culling and all "
+                         "attribute fetch, texturing and lighting in compute",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return createVisibilityBufferTechnique(false);
+          }};
+}
 
 }  // namespace unilight::techniques

@@ -9,6 +9,14 @@
 
 namespace unilight::techniques {
 
-std::unique_ptr<LightingTechnique> createVisibilityComputeTechnique() { return createVisibilityBufferTechnique(true); }
+TechniqueInfo describeVisibilityCompute() {
+  return {.name = "visibility-compute",
+          .description = "visibility, with the raster in compute too (exact integer edge functions, "
+                         "64-bit atomics): no pass on the graphics units",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return createVisibilityBufferTechnique(true);
+          }};
+}
 
 }  // namespace unilight::techniques
