@@ -13,4 +13,3 @@ UNILIGHT_TECHNIQUE(Clustered)          // 32x32 tiles x 24 depth slices culled i
 UNILIGHT_TECHNIQUE(Deferred)           // G-buffer raster, tiled culling and lighting in compute
 UNILIGHT_TECHNIQUE(Visibility)         // visibility buffer, tiled culling, attribute fetch and lighting in compute
 UNILIGHT_TECHNIQUE(VisibilityCompute)  // visibility, with the raster in compute too (64-bit atomics)
-UNILIGHT_TECHNIQUE(Dummy)              // scratch: counts the files a technique touches
