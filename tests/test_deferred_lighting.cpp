@@ -15,15 +15,12 @@
 #include <gtest/gtest.h>
 
 #include "caller_device.h"
+#include "core/gpu_light.h"
+#include "core/lighting_reference.h"
 #include "shared_types.h"
 
 namespace unilight::test {
 namespace {
-
-namespace cpu {
-using namespace glm;
-#include "point_light.h"  // the shaders' equation, compiled as C++
-}  // namespace cpu
 
 namespace gs = unilight::gpu_shared;
 constexpr uint32_t kW = 120, kH = 72;  // 7.5 x 4.5 tiles: partial tiles on both edges
@@ -159,17 +156,35 @@ GBufferTexels castScene() {
   return g;
 }
 
+// Procedural point lights, a directional light among them (in no list: passed by index) and a spot.
 struct Lights {
-  std::vector<glm::vec4> positions;
+  LightSet set;
+  std::vector<glm::vec4> positions;  // culling spheres
   std::vector<gs::GpuLightParams> params;
+  std::vector<uint32_t> directional;
 };
 Lights makeLights(uint32_t count, float radius) {
-  const LightSet set = LightSet::procedural({.count = count, .seed = 5, .radius = radius}, glm::vec3(-6.0f, 0.2f, -6.0f),
-                                            glm::vec3(6.0f, 4.5f, 3.0f));
-  Lights l;
-  for (size_t i = 0; i < set.size(); ++i) {
-    l.positions.push_back(glm::vec4(set.positionAt(i, 0.0), effectiveRange(set[i], kDefaultLightThreshold)));
-    l.params.push_back({glm::vec4(set[i].color * set[i].intensity, 0.0f), glm::vec4(set[i].attenuation, 0.0f)});
+  const LightSet procedural = LightSet::procedural({.count = count, .seed = 5, .radius = radius},
+                                                   glm::vec3(-6.0f, 0.2f, -6.0f), glm::vec3(6.0f, 4.5f, 3.0f));
+  std::vector<PointLight> all(procedural.lights().begin(), procedural.lights().end());
+  PointLight sun;
+  sun.type = LightType::Directional;
+  sun.direction = glm::normalize(glm::vec3(-0.3f, -1.0f, -0.4f));
+  sun.color = glm::vec3(1.0f, 0.9f, 0.7f);
+  sun.intensity = 0.15f;
+  all.insert(all.begin() + count / 2, sun);
+  PointLight spot;
+  spot.type = LightType::Spot;
+  spot.position = glm::vec3(-1.5f, 3.5f, 0.5f);
+  spot.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+  spot.outerConeAngle = 0.5f;
+  spot.intensity = 4.0f;
+  all.push_back(spot);
+  Lights l{LightSet(all), {}, {}, {}};
+  for (size_t i = 0; i < l.set.size(); ++i) {
+    l.positions.push_back(core::gpuLightSphere(l.set[i], l.set.positionAt(i, 0.0), kDefaultLightThreshold));
+    l.params.push_back(core::gpuLightParams(l.set[i], kDefaultLightThreshold));
+    if (l.set[i].type == LightType::Directional) l.directional.push_back(uint32_t(i));
   }
   return l;
 }
@@ -226,7 +241,7 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
                                         .albedo = albedo.view},
                             .target = target.view,
                             .lists = culler.output(),
-                            .lights = {positions->buffer, params->buffer},
+                            .lights = {positions->buffer, params->buffer, lights.directional},
                             .shading = shading,
                             .lightCounts = lightCounts->buffer});
       // The contract covers shader reads after record(); copies need the caller's own barrier.
@@ -242,7 +257,9 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
     result = culler.finishFrame();
     tileCounts.resize(size_t(out.tilesX) * out.tilesY);
     std::memcpy(tileCounts.data(), tileCountCopy->mapped, tileCountCopy->size);
-    if (rounds == 0) EXPECT_TRUE(result.recordAgain) << "600 lights of 4 m must overflow lists of 256";
+    if (rounds == 0) {
+      EXPECT_TRUE(result.recordAgain) << "600 lights of 4 m must overflow lists of 256";
+    }
   } while (result.recordAgain && ++rounds < 8);
   ASSERT_FALSE(result.recordAgain) << "the grown lists must hold the frame";
 
@@ -259,20 +276,15 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
       ++covered;
       const glm::vec3 P(texels.position[p]), N = glm::normalize(glm::vec3(texels.normal[p]));
       const glm::vec3 V = glm::normalize(texels.eye - P);
-      glm::vec3 diffuse(0.0f), specular(0.0f);
-      for (size_t i = 0; i < lights.positions.size(); ++i)
-        cpu::accumulatePointLight(P - glm::vec3(lights.positions[i]), N, V, glm::vec3(lights.params[i].color),
-                                  lights.params[i].attenuation, lights.positions[i].w, true, texels.albedo[p].a,
-                                  diffuse, specular);
-      expected = cpu::composeSurface(glm::vec3(texels.albedo[p]), shading.ambient, diffuse, specular,
-                                     texels.normal[p].w);
+      expected = reference::shadePoint(P, N, V, glm::vec3(texels.albedo[p]), lights.set, 0.0, kDefaultLightThreshold,
+                                       shading.ambient, true, texels.albedo[p].a, texels.normal[p].w);
       countMismatches += counts[p] != tileCount ? 1 : 0;
     } else {
       countMismatches += counts[p] != 0u ? 1 : 0;
     }
     const glm::vec3 actual(glm::unpackHalf1x16(gpu[p * 4]), glm::unpackHalf1x16(gpu[p * 4 + 1]),
                            glm::unpackHalf1x16(gpu[p * 4 + 2]));
-    const glm::vec3 e = cpu::encodeDisplay(expected, 1.0f), a = cpu::encodeDisplay(actual, 1.0f);
+    const glm::vec3 e = reference::encodeDisplay(expected, 1.0f), a = reference::encodeDisplay(actual, 1.0f);
     for (int c = 0; c < 3; ++c)
       worst = std::max(worst, std::abs(int(std::lround(e[c] * 255.0f)) - int(std::lround(a[c] * 255.0f))));
     brightPixels += e.x + e.y + e.z > 0.3f ? 1 : 0;
@@ -330,6 +342,12 @@ TEST(PublicDeferredLighting, BadInputIsNamed) {
     f = good;
     f.lightCounts = positions->buffer;
     expectInvalid([&] { lighting.record(cmd, f); }, "countLights is off");
+  });
+  caller.submit([&](VkCommandBuffer cmd) {
+    DeferredFrame f = good;
+    const std::vector<uint32_t> suns(17, 0u);
+    f.lights.directional = suns;
+    expectInvalid([&] { lighting.record(cmd, f); }, "17 directional lights");
   });
   EXPECT_TRUE(caller.takeMessages().empty());
 }

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -53,8 +54,11 @@ struct DeferredGBuffer {
 
 // The light buffers: GpuLights' or the caller's own, in the same layout (GpuLights' header).
 struct DeferredLights {
-  VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: world xyz, range w
+  VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: its culling sphere (world xyz, radius w)
   VkBuffer params = VK_NULL_HANDLE;     // GpuLightParams a light (unilight/glsl/shared_types.h)
+  // The indices of the directional lights, at most 16: they reach every pixel, so no list holds
+  // them; every covered pixel adds them before its tile's list.
+  std::span<const uint32_t> directional;
 };
 
 struct DeferredShading {
@@ -84,7 +88,8 @@ class DeferredLighting {
   // a render pass). Points its own descriptor set at frame's views and buffers and writes its own
   // uniform buffer on the host now: the previous frame recorded with this object must have
   // completed (one frame in flight). Throws Error (InvalidArgument) naming a missing view or
-  // buffer, or lists that are not the 16 px tiles of a CullDepth::Image culler of this size.
+  // buffer, over 16 directional lights, or lists that are not the 16 px tiles of a
+  // CullDepth::Image culler of this size.
   void record(VkCommandBuffer cmd, const DeferredFrame& frame);
 
   const DeferredLightingOptions& options() const;
