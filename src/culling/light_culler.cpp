@@ -132,14 +132,13 @@ void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity)
                             "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
                             (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
                             listCapacity, limit >> 20));
-  if (coarseData_) device.waitIdle();
-  coarseData_ = gpu::Buffer(device, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
+  gpu::growBuffer(device, coarseData_, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
   coarseCapacity_ = coarseCapacity;
   set_.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
   // The lists the caller binds change only when they grow (finishFrame), not with the light count.
   if (listCapacity == listCapacity_ && lightLists_) return;
-  lightLists_ = gpu::Buffer(device, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
-  listCounts_ = gpu::Buffer(device, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
+  gpu::growBuffer(device, lightLists_, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
+  gpu::growBuffer(device, listCounts_, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
   listCapacity_ = listCapacity;
   set_.writeBuffer(UL_BINDING_LIGHT_INDICES, kBuf, lightLists_.handle());
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
@@ -154,10 +153,9 @@ void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity)
 
 void LightCuller::Impl::ensureSphereCapacity(uint32_t lightCount) {
   if (viewSpheres_ && lightCount <= sphereCapacity_) return;
-  uint32_t capacity = std::max<uint32_t>(1024, std::bit_ceil(lightCount));
-  if (viewSpheres_) device.waitIdle();
-  viewSpheres_ = gpu::Buffer(device, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
-                             "view-space light spheres");
+  const uint32_t capacity = uint32_t(gpu::capacityToFit(sphereCapacity_, lightCount, 1024));
+  gpu::growBuffer(device, viewSpheres_, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
+                  "view-space light spheres");
   sphereCapacity_ = capacity;
   set_.writeBuffer(UL_BINDING_VIEW_SPHERES, kBuf, viewSpheres_.handle());
 }
@@ -265,9 +263,7 @@ CullResult LightCuller::Impl::finishFrame() {
   r.longestList = s.maxListLength;
   if (!s.overflow) return r;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped.
-  uint64_t coarse = std::max<uint64_t>(coarseCapacity_, std::bit_ceil(uint64_t(s.maxCoarseLength)));
-  uint64_t fine = std::max<uint64_t>(listCapacity_, std::bit_ceil(uint64_t(s.maxListLength)));
-  allocate(coarse, fine);
+  allocate(gpu::capacityToFit(coarseCapacity_, s.maxCoarseLength), gpu::capacityToFit(listCapacity_, s.maxListLength));
   r.recordAgain = true;
   return r;
 }

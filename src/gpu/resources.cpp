@@ -1,6 +1,7 @@
 #include "gpu/resources.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -181,6 +182,16 @@ Sampler& Sampler::operator=(Sampler&& o) noexcept {
 
 Sampler::~Sampler() {
   if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+}
+
+uint64_t capacityToFit(uint64_t current, uint64_t wanted, uint64_t minimum) {
+  return std::max({current, minimum, std::bit_ceil(wanted)});
+}
+
+void growBuffer(Device& device, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use,
+                const std::string& name) {
+  if (buffer) device.waitIdle();  // the old buffer may be in a frame still on the GPU
+  buffer = Buffer(device, bytes, usage, use, name);
 }
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,

@@ -105,6 +105,16 @@ Buffer createBufferWithData(Device& device, const void* data, VkDeviceSize bytes
 // every later command may use it in that layout.
 Image createImageInLayout(Device& device, const ImageDesc& desc, VkImageLayout layout, const std::string& name);
 
+// Capacity growth, written once for every buffer that grows to fit what a frame wanted (light
+// lists, coarse lists, view spheres, lights, compute-raster pieces and blocks, per-chunk lists):
+// the frame that wanted more is recorded again on the grown buffers.
+// The capacity for `wanted` items: the next power of two, at least `minimum`, never below `current`.
+uint64_t capacityToFit(uint64_t current, uint64_t wanted, uint64_t minimum = 1);
+// Makes `buffer` a new buffer of `bytes`; when it replaces one that a submitted frame may still
+// use, waits for the device first. The caller rewrites the descriptors that name it.
+void growBuffer(Device& device, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use,
+                const std::string& name);
+
 // Barrier helpers (synchronization2).
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   VkImageLayout oldLayout, VkImageLayout newLayout,

@@ -23,17 +23,15 @@ GpuLights::Impl::Impl(gpu::Device& d, size_t initialCapacity) : device(d) { ensu
 
 bool GpuLights::Impl::ensureCapacity(size_t lightCount) {
   if (lightCount <= capacity && positions) return false;
-  size_t newCapacity = std::max<size_t>(1024, std::bit_ceil(lightCount));
-  if (positions) device.waitIdle();
-  positions = gpu::Buffer(device, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
-                          "light positions");
-  positionsStaging = gpu::Buffer(device, newCapacity * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                 gpu::MemoryUse::Upload, "light positions staging");
-  params = gpu::Buffer(device, newCapacity * sizeof(gpu_shared::GpuLightParams), kStorage,
-                       gpu::MemoryUse::DeviceLocal, "light colours and attenuation");
-  paramsStaging = gpu::Buffer(device, newCapacity * sizeof(gpu_shared::GpuLightParams),
-                              VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                              "light colours and attenuation staging");
+  const size_t newCapacity = gpu::capacityToFit(capacity, lightCount, 1024);
+  gpu::growBuffer(device, positions, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
+                  "light positions");
+  gpu::growBuffer(device, positionsStaging, newCapacity * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                  gpu::MemoryUse::Upload, "light positions staging");
+  gpu::growBuffer(device, params, newCapacity * sizeof(gpu_shared::GpuLightParams), kStorage,
+                  gpu::MemoryUse::DeviceLocal, "light colours and attenuation");
+  gpu::growBuffer(device, paramsStaging, newCapacity * sizeof(gpu_shared::GpuLightParams),
+                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload, "light colours and attenuation staging");
   capacity = newCapacity;
   paramsRevision = 0;  // new buffers: the next frame uploads everything
   return true;

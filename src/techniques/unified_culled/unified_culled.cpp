@@ -49,10 +49,10 @@ class UnifiedCulledTechnique final : public LightingTechnique {
     size_t bytes = lists_.size() * sizeof(uint32_t);
     if (!staging_ || staging_.size() < bytes) {
       size_t capacity = std::max<size_t>(bytes * 3 / 2, 4096);
-      if (staging_) ctx.device->waitIdle();
-      staging_ = gpu::Buffer(*ctx.device, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                             "per-chunk light lists staging");
-      lists_gpu_ = gpu::Buffer(*ctx.device, capacity, kStorage, gpu::MemoryUse::DeviceLocal, "per-chunk light lists");
+      gpu::growBuffer(*ctx.device, staging_, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
+                      "per-chunk light lists staging");
+      gpu::growBuffer(*ctx.device, lists_gpu_, capacity, kStorage, gpu::MemoryUse::DeviceLocal,
+                      "per-chunk light lists");
       set_.writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists_gpu_.handle());
     }
     std::memcpy(staging_.mapped(), lists_.data(), bytes);

@@ -73,10 +73,9 @@ void ComputeRasterizer::allocate(RenderContext& ctx, uint64_t pieceCapacity, uin
                             "device allows {} MiB per buffer",
                             pieceCapacity, blockCapacity,
                             (pieceCapacity * sizeof(gs::RasterTriangle) + blockCapacity * 8) >> 20, limit >> 20));
-  if (pieces_) device.waitIdle();
-  pieces_ = gpu::Buffer(device, pieceCapacity * sizeof(gs::RasterTriangle), kStorage, gpu::MemoryUse::DeviceLocal,
-                        "compute raster triangle pieces");
-  blocks_ = gpu::Buffer(device, blockCapacity * 8, kStorage, gpu::MemoryUse::DeviceLocal, "compute raster blocks");
+  gpu::growBuffer(device, pieces_, pieceCapacity * sizeof(gs::RasterTriangle), kStorage, gpu::MemoryUse::DeviceLocal,
+                  "compute raster triangle pieces");
+  gpu::growBuffer(device, blocks_, blockCapacity * 8, kStorage, gpu::MemoryUse::DeviceLocal, "compute raster blocks");
   pieceCapacity_ = pieceCapacity;
   blockCapacity_ = blockCapacity;
   set_.writeBuffer(UL_SWR_BINDING_TRIANGLES, kBuf, pieces_.handle());
@@ -114,8 +113,7 @@ bool ComputeRasterizer::finishFrame(RenderContext& ctx) {
     throw Error(ErrorKind::OutOfMemory,
                 "the compute rasterizer's triangle boxes cover over 2^32 16x16 blocks in one frame; use visibility or deferred");
   if (s.pieces <= pieceCapacity_ && s.blocks <= blockCapacity_) return false;
-  allocate(ctx, std::max<uint64_t>(pieceCapacity_, std::bit_ceil(uint64_t(s.pieces))),
-           std::max<uint64_t>(blockCapacity_, std::bit_ceil(uint64_t(s.blocks))));
+  allocate(ctx, gpu::capacityToFit(pieceCapacity_, s.pieces), gpu::capacityToFit(blockCapacity_, s.blocks));
   return true;
 }
 
