@@ -14,7 +14,14 @@ namespace unilight::test {
 namespace {
 
 TEST(TechniqueIds, NamesRoundTripAndUnknownNamesAreRejected) {
-  ASSERT_EQ(allTechniques().size(), 9u);
+  // The registry is techniques.inc's list, in its order: a technique's one registration line.
+  const std::vector<Technique> listed = {
+#define UNILIGHT_TECHNIQUE(id) Technique::id,
+#include "unilight/techniques.inc"
+#undef UNILIGHT_TECHNIQUE
+  };
+  ASSERT_EQ(std::vector<Technique>(allTechniques().begin(), allTechniques().end()), listed);
+  ASSERT_GE(listed.size(), 9u) << "the nine techniques of the article's comparison";
   for (Technique t : allTechniques()) {
     EXPECT_NE(t, Technique::Auto);
     EXPECT_EQ(parseTechnique(techniqueName(t)), t) << techniqueName(t);
