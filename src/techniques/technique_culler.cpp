@@ -10,6 +10,16 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
   return bindings;
 }
 
+TileShading TechniqueCuller::tileShading(const RenderContext& ctx) {
+  return {ctx.shadeLanes, ctx.options.specular ? 1 : 0};
+}
+
+std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {
+  std::vector<gpu::SpecializationValue> out = tileShading(ctx).specialization(*ctx.device);
+  out.push_back({UL_SPEC_COUNT_LIGHTS, ctx.countLights()});
+  return out;
+}
+
 void TechniqueCuller::create(RenderContext& ctx, CullMode mode, gpu::DescriptorSet& outputs,
                              const gpu::Buffer* visibility) {
   outputs_ = &outputs;
@@ -23,7 +33,8 @@ void TechniqueCuller::createCuller(RenderContext& ctx, CullMode mode, const gpu:
                                  : visibility               ? CullDepthSource::VisibilityBuffer
                                                             : CullDepthSource::Image;
   culler_ = std::make_unique<unilight::LightCuller>(std::make_unique<unilight::LightCuller::Impl>(
-      *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity));
+      *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity,
+      ctx.cullGroup));
   if (source == CullDepthSource::Image) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
   if (outputs_) culler_->impl().bindOutputs(*outputs_);
