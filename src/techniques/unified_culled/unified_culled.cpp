@@ -49,10 +49,10 @@ class UnifiedCulledTechnique final : public LightingTechnique {
     size_t bytes = lists_.size() * sizeof(uint32_t);
     if (!staging_ || staging_.size() < bytes) {
       size_t capacity = std::max<size_t>(bytes * 3 / 2, 4096);
-      if (staging_) ctx.device->waitIdle();
-      staging_ = gpu::Buffer(*ctx.device, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
-                             "per-chunk light lists staging");
-      lists_gpu_ = gpu::Buffer(*ctx.device, capacity, kStorage, gpu::MemoryUse::DeviceLocal, "per-chunk light lists");
+      gpu::growBuffer(*ctx.device, staging_, capacity, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUse::Upload,
+                      "per-chunk light lists staging");
+      gpu::growBuffer(*ctx.device, lists_gpu_, capacity, kStorage, gpu::MemoryUse::DeviceLocal,
+                      "per-chunk light lists");
       set_.writeBuffer(UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists_gpu_.handle());
     }
     std::memcpy(staging_.mapped(), lists_.data(), bytes);
@@ -88,6 +88,14 @@ class UnifiedCulledTechnique final : public LightingTechnique {
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createUnifiedCulledTechnique() { return std::make_unique<UnifiedCulledTechnique>(); }
+TechniqueInfo describeUnifiedCulled() {
+  return {.name = "unified-culled",
+          .description = "the unified loop over per-object light lists culled on the CPU against each "
+                         "draw's bounds",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<UnifiedCulledTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques
