@@ -18,6 +18,13 @@ GpuPointLight loadLight(uint i) {
 
 bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
 
+// Light i's own position (point_light.h's lightPosition), reading only what it needs.
+vec3 lightPositionOf(uint i) {
+  vec4 sphere = lightPositions[i];
+  if (lightParams[i].kind.x != UL_LIGHT_SPOT) return sphere.xyz;
+  return sphere.xyz - lightParams[i].direction.xyz * lightParams[i].cone.w;
+}
+
 // World-space evaluation of a loaded light at P.
 void accumulateLightAt(GpuPointLight l, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                        inout vec3 diffuse, inout vec3 specularSum) {

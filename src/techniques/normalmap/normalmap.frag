@@ -19,9 +19,12 @@ void main() {
   for (uint k = 0u; k < K; ++k) {
     if (k >= draw.lightCount) break;
     GpuPointLight l = loadLight(draw.firstLight + k);
-    // The light's direction (spot, directional) in this fragment's tangent frame.
-    vec3 axis = normalize(vec3(dot(vTangentFrame[0], l.direction.xyz), dot(vTangentFrame[1], l.direction.xyz),
-                               dot(vTangentFrame[2], l.direction.xyz)));
+    // The light's direction in this fragment's tangent frame (spot and directional lights only:
+    // this pass runs once per K lights over the whole scene, so point lights skip the work).
+    vec3 axis = vec3(0.0);
+    if (l.kind.x != UL_LIGHT_POINT)
+      axis = normalize(vec3(dot(vTangentFrame[0], l.direction.xyz), dot(vTangentFrame[1], l.direction.xyz),
+                            dot(vTangentFrame[2], l.direction.xyz)));
     accumulateLight(l, vToPTangent[k], axis, n, V, specularEnabled(), m.params.y, diffuse, specularSum);
   }
   // The first pass also carries the ambient term; later passes add only their lights.

@@ -20,8 +20,7 @@ void main() {
   mat3 tangentFromWorld = transpose(mat3(T, B, N));
   for (uint k = 0u; k < K; ++k) {
     uint i = draw.firstLight + k;
-    vToPTangent[k] = k < draw.lightCount ? tangentFromWorld * (inPosition - lightPosition(loadLight(i)))
-                                         : vec3(0.0);
+    vToPTangent[k] = k < draw.lightCount ? tangentFromWorld * (inPosition - lightPositionOf(i)) : vec3(0.0);
   }
   vTangentFrame = vec3[3](T, B, N);
   vViewTangent = tangentFromWorld * (frame.cameraPosition.xyz - inPosition);
