@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -55,6 +56,8 @@ struct DeferredGBuffer {
 struct DeferredLights {
   VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: world xyz, range w
   VkBuffer params = VK_NULL_HANDLE;     // GpuLightParams a light (unilight/glsl/shared_types.h)
+  // Indices of the directional lights (at most 16): no list holds them, every pixel adds them.
+  std::span<const uint32_t> directional;
 };
 
 struct DeferredShading {

@@ -4,6 +4,9 @@
 // the per-pixel lighting, one workgroup per tile with the tile's lights staged in shared memory.
 // On GPUs whose fragment units are a small slice of the chip (the H100's are on 2 of 66 TPCs) this
 // keeps the light loop on every SM.
+#include <array>
+#include <span>
+
 #include "embedded_shaders.h"
 #include "techniques/deferred/deferred_lighting_internal.h"
 #include "techniques/scene_pass.h"
@@ -42,7 +45,10 @@ class DeferredTechnique final : public LightingTechnique {
                      .albedo = albedo_.view()};
     frame.target = ctx.hdr->view();
     frame.lists = culler_.output();
-    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle()};
+    std::array<uint32_t, UL_MAX_DIRECTIONAL_LIGHTS> directional{};
+    for (uint32_t k = 0; k < ctx.frame.counts.y; ++k) directional[k] = ctx.frame.directionalLights[k / 4][k % 4];
+    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle(),
+                    std::span<const uint32_t>(directional.data(), ctx.frame.counts.y)};
     frame.shading = {glm::vec3(ctx.frame.cameraPosition), ctx.frame.shading.x,
                      (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u};
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();

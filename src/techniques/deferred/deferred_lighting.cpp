@@ -80,6 +80,9 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
                         "a LightCuller made with CullDepth::Image at {}x{}",
                         l.tilesX, l.tilesY, l.slices, l.tileSize, options.width, options.height, tilesX_,
                         tilesY_, UL_TILE_SIZE, options.width, options.height));
+  if (f.lights.directional.size() > UL_MAX_DIRECTIONAL_LIGHTS)
+    invalid(fmt::format("lights.directional names {} lights; at most {}", f.lights.directional.size(),
+                        UL_MAX_DIRECTIONAL_LIGHTS));
   if (options.countLights && !f.lightCounts) invalid("lightCounts is VK_NULL_HANDLE but countLights is on");
   if (!options.countLights && f.lightCounts) invalid("lightCounts given but countLights is off");
 }
@@ -110,6 +113,8 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
+  u.counts.y = uint32_t(f.lights.directional.size());
+  for (size_t k = 0; k < f.lights.directional.size(); ++k) u.directionalLights[k / 4][k % 4] = f.lights.directional[k];
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));
 
   if (ownBarriers)  // the G-buffer's writes, the culling, the light upload and last frame's reads first
