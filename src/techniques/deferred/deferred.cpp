@@ -31,7 +31,8 @@ class DeferredTechnique final : public LightingTechnique {
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
                                  {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
     lighting_ = std::make_unique<DeferredLighting::Impl>(
-        device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0});
+        device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0},
+        TechniqueCuller::tileShading(ctx));
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
