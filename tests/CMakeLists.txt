@@ -41,6 +41,7 @@ unilight_add_test(test_gpu_paths test_gpu_paths.cpp)
 unilight_add_test(test_culling_lists test_culling_lists.cpp)
 unilight_add_test(test_library_api test_library_api.cpp)
 unilight_add_test(test_light_culler test_light_culler.cpp)
+unilight_add_test(test_tonemap test_tonemap.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
 target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Golden images (tests/golden/README.md): UNILIGHT_UPDATE_GOLDENS=1 rewrites them (make update-goldens).

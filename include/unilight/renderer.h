@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,7 +21,7 @@ namespace unilight {
 enum class TimingClock { GpuTimestamps, WallClock };
 
 struct PassTiming {
-  std::string name;  // "upload", "cull", "raster", "lighting", "resolve"
+  std::string name;  // "upload", "cull", "raster", "lighting", "exposure" (auto exposure), "resolve"
   double ms = 0.0;
 };
 
@@ -38,13 +40,30 @@ enum class ViewMode {
   LightCount,  // a heat map of lights evaluated per pixel, with a legend
 };
 
+// The tone curve of the display transform (shaders/common/tonemap.h cites each one's source).
+enum class ToneMap {
+  None,        // clamp to [0, 1]: the seed's display transform (the built-in courtyard's default)
+  Aces,        // ACES filmic, Narkowicz's 2015 fit
+  PbrNeutral,  // Khronos PBR Neutral (2024)
+  AgX,         // AgX (Sobotka), as Blender 4 and three.js apply it
+};
+// "none", "aces", "pbr-neutral", "agx"; parseToneMap returns nullopt for any other name.
+const char* toneMapName(ToneMap toneMap);
+std::optional<ToneMap> parseToneMap(std::string_view name);
+// Auto exposure's default key: the log-average luminance maps to this (Reinhard et al. 2002's 0.18).
+inline constexpr float kDefaultExposureKey = 0.18f;
+
 struct RendererOptions {
   Technique technique = Technique::Auto;  // Auto: Engine::resolveAuto, at createRenderer
   uint32_t width = 1280;
   uint32_t height = 720;
   bool specular = false;
   float ambient = 0.0f;
-  float exposure = 1.0f;
+  float exposure = 1.0f;         // multiplier before the tone curve; with autoExposure, on top of it
+  ToneMap toneMap = ToneMap::None;
+  // Each frame, on the GPU: exposure x= exposureKey / log-average luminance of the lit pixels.
+  bool autoExposure = false;
+  float exposureKey = kDefaultExposureKey;
   float lightThreshold = kDefaultLightThreshold;  // cut-off used to derive light ranges
   uint32_t lightsPerPass = 4;    // normalmap: K, lights carried by one pass's interpolators
   ViewMode view = ViewMode::Lit;
@@ -87,7 +106,8 @@ class Renderer {
   // (VK_IMAGE_LAYOUT_GENERAL), with VK_IMAGE_USAGE_TRANSFER_SRC_BIT. renderFrame() waits for its
   // GPU work, so after it returns the image is idle: the caller may copy or blit from it on the
   // same queue, after a barrier from VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT /
-  // VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT (its last write is the resolve pass's compute store), and
+  // VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT (the resolve pass's last write is a copy into it, which
+  // that pass's own closing barrier orders before any later compute work, so the barrier chains), and
   // must leave it in `layout` before the next renderFrame(), whose first barrier orders every
   // earlier command on that queue before its writes (docs/library.md).
   virtual RenderTarget displayImage() const = 0;

@@ -83,6 +83,23 @@ using uint = uint32_t;
 #define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
 #define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
+#define UL_RESOLVE_BINDING_EXPOSURE 3 // buffer ExposureState: the auto-exposure result (read with UL_RESOLVE_AUTO_EXPOSURE)
+#define UL_RESOLVE_BINDING_PARTIALS 4 // buffer vec2[]: per-workgroup sum of log luminance and pixel count
+// The resolve writes packed RGBA8 words to a buffer that a copy moves into the display image:
+// lavapipe's storage-image stores cost ~5x its buffer stores (measured in the commit that made this).
+#define UL_RESOLVE_BINDING_DISPLAY_WORDS 5 // buffer uint[] per pixel: packUnorm4x8 of the display colour
+
+// Tone curves (the resolve's UL_SPEC_TONEMAP), applied to the exposed HDR colour before sRGB encoding.
+#define UL_TONEMAP_NONE 0u          // clamp to [0, 1] (the seed's display transform)
+#define UL_TONEMAP_ACES 1u          // ACES filmic, Narkowicz's 2015 fit
+#define UL_TONEMAP_PBR_NEUTRAL 2u   // Khronos PBR Neutral (2024)
+#define UL_TONEMAP_AGX 3u           // AgX (Sobotka), as Blender 4 / three.js apply it
+
+// Auto exposure: a reduction over the HDR image, then one workgroup that turns it into an exposure.
+#define UL_EXPOSURE_TILE_X 64       // pixels a reduce workgroup covers across (one invocation a column)
+#define UL_EXPOSURE_TILE_Y 16       // pixels each reduce invocation sums down its column
+#define UL_EXPOSURE_FINAL_WORKGROUP 256
+#define UL_EXPOSURE_MIN_LUMINANCE 1.0e-4f // pixels darker than this (the unlit background) are left out
 
 // ---- Light culling ---------------------------------------------------------------------------
 // Two levels: lights are first culled per coarse tile (128 px, whole light set), then per tile
@@ -103,6 +120,11 @@ using uint = uint32_t;
 #define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
 #define UL_SPEC_DEPTH_SOURCE 3      // tile depth: 0 the depth image, 1 the compute raster's buffer
+// The resolve's modes are fixed per renderer: as specialization constants the unused curves
+// compile away (as a run-time switch, lavapipe ran every curve for every pixel).
+#define UL_SPEC_TONEMAP 4           // resolve: UL_TONEMAP_*
+#define UL_SPEC_AUTO_EXPOSURE 5     // resolve: 1 multiplies the exposure by ExposureState.exposure
+#define UL_SPEC_HEATMAP 6           // resolve: 1 draws the light-count heat map instead of the lit image
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -159,9 +181,21 @@ struct TileDepth {
 };
 
 // Push constants of the resolve pass (HDR -> display, or the light-count heat map).
+// The tone curve, auto exposure and heat map are the resolve's specialization constants.
 struct ResolveConstants {
-  uvec4 sizeModeScale;  // x: width, y: height, z: 0 lit / 1 heat map, w: heat-map full-scale count
-  vec4 exposure;        // x: exposure
+  uvec4 sizeModeScale;  // x: width, y: height, z: unused (the view is UL_SPEC_HEATMAP), w: heat-map full-scale count
+  vec4 exposure;        // x: exposure (a multiplier; with auto exposure, applied on top of it), y: auto-exposure key
+  uvec4 exposureGrid;   // x: auto-exposure reduce workgroups (partials to add), y, z, w: unused
+};
+
+// The auto-exposure result, written on the GPU by exposure_final.comp and read by the resolve.
+// Log-average luminance (Reinhard et al. 2002): exp(mean of log L over the pixels above
+// UL_EXPOSURE_MIN_LUMINANCE); exposure = key / that (1 when no pixel is lit).
+struct ExposureState {
+  float logAverage;     // mean of log(L) over the counted pixels
+  float pixels;         // pixels counted
+  float averageLuminance; // exp(logAverage)
+  float exposure;       // key / averageLuminance
 };
 
 // Per-draw push constants (shared by every raster pass).

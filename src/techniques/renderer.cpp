@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include "core/parallel.h"
 #include "embedded_shaders.h"
@@ -110,16 +111,14 @@ void TechniqueRenderer::createTargets() {
   // over one frame; pass boundaries carry the barriers.
   gpu::ImageDesc hdr{w, h, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT};  // read back by captureExposure (tests)
   hdr_ = gpu::createImageInLayout(device_, hdr, VK_IMAGE_LAYOUT_GENERAL, "HDR target");
   gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT};
   depth_ = gpu::createImageInLayout(device_, depth, VK_IMAGE_LAYOUT_GENERAL, "depth buffer");
-  gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
-                         VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-  display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
   VkCommandBuffer cmd = device_.beginOneShot();
@@ -152,18 +151,7 @@ void TechniqueRenderer::createTargets() {
                    materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
 
-  const gpu::DescriptorBinding resolve[] = {
-      {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-      {UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-      {UL_RESOLVE_BINDING_COUNT, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-  };
-  resolveSet_ = gpu::DescriptorSet(device_, resolve);
-  resolveSet_.writeImage(UL_RESOLVE_BINDING_HDR, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  resolveSet_.writeImage(UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, display_.view(),
-                         VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-  resolveSet_.writeBuffer(UL_RESOLVE_BINDING_COUNT, kBuf, lightCount_.handle());
-  VkDescriptorSetLayout layouts[] = {resolveSet_.layout()};
-  resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants));
+  display_ = std::make_unique<DisplayPass>(device_, options_, hdr_, lightCount_);
 }
 
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
@@ -224,17 +212,6 @@ void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
   if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
 }
 
-void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
-  gs::ResolveConstants pc{};
-  pc.sizeModeScale = glm::uvec4(options_.width, options_.height,
-                                options_.view == ViewMode::LightCount ? 1u : 0u,
-                                heatmapFullScale(ctx_.lightCount));
-  pc.exposure = glm::vec4(options_.exposure, 0, 0, 0);
-  gpu::dispatchCompute(cmd, resolvePipeline_, {{0, resolveSet_.set()}},
-                       (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
-                       (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
-}
-
 FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {
   validateCamera(camera);
   if (!std::isfinite(t)) throw Error(ErrorKind::InvalidArgument, "frame time must be finite");
@@ -266,7 +243,8 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     recorder_->beginFrame();
     recordUpload(recorder_->beginPass("upload"));
     technique_->record(ctx_, *recorder_);
-    recordResolve(recorder_->beginPass("resolve"));
+    if (display_->autoExposure()) display_->recordExposure(recorder_->beginPass("exposure"));
+    display_->recordResolve(recorder_->beginPass("resolve"), heatmapFullScale(ctx_.lightCount));
     stats.passes = recorder_->submitAndWait();
     stats.details = recorder_->details();
     if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
@@ -283,7 +261,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
 Image TechniqueRenderer::readback() {
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "readback before any frame was rendered");
   std::vector<uint8_t> pixels =
-      gpu::readImage(device_, display_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 4);
+      gpu::readImage(device_, display_->image().handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 4);
   Image image;
   image.width = options_.width;
   image.height = options_.height;
@@ -293,8 +271,9 @@ Image TechniqueRenderer::readback() {
 }
 
 RenderTarget TechniqueRenderer::displayImage() const {
-  // Written by the resolve pass each frame; lives in GENERAL from creation (createTargets).
-  return {display_.handle(), display_.view(), display_.desc().format, VK_IMAGE_LAYOUT_GENERAL,
+  // Written by the resolve pass each frame; lives in GENERAL from creation (DisplayPass).
+  const gpu::Image& display = display_->image();
+  return {display.handle(), display.view(), display.desc().format, VK_IMAGE_LAYOUT_GENERAL,
           options_.width, options_.height};
 }
 
@@ -317,6 +296,21 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   out.depth.resize(pixels);
   for (size_t i = 0; i < pixels; ++i)  // the visibility buffer's depth bits are the high word
     std::memcpy(&out.depth[i], visibility ? &words[i * 2 + 1] : &words[i], 4);
+  return out;
+}
+
+TechniqueRenderer::ExposureCapture TechniqueRenderer::captureExposure() {
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
+  ExposureCapture out;
+  const size_t pixels = size_t(options_.width) * options_.height;
+  std::vector<uint8_t> bytes =
+      gpu::readImage(device_, hdr_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 8);
+  std::vector<uint16_t> halves(pixels * 4);
+  std::memcpy(halves.data(), bytes.data(), halves.size() * 2);
+  out.hdr.resize(pixels);
+  for (size_t i = 0; i < pixels; ++i)
+    for (int c = 0; c < 4; ++c) out.hdr[i][c] = glm::unpackHalf1x16(halves[i * 4 + c]);
+  if (options_.autoExposure) out.gpu = display_->readExposure();
   return out;
 }
 
@@ -345,8 +339,8 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
       {"lights (device + staging)",
        lights_->positions.size() + lights_->positionsStaging.size() + lights_->params.size() +
            lights_->paramsStaging.size()},
-      {"targets (HDR, depth, display, light counts)",
-       hdr_.bytes() + depth_.bytes() + display_.bytes() + lightCount_.size()},
+      {"targets (HDR, depth, light counts)", hdr_.bytes() + depth_.bytes() + lightCount_.size()},
+      {"display (image, resolve words, auto exposure)", display_->bytes()},
   };
   for (auto& e : technique_->memoryUsage()) out.push_back(e);
   return out;

@@ -7,6 +7,7 @@
 
 #include "gpu/frame_timer.h"
 #include "lights/gpu_lights_internal.h"
+#include "techniques/display_pass.h"
 #include "techniques/technique_culler.h"
 #include "techniques/technique.h"
 #include "techniques/testing.h"
@@ -36,6 +37,13 @@ class TechniqueRenderer : public Renderer {
     std::vector<float> depth;               // reverse-Z depth per pixel, rows top to bottom
   };
   CullingCapture captureCulling();
+  // Tests: the last frame's HDR image (linear rgba, rows top to bottom) and the auto-exposure
+  // result the GPU computed from it (zeros unless autoExposure is on). Waits for the GPU.
+  struct ExposureCapture {
+    std::vector<glm::vec4> hdr;
+    gs::ExposureState gpu{};
+  };
+  ExposureCapture captureExposure();
 
  private:
   void uploadScene();
@@ -44,7 +52,6 @@ class TechniqueRenderer : public Renderer {
   void updateFrameUniforms(const Camera& camera);
   void packLights(const LightSet& lights, double timeSeconds);
   void recordUpload(VkCommandBuffer cmd);
-  void recordResolve(VkCommandBuffer cmd);
 
   gpu::Device& device_;
   const Scene scene_;
@@ -54,15 +61,15 @@ class TechniqueRenderer : public Renderer {
 
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
   std::vector<gpu::Image> textures_;
-  gpu::Sampler materialSampler_, pointSampler_;
+  gpu::Sampler materialSampler_;
   // Lights: positions + ranges (16 bytes) staged and copied every frame; colour and attenuation
   // (32 bytes) copied only when the light set's revision changes (the public GpuLights).
   std::unique_ptr<GpuLights::Impl> lights_;
-  gpu::Image hdr_, depth_, display_;
+  gpu::Image hdr_, depth_;
   gpu::Buffer lightCount_;
-  gpu::DescriptorSet frameSet_, resolveSet_;
+  gpu::DescriptorSet frameSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
-  gpu::Pipeline resolvePipeline_;
+  std::unique_ptr<DisplayPass> display_;  // auto exposure and the resolve; owns the display image
   std::unique_ptr<gpu::FrameRecorder> recorder_;
   bool haveFrame_ = false;
 };

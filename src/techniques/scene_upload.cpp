@@ -68,7 +68,6 @@ void TechniqueRenderer::uploadScene() {
     textures_.push_back(std::move(image));
   }
   materialSampler_ = gpu::Sampler(device_, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT, true);
-  pointSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
   frameUniforms_ = gpu::Buffer(device_, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                gpu::MemoryUse::Upload, "frame uniforms");
 }

@@ -1,0 +1,142 @@
+#include "techniques/display_pass.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "embedded_shaders.h"
+#include "unilight/error.h"
+
+namespace unilight {
+
+const char* toneMapName(ToneMap t) {
+  switch (t) {
+    case ToneMap::None: return "none";
+    case ToneMap::Aces: return "aces";
+    case ToneMap::PbrNeutral: return "pbr-neutral";
+    case ToneMap::AgX: return "agx";
+  }
+  return "?";
+}
+
+std::optional<ToneMap> parseToneMap(std::string_view name) {
+  for (ToneMap t : {ToneMap::None, ToneMap::Aces, ToneMap::PbrNeutral, ToneMap::AgX})
+    if (name == toneMapName(t)) return t;
+  return std::nullopt;
+}
+
+}  // namespace unilight
+
+namespace unilight::techniques {
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+uint32_t toneMapMode(ToneMap t) {
+  switch (t) {
+    case ToneMap::None: return UL_TONEMAP_NONE;
+    case ToneMap::Aces: return UL_TONEMAP_ACES;
+    case ToneMap::PbrNeutral: return UL_TONEMAP_PBR_NEUTRAL;
+    case ToneMap::AgX: return UL_TONEMAP_AGX;
+  }
+  throw Error(ErrorKind::InvalidArgument, fmt::format("tone map id {} is not a tone map", int(t)));
+}
+
+}  // namespace
+
+DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, const gpu::Image& hdr,
+                         const gpu::Buffer& lightCount)
+    : device_(device), options_(options) {
+  if (!(options.exposureKey > 0.0f) || !std::isfinite(options.exposureKey))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("auto-exposure key {} must be > 0 and finite", options.exposureKey));
+  const uint32_t w = options.width, h = options.height;
+  gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
+                         VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+  display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
+  displayWords_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal, "display words");
+  reduceGroupsX_ = (w + UL_EXPOSURE_TILE_X - 1) / UL_EXPOSURE_TILE_X;
+  reduceGroupsY_ = (h + UL_EXPOSURE_TILE_Y - 1) / UL_EXPOSURE_TILE_Y;
+  partials_ = gpu::Buffer(device_, size_t(reduceGroupsX_) * reduceGroupsY_ * 8, kStorage,
+                          gpu::MemoryUse::DeviceLocal, "auto-exposure partial sums");
+  exposureState_ = gpu::Buffer(device_, sizeof(gs::ExposureState), kStorage, gpu::MemoryUse::DeviceLocal,
+                               "auto-exposure result");
+  VkCommandBuffer cmd = device_.beginOneShot();
+  vkCmdFillBuffer(cmd, exposureState_.handle(), 0, VK_WHOLE_SIZE, 0);
+  device_.submitOneShot(cmd);
+  hdrSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+
+  constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  const gpu::DescriptorBinding bindings[] = {
+      {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_COUNT, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_EXPOSURE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_PARTIALS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+  };
+  set_ = gpu::DescriptorSet(device_, bindings);
+  set_.writeImage(UL_RESOLVE_BINDING_HDR, kTex, hdr.view(), hdrSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+  set_.writeBuffer(UL_RESOLVE_BINDING_COUNT, kBuf, lightCount.handle());
+  set_.writeBuffer(UL_RESOLVE_BINDING_EXPOSURE, kBuf, exposureState_.handle());
+  set_.writeBuffer(UL_RESOLVE_BINDING_PARTIALS, kBuf, partials_.handle());
+  set_.writeBuffer(UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, displayWords_.handle());
+  VkDescriptorSetLayout layouts[] = {set_.layout()};
+  resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants),
+                                   {{UL_SPEC_TONEMAP, toneMapMode(options.toneMap)},
+                                    {UL_SPEC_AUTO_EXPOSURE, options.autoExposure ? 1u : 0u},
+                                    {UL_SPEC_HEATMAP, options.view == ViewMode::LightCount ? 1u : 0u}});
+  if (options_.autoExposure) {
+    reducePipeline_ = gpu::Pipeline(device_, shaders::exposure_reduce_comp, layouts, sizeof(gs::ResolveConstants));
+    finalPipeline_ = gpu::Pipeline(device_, shaders::exposure_final_comp, layouts, sizeof(gs::ResolveConstants));
+  }
+}
+
+gs::ResolveConstants DisplayPass::constants(uint32_t heatmapScale) const {
+  gs::ResolveConstants pc{};
+  pc.sizeModeScale = glm::uvec4(options_.width, options_.height, 0u, heatmapScale);
+  pc.exposure = glm::vec4(options_.exposure, options_.exposureKey, 0.0f, 0.0f);
+  pc.exposureGrid = glm::uvec4(reduceGroupsX_ * reduceGroupsY_, 0u, 0u, 0u);
+  return pc;
+}
+
+void DisplayPass::recordExposure(VkCommandBuffer cmd) {
+  const gs::ResolveConstants pc = constants(0);
+  gpu::dispatchCompute(cmd, reducePipeline_, {{0, set_.set()}}, reduceGroupsX_, reduceGroupsY_, 1, &pc, sizeof(pc));
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  gpu::dispatchCompute(cmd, finalPipeline_, {{0, set_.set()}}, 1, 1, 1, &pc, sizeof(pc));
+}
+
+void DisplayPass::recordResolve(VkCommandBuffer cmd, uint32_t heatmapScale) {
+  const gs::ResolveConstants pc = constants(heatmapScale);
+  gpu::dispatchCompute(cmd, resolvePipeline_, {{0, set_.set()}},
+                       (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
+                       (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {options_.width, options_.height, 1};
+  vkCmdCopyBufferToImage(cmd, displayWords_.handle(), display_.handle(), VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+  // The display image's documented contract (Renderer::displayImage) is a barrier from compute:
+  // this one orders the copy before any later compute work, so a caller's barrier chains to it.
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+}
+
+gs::ExposureState DisplayPass::readExposure() {
+  std::vector<uint8_t> bytes = gpu::readBuffer(device_, exposureState_, sizeof(gs::ExposureState));
+  gs::ExposureState s;
+  std::memcpy(&s, bytes.data(), sizeof(s));
+  return s;
+}
+
+uint64_t DisplayPass::bytes() const {
+  return display_.bytes() + displayWords_.size() + partials_.size() + exposureState_.size();
+}
+
+}  // namespace unilight::techniques

@@ -1,0 +1,51 @@
+// The display transform, one component with its own GPU state: auto exposure (a reduction of the
+// HDR image to its log-average luminance, then the exposure, both on the GPU), and the resolve
+// (exposure, tone curve, sRGB; or the light-count heat map) into the display image.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gpu/device.h"
+#include "gpu/pipeline.h"
+#include "gpu/resources.h"
+#include "shared_types.h"
+#include "unilight/renderer.h"
+
+namespace unilight::techniques {
+
+namespace gs = gpu_shared;
+
+class DisplayPass {
+ public:
+  // Checks the display options (InvalidArgument naming the bad one). hdr and lightCount are the
+  // renderer's: the frame's lighting result (GENERAL layout) and the per-pixel light counts.
+  DisplayPass(gpu::Device& device, const RendererOptions& options, const gpu::Image& hdr,
+              const gpu::Buffer& lightCount);
+
+  // The auto-exposure pass ("exposure"), recorded only when options.autoExposure is on.
+  bool autoExposure() const { return options_.autoExposure; }
+  void recordExposure(VkCommandBuffer cmd);
+  // The resolve pass: writes the display image. heatmapScale: the light-count view's full scale.
+  void recordResolve(VkCommandBuffer cmd, uint32_t heatmapScale);
+
+  const gpu::Image& image() const { return display_; }
+  // The last frame's auto-exposure result (waits for the GPU; zeros before any auto-exposed frame).
+  gs::ExposureState readExposure();
+  uint64_t bytes() const;
+
+ private:
+  gs::ResolveConstants constants(uint32_t heatmapScale) const;
+
+  gpu::Device& device_;
+  RendererOptions options_;
+  uint32_t reduceGroupsX_ = 0, reduceGroupsY_ = 0;
+  gpu::Image display_;
+  gpu::Buffer displayWords_, partials_, exposureState_;
+  gpu::Sampler hdrSampler_;
+  gpu::DescriptorSet set_;
+  gpu::Pipeline resolvePipeline_, reducePipeline_, finalPipeline_;
+};
+
+}  // namespace unilight::techniques
