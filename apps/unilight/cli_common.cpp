@@ -118,6 +118,63 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
+ExposureSetting parseExposure(const std::string& option, const std::string& text) {
+  static const std::regex autoForm("auto(?:([+-][0-9.]+)ev)?", std::regex::icase);
+  static const std::regex evForm("([+-]?[0-9.]+)ev", std::regex::icase);
+  const std::string expected = "expected auto, auto+EVev, EVev (e.g. 1.5ev) or a multiplier > 0";
+  std::smatch m;
+  ExposureSetting e;
+  auto ev = [&](const std::string& evText) {
+    float v = 0.0f;
+    if (!floatProblem(evText, &v).empty() || std::fabs(v) > 64.0f)
+      throw badValue(option, text, "the EV must be a number from -64 to 64");
+    return std::exp2(v);
+  };
+  if (std::regex_match(text, m, autoForm)) {
+    e.autoExposure = true;
+    if (m[1].matched) e.multiplier = ev(m[1]);
+  } else if (std::regex_match(text, m, evForm)) {
+    e.multiplier = ev(m[1]);
+  } else {
+    float v = 0.0f;
+    std::string problem = floatProblem(text, &v);
+    if (problem == "expected a number") throw badValue(option, text, expected);
+    if (!problem.empty()) throw badValue(option, text, problem);
+    if (!(v > 0.0f)) throw badValue(option, text, "must be > 0 (or auto, or EVev)");
+    e.multiplier = v;
+  }
+  return e;
+}
+
+ToneMap parseToneMapOption(const std::string& option, const std::string& text) {
+  if (auto t = parseToneMap(text)) return *t;
+  throw badValue(option, text, "expected none, aces, pbr-neutral or agx");
+}
+
+void addDisplayOptions(CLI::App& cmd, DisplayOptions& o) {
+  addTyped(cmd, "--tonemap", o.toneMap, [](const std::string& t) { return parseToneMapOption("--tonemap", t); },
+           "tone curve: none (clamp) | aces (Narkowicz 2015) | pbr-neutral (Khronos 2024) | agx (Sobotka, "
+           "as Blender 4); default: none for the built-in courtyard, pbr-neutral for --scene",
+           "");
+  addTyped(cmd, "--exposure", o.exposure, [](const std::string& t) { return parseExposure("--exposure", t); },
+           "exposure: auto (log-average luminance on the GPU, key 0.18), auto+1ev, 1.5ev, or a multiplier; "
+           "default: 1 for the built-in courtyard, auto for --scene",
+           "");
+}
+
+void applyDisplayOptions(const DisplayOptions& o, bool builtInScene, RendererOptions& ro) {
+  ro.toneMap = o.toneMap ? *o.toneMap : builtInScene ? ToneMap::None : ToneMap::PbrNeutral;
+  ExposureSetting e = o.exposure ? *o.exposure : ExposureSetting{!builtInScene, 1.0f};
+  ro.autoExposure = e.autoExposure;
+  ro.exposure = e.multiplier;
+}
+
+std::string describeDisplay(const RendererOptions& ro) {
+  std::string exposure = ro.autoExposure ? fmt::format("auto (key {:g})", ro.exposureKey) : fmt::format("{:g}", ro.exposure);
+  if (ro.autoExposure && ro.exposure != 1.0f) exposure += fmt::format(" x {:g}", ro.exposure);
+  return fmt::format("tone map {}, exposure {}", toneMapName(ro.toneMap), exposure);
+}
+
 void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
   ProceduralLightOptions& p = o.procedural;
   auto given = [&o](const char* name) {
@@ -190,7 +247,10 @@ LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, f
     ProceduralLightOptions p = o.procedural;
     p.count = count;
     p.radius = radius;
-    LightSet procedural = LightSet::procedural(p, scene.bounds.min, scene.bounds.max);
+    // The built-in courtyard keeps the volume placement its golden images were made with; a
+    // glTF scene gets its lights near its surfaces (README, "Defaults").
+    LightSet procedural = o.scenePath.empty() ? LightSet::procedural(p, scene.bounds.min, scene.bounds.max)
+                                              : placeLightsOnSurfaces(p, scene);
     lights.assign(procedural.lights().begin(), procedural.lights().end());
   }
   lights.insert(lights.end(), scene.lights.lights().begin(), scene.lights.lights().end());
@@ -205,8 +265,15 @@ std::string describeLights(const SceneOptions& o, const Scene& scene, const Ligh
   std::string first = !o.lightsFile.empty()
                           ? fmt::format("{} from {}{}", lights.size() - own, o.lightsFile,
                                         o.procedural.animate ? "" : " (motion off)")
-                          : fmt::format("{} procedural (seed {})", lights.size() - own, o.procedural.seed);
-  return own == 0 ? first : fmt::format("{} + {} from the scene", first, own);
+                          : fmt::format("{} generated (seed {}, {})", lights.size() - own, o.procedural.seed,
+                                        o.scenePath.empty() ? "in the courtyard's volume" : "near the surfaces");
+  return own == 0 ? first : fmt::format("{} + {} from the scene file", first, own);
+}
+
+uint64_t proceduralCount(const SceneOptions& o, const Scene& scene) {
+  const bool countGiven = std::find(o.proceduralOptionsGiven.begin(), o.proceduralOptionsGiven.end(), "--lights") !=
+                          o.proceduralOptionsGiven.end();
+  return scene.lights.empty() || countGiven ? o.procedural.count : 0;
 }
 
 LoadedScene loadScene(const SceneOptions& o) {
@@ -229,9 +296,9 @@ LoadedScene loadScene(const SceneOptions& o) {
     throw Error(ErrorKind::Unsupported, "--scene: this build has no glTF loader");
 #endif
   }
-  s.lights = makeLights(o, s.scene, o.procedural.count, o.procedural.radius);
+  s.lights = makeLights(o, s.scene, proceduralCount(o, s.scene), o.procedural.radius);
   s.lightsDescription = describeLights(o, s.scene, s.lights);
-  s.camera = o.camera ? *o.camera : s.scene.camera ? *s.scene.camera : frameBounds(s.scene.bounds);
+  s.camera = o.camera ? *o.camera : defaultCamera(s.scene);
   return s;
 }
 

@@ -49,6 +49,27 @@ glm::vec3 parseVec3(const std::string& option, const std::string& text);
 Camera parseCamera(const std::string& option, const std::string& text);
 std::vector<std::string> splitList(const std::string& text);
 
+// --exposure: "auto" (the GPU's log-average luminance, key 0.18), "auto+1ev" / "auto-0.5ev"
+// (auto with a compensation), "1.5ev" / "-2ev" (2^EV), or a plain multiplier "2.5" (> 0).
+struct ExposureSetting {
+  bool autoExposure = false;
+  float multiplier = 1.0f;  // 2^EV, or the multiplier given; with auto, the compensation
+};
+ExposureSetting parseExposure(const std::string& option, const std::string& text);
+ToneMap parseToneMapOption(const std::string& option, const std::string& text);
+
+// The display transform of a run: what was given, else the defaults (README): the built-in
+// courtyard keeps the seed's clamp at exposure 1 (its golden images); a glTF scene gets
+// auto exposure and Khronos PBR Neutral, so physically lit scenes neither clip nor go black.
+struct DisplayOptions {
+  std::optional<ToneMap> toneMap;
+  std::optional<ExposureSetting> exposure;
+};
+void addDisplayOptions(CLI::App& cmd, DisplayOptions& o);
+void applyDisplayOptions(const DisplayOptions& o, bool builtInScene, RendererOptions& ro);
+// "tone map pbr-neutral, exposure auto (key 0.18)", for the banner.
+std::string describeDisplay(const RendererOptions& ro);
+
 // Binds a typed option: CLI11 hands the text to parse (which throws Error naming the option).
 template <typename T, typename Parse>
 CLI::Option* addTyped(CLI::App& cmd, const std::string& names, T& target, Parse parse, const std::string& help,
@@ -65,7 +86,7 @@ struct SceneOptions {
   std::string scenePath;                // empty: the built-in courtyard
   std::string lightsFile;               // the lights instead of the procedural ones
   ProceduralLightOptions procedural;    // count, seed, radius, intensity, attenuation, animate
-  std::optional<Camera> camera;         // default: the scene's own, or one framing it
+  std::optional<Camera> camera;         // default: defaultCamera (the scene's own, or one framing it)
   std::string device;
   bool validation = false;
   bool verbose = false;
@@ -89,7 +110,10 @@ LoadedScene loadScene(const SceneOptions& o);
 // The lights of a run: the file's (--lights-file), or the procedural set of `count` lights of
 // `radius` (the rest from o.procedural), and in both cases the scene's own lights after them.
 LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, float radius);
-// "64 procedural (seed 1) + 2 from the scene", "12 from lights.json", ...
+// The procedural lights a run generates: --lights (default 64), except that a scene with lights
+// of its own gets none unless --lights is given.
+uint64_t proceduralCount(const SceneOptions& o, const Scene& scene);
+// "64 generated (seed 1, near the surfaces) + 2 from the scene file", "12 from lights.json", ...
 std::string describeLights(const SceneOptions& o, const Scene& scene, const LightSet& lights);
 
 // The engine for a run. A missing validation layer, driver or device feature is a runtime

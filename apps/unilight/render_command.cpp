@@ -69,8 +69,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
   cmd->add_flag("--specular", o.specular, "add Blinn-Phong specular (off by default, as in the article)");
   addTyped(*cmd, "--ambient", o.ambient, [](const std::string& t) { return parseNonNegative("--ambient", t); },
            "ambient term added to every surface (>= 0)", "0");
-  addTyped(*cmd, "--exposure", o.exposure, [](const std::string& t) { return parsePositive("--exposure", t); },
-           "exposure applied before display encoding (> 0)", "1");
+  addDisplayOptions(*cmd, o.display);
   addTyped(*cmd, "--lights-per-pass", o.lightsPerPass,
            [](const std::string& t) { return uint32_t(parseCount("--lights-per-pass", t, 0xFFFFFFFFu)); },
            "normalmap: K lights per pass (1..8)", "4");
@@ -84,7 +83,6 @@ int runRender(const RenderOptions& o) {
   const uint64_t frames = o.frames;
   ro.specular = o.specular;
   ro.ambient = o.ambient;
-  ro.exposure = o.exposure;
   ro.lightsPerPass = o.lightsPerPass;
   ro.view = o.view;
 
@@ -113,6 +111,8 @@ int runRender(const RenderOptions& o) {
                            loaded.scene.name, loaded.scene.indices.size() / 3, loaded.scene.draws.size(),
                            loaded.lights.size(), ro.width, ro.height, frames);
   std::cout << fmt::format("lights: {}\n", loaded.lightsDescription);
+  applyDisplayOptions(o.display, o.scene.scenePath.empty(), ro);
+  std::cout << fmt::format("display: {}\n", describeDisplay(ro));
 
   std::vector<Image> images;
   std::vector<std::string> labels;

@@ -16,7 +16,7 @@ struct RenderOptions {
   ViewMode view = ViewMode::Lit;
   bool specular = false;
   float ambient = 0.0f;
-  float exposure = 1.0f;
+  DisplayOptions display;  // --tonemap, --exposure (defaults by scene: cli_common.h)
   uint32_t lightsPerPass = 4;
 };
 

@@ -92,4 +92,19 @@ Scene makeCourtyardScene(const BuiltInSceneOptions& options = {});
 // A camera that frames the scene's bounds (used when the scene has none).
 Camera frameBounds(const Aabb& bounds);
 
+// The camera a run uses when none is given (README, "Defaults"): the scene's own if it has one;
+// otherwise a three-quarter view from above that frames the bounds, unless the scene encloses the
+// centre of its bounds (a room with a roof: most rays from the centre meet a surface facing it),
+// in which case the camera is placed inside, short of the wall or roof on that same line.
+Camera defaultCamera(const Scene& scene);
+
+// Procedural lights near a scene's geometry: points sampled on its triangles with probability
+// proportional to area, each lifted off its surface along the face normal (front side, glTF's
+// counter-clockwise winding) by 3% to 10% of the bounds' diagonal, with the colours, intensity,
+// attenuation, range and motion (scaled to that height) of LightSet::procedural. Deterministic for
+// a seed. In a scene that encloses its centre (as defaultCamera tells), points lifted out of the
+// bounds (off the outside of its walls) are drawn again. Throws Error(InvalidArgument) as
+// LightSet::procedural does.
+LightSet placeLightsOnSurfaces(const ProceduralLightOptions& options, const Scene& scene);
+
 }  // namespace unilight

@@ -1,9 +1,13 @@
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "unilight/error.h"
 #include "unilight/scene.h"
+#include "core/random.h"
 
 namespace unilight {
 
@@ -51,6 +55,155 @@ Camera frameBounds(const Aabb& bounds) {
   cam.nearPlane = std::max(dist - radius, dist * 0.001f) * 0.5f;
   cam.farPlane = (dist + radius) * 1.5f;
   return cam;
+}
+
+namespace {
+
+// The nearest hit of the ray origin + t dir (0 < t < maxT) on any triangle, and whether that
+// triangle faces the origin (its counter-clockwise front side); Moller-Trumbore.
+struct RayHit {
+  float t;
+  bool facesOrigin;
+};
+std::optional<RayHit> nearestHit(const Scene& scene, glm::vec3 origin, glm::vec3 dir, float maxT) {
+  std::optional<RayHit> best;
+  for (const DrawChunk& d : scene.draws)
+    for (uint32_t k = d.firstIndex; k + 2 < d.firstIndex + d.indexCount; k += 3) {
+      const glm::vec3 a = scene.vertices[scene.indices[k]].position;
+      const glm::vec3 e1 = scene.vertices[scene.indices[k + 1]].position - a;
+      const glm::vec3 e2 = scene.vertices[scene.indices[k + 2]].position - a;
+      const glm::vec3 p = glm::cross(dir, e2);
+      const float det = glm::dot(e1, p);
+      if (std::fabs(det) < 1e-12f) continue;
+      const float inv = 1.0f / det;
+      const glm::vec3 s = origin - a;
+      const float u = glm::dot(s, p) * inv;
+      if (u < 0.0f || u > 1.0f) continue;
+      const glm::vec3 q = glm::cross(s, e1);
+      const float v = glm::dot(dir, q) * inv;
+      if (v < 0.0f || u + v > 1.0f) continue;
+      const float t = glm::dot(e2, q) * inv;
+      if (t <= 0.0f || t >= maxT || (best && t >= best->t)) continue;
+      best = RayHit{t, glm::dot(glm::cross(e1, e2), dir) < 0.0f};
+    }
+  return best;
+}
+
+// Rays from the centre of the bounds along the 26 directions of a cube's faces, edges and
+// corners: a room with walls, floor and roof faces the centre from nearly all of them (80% or
+// more); an object seen from outside (its centre behind its own back faces) or an open set does not.
+bool enclosesCentre(const Scene& scene) {
+  const glm::vec3 centre = scene.bounds.center();
+  const float reach = 2.0f * std::max(glm::length(scene.bounds.extent()), 1e-3f);
+  int facing = 0, rays = 0;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        ++rays;
+        auto hit = nearestHit(scene, centre, glm::normalize(glm::vec3(x, y, z)), reach);
+        facing += hit && hit->facesOrigin;
+      }
+  return facing * 10 >= rays * 8;
+}
+
+}  // namespace
+
+Camera defaultCamera(const Scene& scene) {
+  if (scene.camera) return *scene.camera;
+  const Aabb& b = scene.bounds;
+  const glm::vec3 centre = b.center();
+  const float radius = std::max(0.5f * glm::length(b.extent()), 1e-3f);
+  Camera cam;
+  cam.fovYDegrees = 60.0f;
+  // Three-quarter view from above: 45 degrees around, about 30 degrees up.
+  const glm::vec3 dir = glm::normalize(glm::vec3(0.7f, 0.57f, 0.7f));
+  const float dist = radius / std::sin(glm::radians(cam.fovYDegrees * 0.5f));
+  cam.target = centre;
+  cam.position = centre + dir * dist;
+  cam.nearPlane = std::max(dist - radius, dist * 0.001f) * 0.5f;
+  cam.farPlane = 0.0f;  // fitted to the bounds
+
+  if (!enclosesCentre(scene)) return cam;
+  // Inside: on the same line, short of the first surface that faces the centre.
+  auto hit = nearestHit(scene, centre, dir, 4.0f * radius);
+  float inside = hit ? hit->t * 0.8f : radius * 0.5f;
+  cam.position = centre + dir * inside;
+  cam.fovYDegrees = 75.0f;  // a wider view, as inside a room
+  cam.nearPlane = std::max(inside * 0.01f, 1e-4f);
+  return cam;
+}
+
+LightSet placeLightsOnSurfaces(const ProceduralLightOptions& o, const Scene& scene) {
+  // Checks the options as LightSet::procedural does (and throws the same errors).
+  LightSet::procedural({.count = 0, .seed = o.seed, .intensity = o.intensity, .radius = o.radius},
+                       scene.bounds.min, scene.bounds.max);
+  if (o.count > kMaxLights)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("--lights {}: at most {} lights are supported", o.count, kMaxLights));
+  std::vector<double> cumulativeArea;  // per triangle, in draw order
+  std::vector<uint32_t> firstIndex;
+  double total = 0.0;
+  for (const DrawChunk& d : scene.draws)
+    for (uint32_t k = d.firstIndex; k + 2 < d.firstIndex + d.indexCount; k += 3) {
+      const glm::vec3 a = scene.vertices[scene.indices[k]].position;
+      const glm::vec3 n = glm::cross(scene.vertices[scene.indices[k + 1]].position - a,
+                                     scene.vertices[scene.indices[k + 2]].position - a);
+      const double area = 0.5 * double(glm::length(n));
+      if (!(area > 0.0)) continue;  // degenerate: no normal to lift along
+      total += area;
+      cumulativeArea.push_back(total);
+      firstIndex.push_back(k);
+    }
+  if (o.count > 0 && cumulativeArea.empty())
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("scene '{}' has no triangle with an area to place lights on", scene.name));
+  core::Random rng(o.seed);
+  const float intensity = o.intensity > 0.0f ? o.intensity : 3.0f / std::sqrt(float(std::max<uint64_t>(o.count, 1)));
+  const float diagonal = glm::length(scene.bounds.extent());
+  // In a scene that encloses its centre (a room), lights lifted off the outside of its walls
+  // would light nothing the camera sees: those are drawn again (a few times at most).
+  const bool enclosed = o.count > 0 && enclosesCentre(scene);
+  std::vector<PointLight> lights;
+  lights.reserve(o.count);
+  for (uint64_t i = 0, tries = 0; i < o.count; ++tries) {
+    const double pick = double(rng.uniform()) * total;
+    size_t tri = std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), pick) - cumulativeArea.begin();
+    tri = std::min(tri, cumulativeArea.size() - 1);
+    const uint32_t k = firstIndex[tri];
+    const glm::vec3 a = scene.vertices[scene.indices[k]].position;
+    const glm::vec3 e1 = scene.vertices[scene.indices[k + 1]].position - a;
+    const glm::vec3 e2 = scene.vertices[scene.indices[k + 2]].position - a;
+    // Uniform on the triangle: the square-root warp of two uniforms.
+    const float r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
+    const glm::vec3 onSurface = a + e1 * (r1 * (1.0f - r2)) + e2 * (r1 * r2);
+    const float height = rng.uniform(0.03f, 0.1f) * diagonal;
+    PointLight l;
+    l.position = onSurface + glm::normalize(glm::cross(e1, e2)) * height;
+    const bool outside = glm::any(glm::lessThan(l.position, scene.bounds.min)) ||
+                         glm::any(glm::greaterThan(l.position, scene.bounds.max));
+    if (enclosed && outside && tries < 16 * o.count) continue;
+    ++i;
+    float hue = rng.uniform();
+    l.color = glm::mix(glm::vec3(1.0f), glm::clamp(glm::vec3(std::fabs(hue * 6.0f - 3.0f) - 1.0f,
+                                                             2.0f - std::fabs(hue * 6.0f - 2.0f),
+                                                             2.0f - std::fabs(hue * 6.0f - 4.0f)),
+                                                   0.0f, 1.0f),
+                       0.65f);
+    l.intensity = intensity;
+    l.attenuation = o.attenuation;
+    l.range = o.radius;
+    if (o.animate) {
+      l.motion.orbitRadius = rng.uniform(0.2f, 0.6f) * height;
+      l.motion.orbitSpeed = rng.uniform(0.3f, 1.2f) * (rng.uniform() < 0.5f ? -1.0f : 1.0f);
+      l.motion.orbitPhase = rng.uniform(0.0f, 6.2831853f);
+      l.motion.bobHeight = rng.uniform(0.0f, 0.3f) * height;
+      l.motion.bobSpeed = rng.uniform(0.5f, 2.0f);
+      l.motion.bobPhase = rng.uniform(0.0f, 6.2831853f);
+    }
+    lights.push_back(l);
+  }
+  return LightSet(std::move(lights));
 }
 
 }  // namespace unilight

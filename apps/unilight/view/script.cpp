@@ -81,7 +81,10 @@ void checkSetting(const std::string& name, const json& v, const std::string& whe
     number(v, at, 0.0, 100.0);
   } else if (name == "exposure") {
     number(v, at, 1e-3, 1e3);
-  } else if (name == "paused" || name == "specular" || name == "vsync" || name == "ui") {
+  } else if (name == "tonemap") {
+    std::string s = text(v, at);
+    if (!parseToneMap(s)) bad(at, fmt::format("'{}': expected none, aces, pbr-neutral or agx", s));
+  } else if (name == "paused" || name == "specular" || name == "vsync" || name == "ui" || name == "auto_exposure") {
     boolean(v, at);
   } else if (name == "view") {
     std::string s = text(v, at);
@@ -90,7 +93,7 @@ void checkSetting(const std::string& name, const json& v, const std::string& whe
     if (text(v, at).empty()) bad(at, "empty");
   } else {
     bad(at, "unknown setting (known: technique, lights, seed, radius, intensity, attenuation, paused, speed, "
-            "view, specular, lights_per_pass, exposure, vsync, ui, open, camera)");
+            "view, specular, lights_per_pass, exposure, auto_exposure, tonemap, vsync, ui, open, camera)");
   }
 }
 

@@ -19,7 +19,7 @@ void addViewCommand(CLI::App& app, ViewOptions& o) {
   cmd->add_option("--view", o.view, "lit | light-count (heat map of lights evaluated per pixel)")->default_str("lit");
   cmd->add_flag("--specular", o.specular, "add Blinn-Phong specular");
   cmd->add_option("--ambient", o.ambientText, "ambient term added to every surface")->default_str("0");
-  cmd->add_option("--exposure", o.exposureText, "exposure applied before display encoding")->default_str("1");
+  addDisplayOptions(*cmd, o.display);
   cmd->add_option("--lights-per-pass", o.lightsPerPass, "normalmap: K lights per pass (1..8)")->default_str("4");
   cmd->add_option("--vsync", o.vsync, "on | off (toggle with V)")->default_str("on");
   cmd->add_flag("--hide-ui", o.hideUi, "start with the UI hidden (toggle with Tab)");
@@ -49,8 +49,11 @@ int runView(const ViewOptions& o) {
     throw Error(ErrorKind::InvalidArgument, fmt::format("--view {}: expected lit or light-count", o.view));
   c.specular = o.specular;
   c.ambient = parseFloat("--ambient", o.ambientText);
-  c.exposure = parseFloat("--exposure", o.exposureText);
-  if (!(c.exposure > 0.0f)) throw Error(ErrorKind::InvalidArgument, fmt::format("--exposure {}: must be > 0", o.exposureText));
+  RendererOptions display;
+  applyDisplayOptions(o.display, o.scene.scenePath.empty(), display);
+  c.exposure = display.exposure;
+  c.autoExposure = display.autoExposure;
+  c.toneMap = display.toneMap;
   if (o.lightsPerPass < 1 || o.lightsPerPass > 8)
     throw Error(ErrorKind::InvalidArgument, fmt::format("--lights-per-pass {}: expected 1 to 8", o.lightsPerPass));
   c.lightsPerPass = o.lightsPerPass;

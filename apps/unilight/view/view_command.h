@@ -15,7 +15,7 @@ struct ViewOptions {
   std::string view = "lit";
   bool specular = false;
   std::string ambientText = "0";
-  std::string exposureText = "1";
+  DisplayOptions display;  // --tonemap, --exposure (render's, with its defaults by scene)
   uint32_t lightsPerPass = 4;
   std::string vsync = "on";
   bool hideUi = false;

@@ -62,6 +62,8 @@ struct RendererSettings {
   bool specular = false;
   float exposure = 1.0f;
   uint32_t lightsPerPass = 4;
+  bool autoExposure = false;
+  ToneMap toneMap = ToneMap::None;
   bool operator==(const RendererSettings&) const = default;
 };
 
@@ -300,7 +302,8 @@ Viewer::Viewer(const ViewerConfig& config)
   imgui_ = std::make_unique<ImGuiLayer>(context_, window_.handle(), *swapchain_, frame_->cmd);
 
   camera_.reset(config.loaded.camera, scene_.bounds);
-  rendererSettings_ = {config.technique, config.view, config.specular, config.exposure, config.lightsPerPass};
+  rendererSettings_ = {config.technique, config.view,         config.specular, config.exposure,
+                       config.lightsPerPass, config.autoExposure, config.toneMap};
   lightSettings_.count = config.scene.procedural.count;
   lightSettings_.seed = config.scene.procedural.seed;
   lightSettings_.radius = config.scene.procedural.radius;
@@ -331,6 +334,8 @@ void Viewer::recreateRenderer() {
   ro.specular = rendererSettings_.specular;
   ro.ambient = config_.ambient;
   ro.exposure = rendererSettings_.exposure;
+  ro.autoExposure = rendererSettings_.autoExposure;
+  ro.toneMap = rendererSettings_.toneMap;
   ro.lightsPerPass = rendererSettings_.lightsPerPass;
   ro.view = rendererSettings_.view;
   frame_->waitForFrame();
@@ -395,6 +400,10 @@ void Viewer::applySetting(const std::string& name, const nlohmann::json& v) {
     speed_ = v.get<float>();
   } else if (name == "exposure") {
     rendererSettings_.exposure = v.get<float>();
+  } else if (name == "auto_exposure") {
+    rendererSettings_.autoExposure = v.get<bool>();
+  } else if (name == "tonemap") {
+    rendererSettings_.toneMap = *parseToneMap(v.get<std::string>());  // checked by the script loader
   } else if (name == "paused") {
     paused_ = v.get<bool>();
   } else if (name == "specular") {
@@ -501,7 +510,9 @@ std::string Viewer::renderArguments() const {
   if (!lightsFromFile_) args += " " + lightArguments(appliedLights_, !sceneOptions_.procedural.animate);
   if (r.view == ViewMode::LightCount) args += " --view light-count";
   if (r.specular) args += " --specular";
-  if (r.exposure != 1.0f) args += fmt::format(" --exposure {}", r.exposure);
+  args += fmt::format(" --tonemap {}", toneMapName(r.toneMap));
+  if (r.autoExposure) args += r.exposure == 1.0f ? " --exposure auto" : fmt::format(" --exposure auto{:+g}ev", std::log2(r.exposure));
+  else args += fmt::format(" --exposure {}", r.exposure);
   if (r.lightsPerPass != 4) args += fmt::format(" --lights-per-pass {}", r.lightsPerPass);
   if (!sceneOptions_.scenePath.empty()) args += " --scene " + sceneOptions_.scenePath;
   return args;
@@ -906,7 +917,14 @@ void Viewer::uiView() {
     exposureEdit_ = rendererSettings_.exposure;
     lightsPerPassEdit_ = int(rendererSettings_.lightsPerPass);
   }
-  ImGui::SliderFloat("exposure", &exposureEdit_, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  // The display transform (README, "Defaults"): the tone curve, auto exposure (the GPU's
+  // log-average luminance, key 0.18) and the exposure multiplier, on top of auto when it is on.
+  int toneMap = int(rendererSettings_.toneMap);
+  ImGui::Combo("tone map", &toneMap, "none (clamp)\0aces (Narkowicz 2015)\0pbr-neutral (Khronos)\0agx (Sobotka)\0");
+  rendererSettings_.toneMap = ToneMap(toneMap);
+  ImGui::Checkbox("auto exposure", &rendererSettings_.autoExposure);
+  ImGui::SliderFloat(rendererSettings_.autoExposure ? "exposure x auto" : "exposure", &exposureEdit_, 0.05f, 20.0f,
+                     "%.2f", ImGuiSliderFlags_Logarithmic);
   if (ImGui::IsItemDeactivatedAfterEdit()) rendererSettings_.exposure = exposureEdit_;
   ImGui::BeginDisabled(appliedRenderer_.technique != Technique::Normalmap && renderer_->technique() != Technique::Normalmap);
   ImGui::SliderInt("normalmap K", &lightsPerPassEdit_, 1, 8);

@@ -25,7 +25,9 @@ struct ViewerConfig {
   ViewMode view = ViewMode::Lit;
   bool specular = false;
   float ambient = 0.0f;
-  float exposure = 1.0f;
+  float exposure = 1.0f;           // multiplier (with autoExposure: on top of it)
+  bool autoExposure = false;
+  ToneMap toneMap = ToneMap::None;
   uint32_t lightsPerPass = 4;
   bool vsync = true;
   bool showUi = true;
