@@ -267,7 +267,8 @@ std::string describeLights(const SceneOptions& o, const Scene& scene, const Ligh
                                         o.procedural.animate ? "" : " (motion off)")
                           : fmt::format("{} generated (seed {}, {})", lights.size() - own, o.procedural.seed,
                                         o.scenePath.empty() ? "in the courtyard's volume" : "near the surfaces");
-  return own == 0 ? first : fmt::format("{} + {} from the scene file", first, own);
+  const std::string sources = own == 0 ? first : fmt::format("{} + {} from the scene file", first, own);
+  return fmt::format("{} ({})", sources, describeLightTypes(lights.lights()));  // the light types' part
 }
 
 uint64_t proceduralCount(const SceneOptions& o, const Scene& scene) {

@@ -113,7 +113,8 @@ LightSet makeLights(const SceneOptions& o, const Scene& scene, uint64_t count, f
 // The procedural lights a run generates: --lights (default 64), except that a scene with lights
 // of its own gets none unless --lights is given.
 uint64_t proceduralCount(const SceneOptions& o, const Scene& scene);
-// "64 generated (seed 1, near the surfaces) + 2 from the scene file", "12 from lights.json", ...
+// "64 generated (seed 1, near the surfaces) + 2 from the scene file (64 point, 2 spot)",
+// "12 from lights.json (12 point)", ...
 std::string describeLights(const SceneOptions& o, const Scene& scene, const LightSet& lights);
 
 // The engine for a run. A missing validation layer, driver or device feature is a runtime
