@@ -14,10 +14,11 @@ install(TARGETS ${UNILIGHT_INSTALLED_TARGETS} EXPORT unilightTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/unilight" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
  FILES_MATCHING PATTERN "*.h")
-# GLSL for the caller's shaders: the culled lights' loop, the point-light equation (GLSL and C++
-# in one header) and the shared struct layouts it reads.
+# GLSL for the caller's shaders: the culled lights' loop, the point-light equation and the surface
+# response it calls (GLSL and C++ in one header each) and the shared struct layouts it reads.
 install(FILES "${PROJECT_SOURCE_DIR}/src/culling/lights.glsl"
-  "${PROJECT_SOURCE_DIR}/shaders/common/point_light.h" "${PROJECT_SOURCE_DIR}/shaders/common/shared_types.h"
+  "${PROJECT_SOURCE_DIR}/shaders/common/point_light.h" "${PROJECT_SOURCE_DIR}/shaders/common/brdf.h"
+  "${PROJECT_SOURCE_DIR}/shaders/common/shared_types.h"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/unilight/glsl)
 install(EXPORT unilightTargets NAMESPACE unilight:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/unilight)
 

@@ -190,6 +190,7 @@ int runBench(BenchOptions o) {
     RendererOptions ro;
     ro.technique = Technique::Deferred;
     std::tie(ro.width, ro.height) = sizes.front();
+    ro.shading = o.scene.shading;
     LightSet all = makeLights(o.scene, loaded.scene, n, o.scene.procedural.radius);
     std::vector<PointLight> unbounded(all.lights().begin(), all.lights().end());
     for (PointLight& l : unbounded) l.range = 1e6f;
@@ -271,6 +272,7 @@ int runBench(BenchOptions o) {
             ro.width = w;
             ro.height = h;
             ro.maxLights = n;
+            ro.shading = o.scene.shading;
             auto r = engine.createRenderer(loaded.scene, ro);
             std::vector<double> frameMs, cpuMs;
             std::map<std::string, std::vector<double>> passMs;

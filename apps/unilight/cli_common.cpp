@@ -152,6 +152,13 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
                         "do not animate the lights (procedural, or the file's motions)");
   addTyped(cmd, "--camera", o.camera, [](const std::string& t) { return parseCamera("--camera", t); },
            "camera as x,y,z:tx,ty,tz:fov (default: the scene's own or one framing it)", "");
+  addTyped(cmd, "--shading", o.shading, [](const std::string& t) {
+             std::optional<Shading> s = shadingFromName(t);
+             if (!s) throw badValue("--shading", t, "expected lambert, blinn-phong, pbr or auto");
+             return *s;
+           },
+           "surface response: lambert | blinn-phong | pbr (auto: pbr for glTF materials, lambert for the built-in "
+           "courtyard; blinn-phong with --specular)", "auto");
   cmd.add_option("--device", o.device, "Vulkan device: index or part of the name (see 'unilight devices')");
   cmd.add_flag("--validation", o.validation, "enable the Khronos validation layer; any message fails the run (exit 3)");
   cmd.add_flag("-v,--verbose", o.verbose, "print memory use and per-pass details");

@@ -66,6 +66,7 @@ struct SceneOptions {
   std::string lightsFile;               // the lights instead of the procedural ones
   ProceduralLightOptions procedural;    // count, seed, radius, intensity, attenuation, animate
   std::optional<Camera> camera;         // default: the scene's own, or one framing it
+  Shading shading = Shading::Auto;      // --shading: pbr for glTF scenes, lambert for the built-in one
   std::string device;
   bool validation = false;
   bool verbose = false;

@@ -83,6 +83,7 @@ int runRender(const RenderOptions& o) {
   ro.height = o.height;
   const uint64_t frames = o.frames;
   ro.specular = o.specular;
+  ro.shading = o.scene.shading;
   ro.ambient = o.ambient;
   ro.exposure = o.exposure;
   ro.lightsPerPass = o.lightsPerPass;
@@ -113,6 +114,7 @@ int runRender(const RenderOptions& o) {
                            loaded.scene.name, loaded.scene.indices.size() / 3, loaded.scene.draws.size(),
                            loaded.lights.size(), ro.width, ro.height, frames);
   std::cout << fmt::format("lights: {}\n", loaded.lightsDescription);
+  std::cout << fmt::format("shading: {}\n", shadingName(resolveShading(ro.shading, loaded.scene, ro.specular)));
 
   std::vector<Image> images;
   std::vector<std::string> labels;

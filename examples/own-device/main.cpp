@@ -503,9 +503,11 @@ int main() try {
         ++covered;
         glm::vec3 diffuse(0.0f), specular(0.0f);
         for (uint32_t i = 0; i < kLights; ++i)
-          cpu::accumulatePointLight(glm::vec3(P) - glm::vec3(positions[i]), glm::vec3(N), glm::vec3(N),
-                                    glm::vec3(params[i].color), params[i].attenuation, positions[i].w, false, 1.0f,
-                                    diffuse, specular);
+          cpu::accumulatePointLight(glm::vec3(P) - glm::vec3(positions[i]),
+                                    cpu::makeSurfaceBrdf(UL_SHADING_LAMBERT, glm::vec3(N), glm::vec3(N),
+                                                         glm::vec3(1.0f), 0.0f, 1.0f, 1.0f),
+                                    glm::vec3(params[i].color), params[i].attenuation, positions[i].w, diffuse,
+                                    specular);
         expected = glm::vec3(albedo) * diffuse;
       }
       const glm::vec3 e = cpu::encodeDisplay(expected, 1.0f), a = cpu::encodeDisplay(glm::vec3(gpu[p]), 1.0f);

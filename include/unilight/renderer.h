@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -38,11 +40,26 @@ enum class ViewMode {
   LightCount,  // a heat map of lights evaluated per pixel, with a legend
 };
 
+// The surface response every technique shades with (shaders/common/brdf.h).
+enum class Shading {
+  Auto,        // Pbr for glTF materials (Scene::physicalMaterials), else Lambert; BlinnPhong with `specular`
+  Lambert,     // the seed's model: albedo x (ambient + sum of E N.L)
+  BlinnPhong,  // the seed's model with its Blinn-Phong specular term
+  Pbr,         // glTF 2.0 metallic-roughness: Lambert diffuse + GGX / Smith / Schlick specular
+};
+// "lambert", "blinn-phong", "pbr" (and "auto").
+std::string_view shadingName(Shading shading);
+std::optional<Shading> shadingFromName(std::string_view name);
+// What Auto means for this scene: BlinnPhong if `specular`, else Pbr for physical materials, else
+// Lambert. Any other value is returned as is.
+Shading resolveShading(Shading shading, const Scene& scene, bool specular);
+
 struct RendererOptions {
   Technique technique = Technique::Auto;  // Auto: Engine::resolveAuto, at createRenderer
   uint32_t width = 1280;
   uint32_t height = 720;
-  bool specular = false;
+  bool specular = false;         // with Shading::Auto: BlinnPhong (the seed's --specular)
+  Shading shading = Shading::Auto;
   float ambient = 0.0f;
   float exposure = 1.0f;
   float lightThreshold = kDefaultLightThreshold;  // cut-off used to derive light ranges
@@ -82,6 +99,8 @@ class Renderer {
   virtual std::vector<std::pair<std::string, uint64_t>> memoryUsage() const = 0;
   // The technique this renderer runs: the resolved one, never Auto.
   virtual Technique technique() const = 0;
+  // The surface response it shades with: the resolved one, never Auto.
+  virtual Shading shading() const = 0;
   // The last frame's display image: RGBA8 UNORM holding sRGB-encoded values (the same pixels as
   // readback(), less the light-count legend, which readback() draws on the host), in `layout`
   // (VK_IMAGE_LAYOUT_GENERAL), with VK_IMAGE_USAGE_TRANSFER_SRC_BIT. renderFrame() waits for its

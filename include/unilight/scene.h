@@ -33,18 +33,35 @@ struct Aabb {
 struct Texture {
   uint32_t width = 0;
   uint32_t height = 0;
-  bool srgb = true;  // base colour: sRGB-encoded; normal maps: linear
+  bool srgb = true;  // base colour, emissive: sRGB-encoded; normal, metallic-roughness, occlusion maps: linear
   std::vector<std::vector<uint8_t>> mips;
 };
 
+// glTF's alphaMode.
+enum class AlphaMode : uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
+
+// A surface's material: glTF 2.0 metallic-roughness (used by Shading::Pbr) and the seed's
+// Blinn-Phong terms (Shading::BlinnPhong). Textures index Scene::textures; texture 0 is white, so
+// a material without a texture takes its factor as is.
 struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1.0f};
-  uint32_t baseColorTexture = 0;  // index into Scene::textures
-  uint32_t normalTexture = 1;     // index into Scene::textures
+  uint32_t baseColorTexture = 0;  // sRGB colour x baseColorFactor; alpha for Mask and Blend
+  uint32_t normalTexture = 1;     // tangent-space normal map
   float normalScale = 1.0f;
-  float shininess = 32.0f;        // Blinn-Phong exponent, used when specular is on
-  float specularStrength = 0.25f;
+  float shininess = 32.0f;        // Blinn-Phong exponent
+  float specularStrength = 0.25f; // Blinn-Phong strength
+  // Built-in scenes' surfaces are dielectric (glTF files give their own factors).
+  float metallicFactor = 0.0f;
+  float roughnessFactor = 0.5f;
+  uint32_t metallicRoughnessTexture = 0;  // linear: roughness in g, metallic in b
+  uint32_t occlusionTexture = 0;          // linear: occlusion in r (scales the ambient term)
+  float occlusionStrength = 1.0f;
+  uint32_t emissiveTexture = 0;           // sRGB colour x emissiveFactor
+  glm::vec3 emissiveFactor{0.0f};         // linear, times KHR_materials_emissive_strength
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;               // Mask: cut out below it
+  bool doubleSided = false;               // lit on both sides (the back face's normal reversed)
 };
 
 // A draw: a range of the index buffer with one material and its world-space bounds. Draws are
@@ -74,6 +91,9 @@ struct Scene {
   Aabb bounds;
   std::optional<Camera> camera;  // the scene's own camera, if it has one
   LightSet lights;               // lights that came with the scene (glTF KHR_lights_punctual)
+  // Materials are glTF metallic-roughness ones meant for physically based shading: Shading::Auto
+  // resolves to Pbr (the glTF loader sets it; built-in scenes keep the seed's Lambert).
+  bool physicalMaterials = false;
 
   // Throws Error(InvalidArgument) if indices, materials or textures reference past their arrays,
   // or a position is not finite.

@@ -16,14 +16,14 @@ GpuPointLight loadLight(uint i) {
   return GpuPointLight(lightPositions[i], p.color, p.attenuation);
 }
 
-bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
+// The frame's surface response: UL_SHADING_LAMBERT, _BLINN_PHONG or _PBR (brdf.h).
+uint shadingModel() { return frame.flags.y; }
 
-// World-space evaluation of light i at P (the unified loop body).
-void accumulateLightWorld(uint i, vec3 P, vec3 N, vec3 V, float shininess,
-                          inout vec3 diffuse, inout vec3 specularSum) {
+// World-space evaluation of light i at P for the surface s (the unified loop body).
+void accumulateLightWorld(uint i, vec3 P, SurfaceBrdf s, inout vec3 diffuse, inout vec3 specularSum) {
   GpuPointLight l = loadLight(i);
-  accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                       l.positionRange.w, specularEnabled(), shininess, diffuse, specularSum);
+  accumulatePointLight(P - l.positionRange.xyz, s, l.color.rgb, l.attenuation, l.positionRange.w, diffuse,
+                       specularSum);
 }
 
 #endif

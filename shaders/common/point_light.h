@@ -5,8 +5,8 @@
 // factors A0, A1, A2 (the article, "Let There Be Light!", 2005):
 //   d = |P - Pl|,  L = (P - Pl) / d,  att = 1 / (A0 + A1 d + A2 d^2),  C = att * max(N . -L, 0) * c
 // Beyond the light's range it adds nothing: every technique applies this same cut-off, which is what
-// lets the culled techniques reproduce the brute-force loop exactly. Blinn-Phong specular is the
-// optional extra the article left to the reader.
+// lets the culled techniques reproduce the brute-force loop exactly. What the surface does with
+// the light (Lambert, Blinn-Phong, glTF PBR) is brdf.h's.
 #ifndef UNILIGHT_POINT_LIGHT_H
 #define UNILIGHT_POINT_LIGHT_H
 
@@ -18,28 +18,19 @@
 #define UL_INOUT(T) inout T
 #endif
 
-// toLightSpaceP: P - Pl, in any orthonormal frame in which N and V are also given (world space for
-// the unified techniques, tangent space for normalmap). Adds the light's terms to diffuse/specular.
-UL_FN void accumulatePointLight(vec3 toP, vec3 N, vec3 V, vec3 lightColor, vec4 attenuation,
-                                float range, bool specular, float shininess,
-                                UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
+#include "brdf.h"
+
+// toP: P - Pl, in any orthonormal frame in which the surface's N and V are also given (world
+// space for the unified techniques, tangent space for normalmap). The light sample (direction to
+// the light, incident radiance) goes to the surface response (brdf.h), which adds to the sums.
+UL_FN void accumulatePointLight(vec3 toP, SurfaceBrdf surface, vec3 lightColor, vec4 attenuation,
+                                float range, UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
   float d = length(toP);
   if (!(d < range) || d <= 0.0f) return;
   vec3 L = toP / d;
-  float nDotL = max(dot(N, -L), 0.0f);
   float att = 1.0f / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
   vec3 radiance = lightColor * att;
-  diffuse += radiance * nDotL;
-  if (specular && nDotL > 0.0f) {
-    vec3 H = normalize(V - L);
-    specularSum += radiance * pow(max(dot(N, H), 0.0f), shininess);
-  }
-}
-
-// Final colour of a lit surface: albedo x (ambient + diffuse) + specular strength x specular.
-UL_FN vec3 composeSurface(vec3 albedo, float ambient, vec3 diffuse, vec3 specularSum,
-                          float specularStrength) {
-  return albedo * (vec3(ambient) + diffuse) + specularSum * specularStrength;
+  accumulateSurfaceResponse(surface, -L, radiance, diffuse, specularSum);
 }
 
 // A tangent-space normal-map texel (unorm rgb) to a unit normal; glTF conventions (+Y is green).

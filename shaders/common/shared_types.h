@@ -43,11 +43,16 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
+#define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
+#define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
 
 // ---- Descriptor set 1: one per material (bound per draw) -------------------------------------
 #define UL_MATERIAL_SET 1
 #define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB
 #define UL_MATERIAL_BINDING_NORMAL 1      // sampler2D, tangent-space normal map
+#define UL_MATERIAL_BINDING_METALLIC_ROUGHNESS 2  // sampler2D, linear: g roughness, b metallic (glTF)
+#define UL_MATERIAL_BINDING_OCCLUSION 3   // sampler2D, linear: r ambient occlusion (glTF)
+#define UL_MATERIAL_BINDING_EMISSIVE 4    // sampler2D, sRGB: emissive colour
 
 // ---- Descriptor set 1 of the visibility technique's shading pass ------------------------------
 #define UL_VIS_SET 1
@@ -107,8 +112,18 @@ using uint = uint32_t;
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
 
-// Frame flags (FrameUniforms.flags.x)
+// Frame flags (FrameUniforms.flags.x); the shading model (brdf.h's UL_SHADING_*) is flags.y
 #define UL_FLAG_SPECULAR 1u
+
+// Shading models (FrameUniforms.flags.y): the surface response of brdf.h
+#define UL_SHADING_LAMBERT 0u
+#define UL_SHADING_BLINN_PHONG 1u
+#define UL_SHADING_PBR 2u
+
+// Material alpha modes (GpuMaterial.modes.x), as glTF's alphaMode
+#define UL_ALPHA_OPAQUE 0u
+#define UL_ALPHA_MASK 1u
+#define UL_ALPHA_BLEND 2u
 
 // A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
 // On the GPU it lives in two arrays, so a frame uploads only what moves (16 bytes a light):
@@ -126,8 +141,11 @@ struct GpuLightParams {
 
 struct GpuMaterial {
   vec4 baseColorFactor; // linear rgba multiplier of the base-colour texture
-  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: unused
-  uvec4 textures;       // x: base-colour texture index, y: normal-map texture index (scene's)
+  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: alpha cut-off
+  uvec4 textures;       // scene texture indices: x base colour, y normal map, z metallic-roughness, w occlusion
+  vec4 pbr;             // x: metallic factor, y: roughness factor, z: occlusion strength, w: unused
+  vec4 emissive;        // rgb: emissive factor x KHR_materials_emissive_strength, a: unused
+  uvec4 modes;          // x: UL_ALPHA_*, y: 1 double-sided, z: emissive texture index, w: unused
 };
 
 // Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
@@ -143,7 +161,7 @@ struct FrameUniforms {
   vec4 shading;         // x: ambient, y, z, w: unused (exposure and the heat-map scale are the resolve's push constants)
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
   uvec4 counts;         // x: light count, y, z, w: unused (the light-list grid is cullGrid's)
-  uvec4 flags;          // x: UL_FLAG_*, y, z, w: unused (the coarse grid is cullCapacity's z, w)
+  uvec4 flags;          // x: UL_FLAG_*, y: shading model (UL_SHADING_*, brdf.h), z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y

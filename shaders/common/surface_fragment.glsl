@@ -1,29 +1,33 @@
 // What every forward per-pixel fragment shader starts with: the material, the normal map's
-// normal taken to world space through the interpolated tangent frame, and the view vector.
+// normal taken to world space through the interpolated tangent frame (flipped on the back face of
+// a double-sided material), the view vector, and the surface response's inputs (brdf.h).
+// A fragment that alphaMode MASK cuts out is discarded here.
 #ifndef UNILIGHT_SURFACE_FRAGMENT_GLSL
 #define UNILIGHT_SURFACE_FRAGMENT_GLSL
 #include "material.glsl"
-
-struct SurfacePoint {
-  vec3 P;
-  vec3 N;
-  vec3 V;
-  vec3 albedo;
-  float shininess;
-  float specularStrength;
-};
+#include "surface_point.glsl"
 
 SurfacePoint surfacePoint() {
   GpuMaterial m = materials[draw.materialIndex];
   SurfacePoint s;
+  vec4 base = sampleBaseColor(m, vUv);
+  if (maskedOut(m, base.a)) discard;
   s.P = vWorldPosition;
   vec3 N = normalize(vNormal);
   vec4 T = vec4(normalize(vTangent.xyz), vTangent.w < 0.0 ? -1.0 : 1.0);
   s.N = tangentToWorld(sampleTangentNormal(m, vUv), N, T);
+  // glTF doubleSided: a back face is lit with the (normal-mapped) normal reversed.
+  if (!gl_FrontFacing && m.modes.y != 0u) s.N = -s.N;
   s.V = normalize(frame.cameraPosition.xyz - s.P);
-  s.albedo = sampleBaseColor(m, vUv).rgb;
+  s.albedo = base.rgb;
+  vec2 mr = sampleMetallicRoughness(m, vUv);
+  s.metallic = mr.x;
+  s.roughness = mr.y;
+  s.occlusion = sampleOcclusion(m, vUv);
+  s.emissive = sampleEmissive(m, vUv);
   s.shininess = m.params.y;
   s.specularStrength = m.params.z;
   return s;
 }
+
 #endif

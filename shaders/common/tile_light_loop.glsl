@@ -6,17 +6,16 @@
 // (it has barriers).
 #ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
 #define UNILIGHT_TILE_LIGHT_LOOP_GLSL
+#include "surface_point.glsl"
 
 shared GpuPointLight sLights[UL_SHADE_BATCH];
 
 // Sums the tile's lights at P into diffuse and specularSum (covered pixels only); returns the
 // list's length, the lights each covered pixel evaluated.
-uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse,
-                          out vec3 specularSum) {
+uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 diffuse, out vec3 specularSum) {
   uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
   uint count = lightListCounts[list];
   uint base = list * frame.cullCapacity.y;
-  bool spec = specularEnabled();
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
@@ -27,8 +26,8 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
         GpuPointLight l = sLights[j];
-        accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                             l.positionRange.w, spec, shininess, diffuse, specularSum);
+        accumulatePointLight(P - l.positionRange.xyz, surface, l.color.rgb, l.attenuation, l.positionRange.w,
+                             diffuse, specularSum);
       }
     }
     barrier();
@@ -39,11 +38,10 @@ uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess,
 // A pixel of a tile lit by its list: the colour to store (black where nothing covers it); records
 // the lights it evaluated for the light-count view. Every pixel of the workgroup calls it, inside
 // the image or not (the barriers above).
-vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, vec3 P, vec3 N, vec3 V, vec3 albedo,
-                    float shininess, float specularStrength) {
+vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, SurfacePoint s) {
   vec3 diffuse, specularSum;
-  uint count = accumulateTileLights(covered, P, N, V, shininess, diffuse, specularSum);
+  uint count = accumulateTileLights(covered, s.P, surfaceBrdf(s), diffuse, specularSum);
   if (inside) recordLightCount(pixel, covered ? count : 0u);
-  return covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);
+  return covered ? shadeSurface(s, frame.shading.x, diffuse, specularSum) : vec3(0.0);
 }
 #endif

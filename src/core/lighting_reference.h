@@ -1,5 +1,6 @@
-// The C++ twin of the shaders' lighting: the same source (shaders/common/point_light.h) compiled
-// as C++ with glm, so tests compare rendered pixels against the very equation the GPU runs.
+// The C++ twin of the shaders' lighting: the same source (shaders/common/point_light.h and the
+// surface response it calls, brdf.h) compiled as C++ with glm, so tests compare rendered pixels
+// against the very equation the GPU runs.
 #pragma once
 
 #include <algorithm>
@@ -19,12 +20,13 @@ using gpu_shared::GpuPointLight;
 inline vec3 shadePoint(vec3 P, vec3 N, vec3 V, vec3 albedo, const LightSet& lights, double t,
                        float threshold, float ambient, bool specular, float shininess,
                        float specularStrength) {
+  const SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, albedo,
+                                              0.0f, 1.0f, shininess);
   vec3 diffuse(0.0f), spec(0.0f);
   for (size_t i = 0; i < lights.size(); ++i) {
     const PointLight& l = lights[i];
-    accumulatePointLight(P - lights.positionAt(i, t), N, V, l.color * l.intensity,
-                         vec4(l.attenuation, 0.0f), effectiveRange(l, threshold), specular,
-                         shininess, diffuse, spec);
+    accumulatePointLight(P - lights.positionAt(i, t), surface, l.color * l.intensity, vec4(l.attenuation, 0.0f),
+                         effectiveRange(l, threshold), diffuse, spec);
   }
   return composeSurface(albedo, ambient, diffuse, spec, specularStrength);
 }

@@ -27,10 +27,22 @@ void Scene::validate() const {
       fail(fmt::format("draw {} index range is out of bounds", i));
     if (d.material >= materials.size()) fail(fmt::format("draw {} material out of range", i));
   }
-  for (size_t i = 0; i < materials.size(); ++i)
-    if (materials[i].baseColorTexture >= textures.size() ||
-        materials[i].normalTexture >= textures.size())
-      fail(fmt::format("material {} references a texture out of range", i));
+  for (size_t i = 0; i < materials.size(); ++i) {
+    const Material& m = materials[i];
+    for (uint32_t t : {m.baseColorTexture, m.normalTexture, m.metallicRoughnessTexture, m.occlusionTexture,
+                       m.emissiveTexture})
+      if (t >= textures.size()) fail(fmt::format("material {} references texture {}, past the {} textures", i, t,
+                                                 textures.size()));
+    const bool finite = std::isfinite(m.metallicFactor) && std::isfinite(m.roughnessFactor) &&
+                        std::isfinite(m.occlusionStrength) && std::isfinite(m.alphaCutoff) &&
+                        std::isfinite(m.emissiveFactor.x) && std::isfinite(m.emissiveFactor.y) &&
+                        std::isfinite(m.emissiveFactor.z);
+    if (!finite || m.metallicFactor < 0.0f || m.metallicFactor > 1.0f || m.roughnessFactor < 0.0f ||
+        m.roughnessFactor > 1.0f || m.occlusionStrength < 0.0f || m.occlusionStrength > 1.0f ||
+        m.emissiveFactor.x < 0.0f || m.emissiveFactor.y < 0.0f || m.emissiveFactor.z < 0.0f)
+      fail(fmt::format("material {} has a factor outside its range (metallic, roughness, occlusion strength in "
+                       "[0, 1], emissive >= 0, all finite)", i));
+  }
   for (size_t i = 0; i < textures.size(); ++i) {
     const Texture& t = textures[i];
     if (t.width == 0 || t.height == 0 || t.mips.empty() ||

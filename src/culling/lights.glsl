@@ -53,17 +53,20 @@ uint ulListOf(uvec2 pixel, float viewDepth) {
 }
 
 // Adds every light of `list` at world position P (normal N, view vector V) to diffuse and
-// specularSum, with unilight's point-light equation (point_light.h).
+// specularSum, with unilight's point-light equation (point_light.h) and the seed's surface
+// response: Lambert, with Blinn-Phong specular when `specular` (brdf.h).
 void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                         inout vec3 diffuse, inout vec3 specularSum) {
   uint base = list * ulCull.cullCapacity.y;
   uint n = ulLightListCounts[list];
+  SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0), 0.0,
+                                        1.0, shininess);
   for (uint k = 0u; k < n; ++k) {
     uint i = ulLightLists[base + k];
     vec4 positionRange = ulLightPositions[i];
     GpuLightParams p = ulLightParams[i];
-    accumulatePointLight(P - positionRange.xyz, N, V, p.color.rgb, p.attenuation, positionRange.w, specular,
-                         shininess, diffuse, specularSum);
+    accumulatePointLight(P - positionRange.xyz, surface, p.color.rgb, p.attenuation, positionRange.w, diffuse,
+                         specularSum);
   }
 }
 

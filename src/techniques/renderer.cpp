@@ -42,6 +42,14 @@ void validateCamera(const Camera& c) {
     fail(fmt::format("far plane {} must be beyond the near plane", c.farPlane));
 }
 
+uint32_t shadingModelOf(Shading shading) {
+  switch (shading) {
+    case Shading::BlinnPhong: return UL_SHADING_BLINN_PHONG;
+    case Shading::Pbr: return UL_SHADING_PBR;
+    default: return UL_SHADING_LAMBERT;
+  }
+}
+
 }  // namespace
 
 TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
@@ -72,7 +80,10 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
                 fmt::format("the light-count view is for culled techniques; '{}' evaluates every "
                             "light everywhere",
                             info->name));
+  if (uint32_t(options.shading) > uint32_t(Shading::Pbr))
+    throw Error(ErrorKind::InvalidArgument, fmt::format("shading id {} is not a shading model", uint32_t(options.shading)));
   scene_.validate();
+  options_.shading = resolveShading(options.shading, scene_, options.specular);
   technique_ = info->create();
   recorder_ = std::make_unique<gpu::FrameRecorder>(device, device.info().gpuTimestamps);
   uploadScene();
@@ -143,13 +154,19 @@ void TechniqueRenderer::createTargets() {
   const gpu::DescriptorBinding material[] = {
       {UL_MATERIAL_BINDING_BASE_COLOR, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
       {UL_MATERIAL_BINDING_NORMAL, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_METALLIC_ROUGHNESS, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_OCCLUSION, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_EMISSIVE, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
   };
   for (const Material& m : scene_.materials) {
     gpu::DescriptorSet& set = materialSets_.emplace_back(device_, material);
-    set.writeImage(UL_MATERIAL_BINDING_BASE_COLOR, kTex, textures_[m.baseColorTexture].view(),
-                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    set.writeImage(UL_MATERIAL_BINDING_NORMAL, kTex, textures_[m.normalTexture].view(),
-                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    const std::pair<uint32_t, uint32_t> textureOf[] = {
+        {UL_MATERIAL_BINDING_BASE_COLOR, m.baseColorTexture}, {UL_MATERIAL_BINDING_NORMAL, m.normalTexture},
+        {UL_MATERIAL_BINDING_METALLIC_ROUGHNESS, m.metallicRoughnessTexture},
+        {UL_MATERIAL_BINDING_OCCLUSION, m.occlusionTexture}, {UL_MATERIAL_BINDING_EMISSIVE, m.emissiveTexture}};
+    for (auto [binding, texture] : textureOf)
+      set.writeImage(binding, kTex, textures_[texture].view(), materialSampler_.handle(),
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
 
   const gpu::DescriptorBinding resolve[] = {
@@ -216,7 +233,7 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
                              float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
   f.counts = glm::uvec4(ctx_.lightCount, 0u, 0u, 0u);  // the list grid is the culler's (cullGrid)
-  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
+  f.flags = glm::uvec4(options_.shading == Shading::BlinnPhong ? UL_FLAG_SPECULAR : 0u, shadingModelOf(options_.shading), 0u, 0u);
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
@@ -353,3 +370,29 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
 }
 
 }  // namespace unilight::techniques
+
+namespace unilight {
+
+std::string_view shadingName(Shading shading) {
+  switch (shading) {
+    case Shading::Auto: return "auto";
+    case Shading::Lambert: return "lambert";
+    case Shading::BlinnPhong: return "blinn-phong";
+    case Shading::Pbr: return "pbr";
+  }
+  return "?";
+}
+
+std::optional<Shading> shadingFromName(std::string_view name) {
+  for (Shading s : {Shading::Auto, Shading::Lambert, Shading::BlinnPhong, Shading::Pbr})
+    if (shadingName(s) == name) return s;
+  return std::nullopt;
+}
+
+Shading resolveShading(Shading shading, const Scene& scene, bool specular) {
+  if (shading != Shading::Auto) return shading;
+  if (specular) return Shading::BlinnPhong;
+  return scene.physicalMaterials ? Shading::Pbr : Shading::Lambert;
+}
+
+}  // namespace unilight

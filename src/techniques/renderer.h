@@ -25,6 +25,7 @@ class TechniqueRenderer : public Renderer {
   LightCountStats lightCountStats() override;
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
   unilight::Technique technique() const override { return options_.technique; }
+  Shading shading() const override { return options_.shading; }
   RenderTarget displayImage() const override;
 
   // Tests and debugging: the last frame's inputs and GPU culling output, read back (waits for

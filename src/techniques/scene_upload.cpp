@@ -21,8 +21,11 @@ void TechniqueRenderer::uploadScene() {
   std::vector<gs::GpuMaterial> materials;
   for (const Material& m : scene_.materials)
     materials.push_back({m.baseColorFactor,
-                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, 0.0f),
-                         glm::uvec4(m.baseColorTexture, m.normalTexture, 0, 0)});
+                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, m.alphaCutoff),
+                         glm::uvec4(m.baseColorTexture, m.normalTexture, m.metallicRoughnessTexture, m.occlusionTexture),
+                         glm::vec4(m.metallicFactor, m.roughnessFactor, m.occlusionStrength, 0.0f),
+                         glm::vec4(m.emissiveFactor, 0.0f),
+                         glm::uvec4(uint32_t(m.alphaMode), m.doubleSided ? 1u : 0u, m.emissiveTexture, 0u)});
   materials_ = gpu::createBufferWithData(device_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
 

@@ -329,6 +329,7 @@ void Viewer::recreateRenderer() {
   ro.width = rendererWidth_;
   ro.height = rendererHeight_;
   ro.specular = rendererSettings_.specular;
+  ro.shading = sceneOptions_.shading;
   ro.ambient = config_.ambient;
   ro.exposure = rendererSettings_.exposure;
   ro.lightsPerPass = rendererSettings_.lightsPerPass;
@@ -501,6 +502,7 @@ std::string Viewer::renderArguments() const {
   if (!lightsFromFile_) args += " " + lightArguments(appliedLights_, !sceneOptions_.procedural.animate);
   if (r.view == ViewMode::LightCount) args += " --view light-count";
   if (r.specular) args += " --specular";
+  if (sceneOptions_.shading != Shading::Auto) args += fmt::format(" --shading {}", shadingName(sceneOptions_.shading));
   if (r.exposure != 1.0f) args += fmt::format(" --exposure {}", r.exposure);
   if (r.lightsPerPass != 4) args += fmt::format(" --lights-per-pass {}", r.lightsPerPass);
   if (!sceneOptions_.scenePath.empty()) args += " --scene " + sceneOptions_.scenePath;

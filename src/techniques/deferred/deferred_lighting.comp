@@ -13,6 +13,8 @@ layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_DEPTH) uniform sampler2D dep
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_POSITION) uniform sampler2D gbufferPosition;
+layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_SURFACE) uniform sampler2D gbufferSurface;
+layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
 
 void main() {
@@ -20,18 +22,24 @@ void main() {
   bool inside = pixel.x < uint(frame.viewport.x) && pixel.y < uint(frame.viewport.y);
   float d = inside ? texelFetch(depthImage, ivec2(pixel), 0).r : 0.0;
   bool covered = d > 0.0;
-  vec3 P = vec3(0.0), N = vec3(0.0, 0.0, 1.0), V = vec3(0.0, 0.0, 1.0), albedo = vec3(0.0);
-  float shininess = 1.0, specularStrength = 0.0;
+  SurfacePoint s = SurfacePoint(vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), vec3(0.0), 0.0, 1.0, 1.0,
+                                vec3(0.0), 1.0, 0.0);
   if (covered) {
-    P = texelFetch(gbufferPosition, ivec2(pixel), 0).xyz;
-    vec4 a = texelFetch(gbufferAlbedo, ivec2(pixel), 0);
-    vec4 n = texelFetch(gbufferNormal, ivec2(pixel), 0);
-    albedo = a.rgb;
-    shininess = a.a;
-    N = normalize(n.xyz);
-    specularStrength = n.w;
-    V = normalize(frame.cameraPosition.xyz - P);
+    ivec2 p = ivec2(pixel);
+    s.P = texelFetch(gbufferPosition, p, 0).xyz;
+    vec4 a = texelFetch(gbufferAlbedo, p, 0);
+    vec4 n = texelFetch(gbufferNormal, p, 0);
+    vec4 m = texelFetch(gbufferSurface, p, 0);
+    s.albedo = a.rgb;
+    s.shininess = a.a;
+    s.N = normalize(n.xyz);
+    s.specularStrength = n.w;
+    s.metallic = m.x;
+    s.roughness = m.y;
+    s.occlusion = m.z;
+    s.emissive = texelFetch(gbufferEmissive, p, 0).rgb;
+    s.V = normalize(frame.cameraPosition.xyz - s.P);
   }
-  vec3 c = shadeTilePixel(inside, covered, pixel, P, N, V, albedo, shininess, specularStrength);
+  vec3 c = shadeTilePixel(inside, covered, pixel, s);
   if (inside) imageStore(hdrOut, ivec2(pixel), vec4(c, 1.0));
 }

@@ -12,17 +12,23 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   GpuMaterial m = materials[draw.materialIndex];
+  vec4 base = sampleBaseColor(m, vUv);
+  if (maskedOut(m, base.a)) discard;
   vec3 n = sampleTangentNormal(m, vUv);   // stays in tangent space: the lights came to it
+  if (!gl_FrontFacing && m.modes.y != 0u) n = -n;  // glTF doubleSided: the back face's normal
   vec3 V = normalize(vViewTangent);
+  vec2 mr = sampleMetallicRoughness(m, vUv);
+  SurfaceBrdf brdf = makeSurfaceBrdf(shadingModel(), n, V, base.rgb, mr.x, mr.y, m.params.y);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   for (uint k = 0u; k < K; ++k) {
     if (k >= draw.lightCount) break;
     GpuPointLight l = loadLight(draw.firstLight + k);
-    accumulatePointLight(vToPTangent[k], n, V, l.color.rgb, l.attenuation, l.positionRange.w,
-                         specularEnabled(), m.params.y, diffuse, specularSum);
+    accumulatePointLight(vToPTangent[k], brdf, l.color.rgb, l.attenuation, l.positionRange.w, diffuse, specularSum);
   }
-  // The first pass also carries the ambient term; later passes add only their lights.
-  float ambient = (draw.drawFlags & 1u) != 0u ? frame.shading.x : 0.0;
-  vec3 albedo = sampleBaseColor(m, vUv).rgb;
-  outColor = vec4(composeSurface(albedo, ambient, diffuse, specularSum, m.params.z), 1.0);
+  // The first pass also carries the ambient and emissive terms; later passes add only their lights.
+  bool first = (draw.drawFlags & 1u) != 0u;
+  float ambient = first ? frame.shading.x : 0.0;
+  vec3 emissive = first ? sampleEmissive(m, vUv) : vec3(0.0);
+  outColor = vec4(composeShaded(shadingModel(), base.rgb, mr.x, sampleOcclusion(m, vUv), emissive, ambient, diffuse,
+                                specularSum, m.params.z), 1.0);
 }

@@ -21,9 +21,9 @@ void main() {
   uint list = listIndexOf(pixel, viewDepth, kCullMode == 1u);
   uint count = lightListCounts[list];
   uint base = list * frame.cullCapacity.y;
+  SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
-  for (uint k = 0u; k < count; ++k)
-    accumulateLightWorld(lightLists[base + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
+  for (uint k = 0u; k < count; ++k) accumulateLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
   recordLightCount(pixel, count);
-  outColor = vec4(composeSurface(s.albedo, frame.shading.x, diffuse, specularSum, s.specularStrength), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
 }

@@ -15,12 +15,13 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   SurfacePoint s = surfacePoint();
+  SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   for (uint k = 0u; k < draw.lightCount; ++k)
-    accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, s.N, s.V, s.shininess, diffuse, specularSum);
+    accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
   if (kCountLights != 0u) {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
     lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
   }
-  outColor = vec4(composeSurface(s.albedo, frame.shading.x, diffuse, specularSum, s.specularStrength), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
 }

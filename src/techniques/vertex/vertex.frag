@@ -9,6 +9,10 @@ layout(location = 2) in vec2 vUv;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  vec3 albedo = sampleBaseColor(materials[draw.materialIndex], vUv).rgb;
-  outColor = vec4(composeSurface(albedo, frame.shading.x, vDiffuse, vSpecular, 1.0), 1.0);
+  GpuMaterial m = materials[draw.materialIndex];
+  vec4 base = sampleBaseColor(m, vUv);
+  if (maskedOut(m, base.a)) discard;
+  float metallic = sampleMetallicRoughness(m, vUv).x;
+  outColor = vec4(composeShaded(shadingModel(), base.rgb, metallic, sampleOcclusion(m, vUv), sampleEmissive(m, vUv),
+                                frame.shading.x, vDiffuse, vSpecular, 1.0), 1.0);
 }

@@ -1,6 +1,8 @@
 #version 460
 // vertex: the classic per-vertex loop. Every light is evaluated at the vertex with the vertex
 // normal; the fragment shader only interpolates. Coarse triangles miss lights near their middle.
+// With pbr the vertex takes its material's factors (no textures: those are per pixel) for the
+// Fresnel and the lobe, and the fragment shader applies the textured colour: an approximation.
 #include "lighting.glsl"
 #include "scene_vertex.glsl"
 
@@ -12,12 +14,12 @@ void main() {
   GpuMaterial m = materials[draw.materialIndex];
   vec3 N = normalize(inNormal);
   vec3 V = normalize(frame.cameraPosition.xyz - inPosition);
+  SurfaceBrdf brdf = makeSurfaceBrdf(shadingModel(), N, V, m.baseColorFactor.rgb, m.pbr.x, m.pbr.y, m.params.y);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   uint count = frame.counts.x;
-  for (uint i = 0u; i < count; ++i)
-    accumulateLightWorld(i, inPosition, N, V, m.params.y, diffuse, specularSum);
+  for (uint i = 0u; i < count; ++i) accumulateLightWorld(i, inPosition, brdf, diffuse, specularSum);
   vDiffuse = diffuse;
-  vSpecular = specularSum * m.params.z;
+  vSpecular = specularSum * (shadingModel() == UL_SHADING_PBR ? 1.0 : m.params.z);
   vUv = inUv;
   gl_Position = clipPosition(frame.clipFromWorld, inPosition);
 }

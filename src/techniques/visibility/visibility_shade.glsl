@@ -10,6 +10,8 @@
 #include "culling.glsl"
 #include "light_lists.glsl"
 #include "tile_light_loop.glsl"
+#define UL_MATERIAL_TEXELS_ONLY  // the scene's textures are this pass's array, not a material set
+#include "material.glsl"
 
 layout(local_size_x = UL_TILE_SIZE, local_size_y = UL_TILE_SIZE) in;
 layout(set = UL_TECHNIQUE_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
@@ -94,6 +96,7 @@ void main() {
   barrier();
 
   vec3 P = vec3(0.0), N = vec3(0.0, 0.0, 1.0), T = vec3(1.0, 0.0, 0.0), V = vec3(0.0, 0.0, 1.0);
+  bool backFace = false;
   float tangentSign = 1.0;
   vec2 uv = vec2(0.0), uvDx = vec2(0.0), uvDy = vec2(0.0);
   uint material = 0u;
@@ -120,6 +123,7 @@ void main() {
     vec2 by0 = bq, by1 = barycentricsAt(quad + vec2(0.0, 1.0), p0, e1, e2);
     uvDx = (uv1 - uv0) * (bx1.x - bx0.x) + (uv2 - uv0) * (bx1.y - bx0.y);
     uvDy = (uv1 - uv0) * (by1.x - by0.x) + (uv2 - uv0) * (by1.y - by0.y);
+    backFace = dot(cross(e1, e2), frame.cameraPosition.xyz - P) < 0.0;  // counter-clockwise is the front
     material = min(triangleMaterials[tri], uint(UL_VIS_MAX_MATERIALS - 1));
     atomicOr(sMaterialMask[material / 32u], 1u << (material % 32u));
     V = normalize(frame.cameraPosition.xyz - P);
@@ -127,8 +131,7 @@ void main() {
   barrier();
 
   // Materials present in the tile, one at a time: the index is the same for the whole workgroup.
-  vec3 albedo = vec3(0.0);
-  float shininess = 1.0, specularStrength = 0.0;
+  SurfacePoint s = SurfacePoint(P, N, V, vec3(0.0), 0.0, 1.0, 1.0, vec3(0.0), 1.0, 0.0);
   for (uint word = 0u; word < UL_VIS_MAX_MATERIALS / 32; ++word) {
     uint bits = sMaterialMask[word];
     while (bits != 0u) {
@@ -136,15 +139,21 @@ void main() {
       bits &= bits - 1u;
       if (covered && material == m) {
         GpuMaterial gm = materials[m];
-        albedo = (sampleSceneTexture(gm.textures.x, uv, uvDx, uvDy) * gm.baseColorFactor).rgb;
+        s.albedo = (sampleSceneTexture(gm.textures.x, uv, uvDx, uvDy) * gm.baseColorFactor).rgb;
         vec3 nt = decodeNormalTexel(sampleSceneTexture(gm.textures.y, uv, uvDx, uvDy).rgb, gm.params.x);
-        N = tangentToWorld(nt, N, vec4(T, tangentSign));
-        shininess = gm.params.y;
-        specularStrength = gm.params.z;
+        s.N = tangentToWorld(nt, N, vec4(T, tangentSign));
+        if (backFace && gm.modes.y != 0u) s.N = -s.N;  // glTF doubleSided
+        vec2 mr = metallicRoughnessOf(gm, sampleSceneTexture(gm.textures.z, uv, uvDx, uvDy));
+        s.metallic = mr.x;
+        s.roughness = mr.y;
+        s.occlusion = occlusionOf(gm, sampleSceneTexture(gm.textures.w, uv, uvDx, uvDy));
+        s.emissive = emissiveOf(gm, sampleSceneTexture(gm.modes.z, uv, uvDx, uvDy));
+        s.shininess = gm.params.y;
+        s.specularStrength = gm.params.z;
       }
     }
   }
 
-  vec3 c = shadeTilePixel(inside, covered, pixel, P, N, V, albedo, shininess, specularStrength);
+  vec3 c = shadeTilePixel(inside, covered, pixel, s);
   if (inside) imageStore(hdrOut, ivec2(pixel), vec4(c, 1.0));
 }
