@@ -40,7 +40,7 @@ struct PbrMaterial {
   dvec3 baseColor{0.8, 0.55, 0.35};
   double metallic = 0.0, roughness = 0.5;
   dvec3 emissive{0.0};
-  double occlusionStrength = 1.0;  // the texture is white: occlusion 1 whatever the strength
+  double occlusion = 1.0;  // what the occlusion map gives (1 + strength (texel - 1))
 };
 
 struct ReferenceLight {
@@ -67,7 +67,7 @@ dvec3 pbrColour(const ReferenceFrame& f, dvec3 P, dvec3 N, dvec3 eye) {
   const double alpha = m.roughness * m.roughness, a2 = alpha * alpha;
   const dvec3 cDiff = m.baseColor * (1.0 - m.metallic);
   const dvec3 f0 = dvec3(0.04) * (1.0 - m.metallic) + m.baseColor * m.metallic;
-  dvec3 colour = m.baseColor * (f.ambient) + m.emissive;  // ambient x base colour x occlusion (1)
+  dvec3 colour = m.baseColor * (f.ambient * m.occlusion) + m.emissive;  // ambient x base colour x occlusion
   const double nDotL = dot3(N, L);
   if (nDotL <= 0.0) return colour;
   const double nDotV = std::max(dot3(N, V), 0.0);
@@ -81,6 +81,8 @@ dvec3 pbrColour(const ReferenceFrame& f, dvec3 P, dvec3 N, dvec3 eye) {
   const dvec3 fSpecular = F * (D * vis);
   return colour + (fDiffuse + fSpecular) * E * nDotL;
 }
+
+double srgbDecode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
 double srgbEncode(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -96,7 +98,6 @@ void applyMaterial(Scene& scene, const PbrMaterial& p) {
   m.metallicFactor = float(p.metallic);
   m.roughnessFactor = float(p.roughness);
   m.emissiveFactor = glm::vec3(p.emissive);
-  m.occlusionStrength = float(p.occlusionStrength);
 }
 
 constexpr uint32_t kSphereSlices = 64, kSphereStacks = 32;
@@ -317,6 +318,53 @@ TEST_P(PbrReferenceTest, Plane) {
 
 TEST_P(PbrReferenceTest, Sphere) {
   expectMatches(sphereScene(), sphereCamera(), materialCases({1.6, 2.8, 2.2}, 14.0), true, 150);
+}
+
+// The material's maps (glTF 2.0 section 3.9): metallic in the metallic-roughness map's blue
+// channel and roughness in its green, each times its factor; occlusion 1 + strength (r - 1) on the
+// ambient term; the emissive map as sRGB colour times emissiveFactor. One texel each, so every
+// pixel reads the same values: the image must be the reference's for those values, and not the
+// one the factors alone would give.
+TEST_P(PbrReferenceTest, MaterialTextures) {
+  Scene scene = core::makeFlatQuadScene(8.0f, 8);
+  auto addTexel = [&](glm::u8vec4 texel, bool srgb) {
+    scene.textures.push_back(core::solidTexture(texel, srgb));
+    return uint32_t(scene.textures.size() - 1);
+  };
+  const glm::u8vec4 orm(0, 77, 204, 255), occlusionTexel(64, 0, 0, 255), emissiveTexel(128, 64, 255, 255);
+  ReferenceFrame f;
+  f.ambient = 0.1;
+  f.light = {{0.3, 1.1, -0.4}, dvec3(1.0, 0.9, 0.75) * 5.0};
+  f.material.metallic = 0.9;  // factors
+  f.material.roughness = 1.0;
+  applyMaterial(scene, f.material);
+  Material& m = scene.materials[0];
+  m.metallicRoughnessTexture = addTexel(orm, false);
+  m.occlusionTexture = addTexel(occlusionTexel, false);
+  m.occlusionStrength = 0.8f;
+  m.emissiveTexture = addTexel(emissiveTexel, true);
+  m.emissiveFactor = glm::vec3(0.1f, 0.2f, 0.05f);
+  ReferenceFrame textured = f;
+  textured.material.metallic = 0.9 * 204.0 / 255.0;
+  textured.material.roughness = 77.0 / 255.0;
+  textured.material.occlusion = 1.0 + 0.8 * (64.0 / 255.0 - 1.0);
+  textured.material.emissive = dvec3(0.1 * srgbDecode(128.0 / 255.0), 0.2 * srgbDecode(64.0 / 255.0), 0.05);
+
+  const Camera camera = planeCamera();
+  const RendererOptions options{.technique = tech(GetParam()), .width = kW, .height = kH, .shading = Shading::Pbr,
+                                .ambient = float(f.ambient)};
+  auto renderer = engine().createRenderer(scene, options);
+  renderer->renderFrame(camera, toLightSet(f.light), 0.0);
+  const Image image = renderer->readback();
+  const Expected expected = expectPlane(textured, camera);
+  const Check check = checkImage(image, expected, kTolerance);
+  std::cout << fmt::format("[ pbr      ] {} textured plane: PSNR {:.1f} dB over {} channels\n", GetParam(), check.psnr(),
+                           check.channels);
+  EXPECT_GE(check.midRange, 150);
+  EXPECT_EQ(check.failures, 0) << check.firstFailures;
+  // The maps matter: the factors alone would be far from this image.
+  const Check untextured = checkImage(image, expectPlane(f, camera), kTolerance);
+  EXPECT_GT(untextured.failures, untextured.channels / 2);
 }
 
 // The hand-written reference against values worked out by hand: a white rough dielectric lit

@@ -61,7 +61,9 @@ struct Material {
   glm::vec3 emissiveFactor{0.0f};         // linear, times KHR_materials_emissive_strength
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;               // Mask: cut out below it
-  bool doubleSided = false;               // lit on both sides (the back face's normal reversed)
+  // Both faces drawn, a back face lit with the normal reversed; false: back faces are culled.
+  // Built-in scenes draw both sides as the seed did; glTF files say (their default is false).
+  bool doubleSided = true;
 };
 
 // A draw: a range of the index buffer with one material and its world-space bounds. Draws are

@@ -42,6 +42,18 @@ void validateCamera(const Camera& c) {
     fail(fmt::format("far plane {} must be beyond the near plane", c.farPlane));
 }
 
+// The scene with its draws in glTF's order of alpha modes: opaque, then MASK, then BLEND, so that
+// what a cut-out or blended surface shows behind it is already drawn (forward techniques).
+Scene inDrawOrder(const Scene& scene) {
+  Scene ordered = scene;
+  auto modeOf = [&](const DrawChunk& d) {
+    return d.material < scene.materials.size() ? uint32_t(scene.materials[d.material].alphaMode) : 0u;
+  };
+  std::stable_sort(ordered.draws.begin(), ordered.draws.end(),
+                   [&](const DrawChunk& a, const DrawChunk& b) { return modeOf(a) < modeOf(b); });
+  return ordered;
+}
+
 uint32_t shadingModelOf(Shading shading) {
   switch (shading) {
     case Shading::BlinnPhong: return UL_SHADING_BLINN_PHONG;
@@ -54,7 +66,7 @@ uint32_t shadingModelOf(Shading shading) {
 
 TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
                                      const RendererOptions& options, const RendererTestingOptions& testing)
-    : device_(device), scene_(scene), options_(options) {
+    : device_(device), scene_(inDrawOrder(scene)), options_(options) {
   const TechniqueInfo* info = findTechnique(options.technique);
   if (!info)
     throw Error(ErrorKind::InvalidArgument,

@@ -1,6 +1,8 @@
 // The raster techniques' shared scene passes (scene_pass.h).
 #include "techniques/scene_pass.h"
 
+#include <algorithm>
+
 namespace unilight::techniques {
 
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
@@ -8,6 +10,11 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
   VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+bool sceneHasAlphaMask(const Scene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& m) { return m.alphaMode == AlphaMode::Mask; });
 }
 
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
@@ -25,6 +32,10 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
     if (d.material != boundMaterial) {
       VkDescriptorSet set = (*ctx.materialSets)[d.material].set();
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, UL_MATERIAL_SET, 1, &set, 0, nullptr);
+      // glTF: a single-sided material's back faces are not drawn; a double-sided one's are lit
+      // with the normal reversed (surface_fragment.glsl).
+      const bool doubleSided = ctx.scene->materials[d.material].doubleSided;
+      vkCmdSetCullMode(cmd, doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
       boundMaterial = d.material;
     }
     gs::DrawConstants pc = base;

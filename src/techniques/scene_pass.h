@@ -12,6 +12,8 @@
 namespace unilight::techniques {
 
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
+// Whether any material is alphaMode MASK (passes that lay down depth only then alpha-test).
+bool sceneHasAlphaMask(const Scene& scene);
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx);
 // Draws every chunk of the scene: its material's set bound and its index in the push constants.
 // perDrawLights, if given, holds each draw's (first light, light count) for the push constants.

@@ -254,6 +254,91 @@ TEST(GltfLoader, MaterialsAndTextures) {
   EXPECT_EQ(scene.materials[1].normalTexture, 1u);
 }
 
+// glTF 2.0 metallic-roughness: factors, the metallic-roughness and occlusion maps as linear data,
+// the emissive map as sRGB colour, KHR_materials_emissive_strength, alphaMode and doubleSided.
+TEST(GltfLoader, PbrMaterialTerms) {
+  TempDir dir;
+  GltfBuilder b = GltfBuilder::triangle();
+  // 2x2 texels whose mip averages tell linear averaging (128) from sRGB averaging (~155).
+  std::vector<uint8_t> rgba = {0, 0, 0, 255, 255, 255, 255, 255, 255, 255, 255, 255, 0, 0, 0, 255};
+  dir.write("orm.png", testing::makePng(2, 2, rgba));
+  b.json["images"] = {{{"uri", "orm.png"}}};
+  b.json["textures"] = {{{"source", 0}}};
+  b.json["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+  b.json["materials"] = {
+      {{"pbrMetallicRoughness", {{"metallicFactor", 0.25}, {"roughnessFactor", 0.75},
+                                 {"metallicRoughnessTexture", {{"index", 0}}}}},
+       {"occlusionTexture", {{"index", 0}, {"strength", 0.5}}},
+       {"emissiveTexture", {{"index", 0}}},
+       {"emissiveFactor", {1.0, 0.5, 0.25}},
+       {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}},
+       {"alphaMode", "MASK"},
+       {"alphaCutoff", 0.3},
+       {"doubleSided", true}},
+      {{"alphaMode", "BLEND"}}};
+  Json second = b.json["meshes"][0]["primitives"][0];
+  b.json["meshes"][0]["primitives"][0]["material"] = 0;
+  second["material"] = 1;
+  b.json["meshes"][0]["primitives"].push_back(second);
+  Scene scene = loadGltfScene(b.writeGltf(dir));
+  EXPECT_TRUE(scene.physicalMaterials);
+  ASSERT_EQ(scene.materials.size(), 2u);
+  const Material& m = scene.materials[0];
+  EXPECT_EQ(m.metallicFactor, 0.25f);
+  EXPECT_EQ(m.roughnessFactor, 0.75f);
+  EXPECT_EQ(m.occlusionStrength, 0.5f);
+  expectNear(m.emissiveFactor, {4.0f, 2.0f, 1.0f});
+  EXPECT_EQ(m.alphaMode, AlphaMode::Mask);
+  EXPECT_EQ(m.alphaCutoff, 0.3f);
+  EXPECT_TRUE(m.doubleSided);
+  // One image used as data (metallic-roughness, occlusion: decoded once) and as colour (emissive).
+  EXPECT_EQ(m.metallicRoughnessTexture, m.occlusionTexture);
+  ASSERT_NE(m.emissiveTexture, m.metallicRoughnessTexture);
+  const Texture& data = scene.textures[m.metallicRoughnessTexture];
+  EXPECT_FALSE(data.srgb);
+  EXPECT_EQ(data.mips.at(1), (std::vector<uint8_t>{128, 128, 128, 255}));  // averaged as linear values
+  const Texture& colour = scene.textures[m.emissiveTexture];
+  EXPECT_TRUE(colour.srgb);
+  EXPECT_GT(colour.mips.at(1)[0], 180);  // averaged in linear light: sRGB(0.5) = 188
+  // glTF's defaults.
+  const Material& d = scene.materials[1];
+  EXPECT_EQ(d.alphaMode, AlphaMode::Blend);
+  EXPECT_EQ(d.alphaCutoff, 0.5f);
+  EXPECT_FALSE(d.doubleSided);
+  EXPECT_EQ(d.metallicFactor, 1.0f);
+  EXPECT_EQ(d.roughnessFactor, 1.0f);
+  expectNear(d.emissiveFactor, {0.0f, 0.0f, 0.0f});
+  EXPECT_EQ(d.metallicRoughnessTexture, 0u);  // white: the factors as they are
+  EXPECT_EQ(d.occlusionTexture, 0u);
+  EXPECT_EQ(d.emissiveTexture, 0u);
+}
+
+TEST(GltfLoader, PbrMaterialTermsOutOfRangeAreRefused) {
+  struct Case {
+    const char* what;
+    Json material;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"metallic 2", {{"pbrMetallicRoughness", {{"metallicFactor", 2.0}}}}, "metallicFactor 2 is not in [0, 1]"},
+      {"roughness -1", {{"pbrMetallicRoughness", {{"roughnessFactor", -1.0}}}}, "roughnessFactor -1 is not in [0, 1]"},
+      {"alpha mode", {{"alphaMode", "GLASS"}}, "alphaMode 'GLASS' is not OPAQUE, MASK or BLEND"},
+      {"alpha cutoff", {{"alphaCutoff", -0.5}}, "alphaCutoff -0.5 must be a finite number >= 0"},
+      {"emissive", {{"emissiveFactor", {2.0, 0.0, 0.0}}}, "emissiveFactor must be 3 numbers in [0, 1]"},
+      {"emissive strength",
+       {{"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", -1.0}}}}}},
+       "emissiveStrength must be a finite number >= 0"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    TempDir dir;
+    GltfBuilder b = GltfBuilder::triangle();
+    b.json["materials"] = {c.material};
+    b.json["meshes"][0]["primitives"][0]["material"] = 0;
+    EXPECT_UNILIGHT_ERROR(loadGltfScene(b.writeGltf(dir)), ErrorKind::InvalidFile, {"material 0: ", c.message});
+  }
+}
+
 TEST(GltfLoader, FirstPerspectiveCamera) {
   TempDir dir;
   GltfBuilder b = GltfBuilder::triangle();

@@ -42,7 +42,7 @@ using namespace loaders;
 namespace fs = std::filesystem;
 
 // Extensions a file may require: the ones this loader implements.
-constexpr const char* kSupportedRequiredExtensions[] = {"KHR_lights_punctual"};
+constexpr const char* kSupportedRequiredExtensions[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
 
 // Warnings are capped so that a file with a million line primitives does not make a million
 // strings.
@@ -665,7 +665,11 @@ Material convertMaterial(const tinygltf::Model& model, int index, TextureCache& 
                          const std::string& fileName, Warnings& warnings) {
   Material material;
   if (index < 0) {
+    // glTF's default material (section 3.9.1): metallic and rough, single-sided.
     material.name = "default";
+    material.metallicFactor = 1.0f;
+    material.roughnessFactor = 1.0f;
+    material.doubleSided = false;
     return material;
   }
   const tinygltf::Material& source = model.materials[size_t(index)];
@@ -690,6 +694,62 @@ Material convertMaterial(const tinygltf::Model& model, int index, TextureCache& 
     if (normal.texCoord != 0)
       warnings.add(fmt::format("{}: normalTexture uses TEXCOORD_{}; TEXCOORD_0 is used", where, normal.texCoord));
   }
+
+  // Metallic-roughness (glTF 2.0 section 3.9.2): factors in [0, 1], roughness in the texture's
+  // green channel and metallic in its blue, both linear.
+  auto unitFactor = [&](double value, const char* name) {
+    if (!std::isfinite(value) || value < 0.0 || value > 1.0)
+      failFile(fileName, fmt::format("{}: {} {} is not in [0, 1]", where, name, value));
+    return float(value);
+  };
+  material.metallicFactor = unitFactor(source.pbrMetallicRoughness.metallicFactor, "metallicFactor");
+  material.roughnessFactor = unitFactor(source.pbrMetallicRoughness.roughnessFactor, "roughnessFactor");
+  auto texCoordWarning = [&](int texCoord, const char* name) {
+    if (texCoord != 0) warnings.add(fmt::format("{}: {} uses TEXCOORD_{}; TEXCOORD_0 is used", where, name, texCoord));
+  };
+  const tinygltf::TextureInfo& metallicRoughness = source.pbrMetallicRoughness.metallicRoughnessTexture;
+  if (metallicRoughness.index >= 0) {
+    material.metallicRoughnessTexture =
+        textures.get(metallicRoughness.index, TextureKind::Linear, where + " metallicRoughnessTexture");
+    texCoordWarning(metallicRoughness.texCoord, "metallicRoughnessTexture");
+  }
+  const tinygltf::OcclusionTextureInfo& occlusion = source.occlusionTexture;
+  if (occlusion.index >= 0) {
+    material.occlusionTexture = textures.get(occlusion.index, TextureKind::Linear, where + " occlusionTexture");
+    material.occlusionStrength = unitFactor(occlusion.strength, "occlusionTexture.strength");
+    texCoordWarning(occlusion.texCoord, "occlusionTexture");
+  }
+  const auto& emissive = source.emissiveFactor;
+  if (emissive.size() != 3 || !allFinite(emissive) ||
+      !std::all_of(emissive.begin(), emissive.end(), [](double e) { return e >= 0.0 && e <= 1.0; }))
+    failFile(fileName, fmt::format("{}: emissiveFactor must be 3 numbers in [0, 1]", where));
+  double emissiveStrength = 1.0;
+  if (auto it = source.extensions.find("KHR_materials_emissive_strength"); it != source.extensions.end()) {
+    const tinygltf::Value& strength = it->second.Get("emissiveStrength");
+    if (strength.Type() != tinygltf::NULL_TYPE) {
+      emissiveStrength = strength.IsNumber() ? strength.GetNumberAsDouble() : -1.0;
+      if (!(emissiveStrength >= 0.0) || !std::isfinite(narrowToFloat(emissiveStrength)))
+        failFile(fileName, fmt::format("{}: KHR_materials_emissive_strength.emissiveStrength must be a finite "
+                                       "number >= 0", where));
+    }
+  }
+  material.emissiveFactor = narrowToFloat(glm::dvec3(emissive[0], emissive[1], emissive[2]) * emissiveStrength);
+  if (!isFinite(material.emissiveFactor))
+    failFile(fileName, fmt::format("{}: emissiveFactor x emissiveStrength overflows single precision", where));
+  const tinygltf::TextureInfo& emissiveTexture = source.emissiveTexture;
+  if (emissiveTexture.index >= 0) {
+    material.emissiveTexture = textures.get(emissiveTexture.index, TextureKind::Color, where + " emissiveTexture");
+    texCoordWarning(emissiveTexture.texCoord, "emissiveTexture");
+  }
+
+  if (source.alphaMode == "OPAQUE" || source.alphaMode.empty()) material.alphaMode = AlphaMode::Opaque;
+  else if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
+  else if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;
+  else failFile(fileName, fmt::format("{}: alphaMode {} is not OPAQUE, MASK or BLEND", where, quoteForMessage(source.alphaMode)));
+  if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0.0)
+    failFile(fileName, fmt::format("{}: alphaCutoff {} must be a finite number >= 0", where, source.alphaCutoff));
+  material.alphaCutoff = float(std::min(source.alphaCutoff, 2.0));  // above 1 every texel is cut out
+  material.doubleSided = source.doubleSided;
   return material;
 }
 
@@ -832,6 +892,7 @@ Scene buildScene(const tinygltf::Model& model, const std::string& fileName, cons
 
   Scene scene;
   scene.name = sceneNameOf(fileName);
+  scene.physicalMaterials = true;
   scene.textures.push_back(solidTexture(255, 255, 255, 255, /*srgb=*/true));    // 0: white
   scene.textures.push_back(solidTexture(128, 128, 255, 255, /*srgb=*/false));   // 1: flat normal
 

@@ -152,11 +152,15 @@ void generateMips(Texture& texture, TextureKind kind) {
         float sum[4] = {0, 0, 0, 0};
         for (const uint8_t* t : texels) {
           for (int c = 0; c < 3; ++c)
-            sum[c] += kind == TextureKind::Color ? decode[t[c]] : t[c] / 255.0f * 2.0f - 1.0f;
+            sum[c] += kind == TextureKind::Color    ? decode[t[c]]
+                      : kind == TextureKind::Linear ? t[c] / 255.0f
+                                                    : t[c] / 255.0f * 2.0f - 1.0f;
           sum[3] += t[3] / 255.0f;
         }
         if (kind == TextureKind::Color) {
           for (int c = 0; c < 3; ++c) out[c] = linearToSrgb8(sum[c] * 0.25f);
+        } else if (kind == TextureKind::Linear) {
+          for (int c = 0; c < 3; ++c) out[c] = unorm8(sum[c] * 0.25f);
         } else {
           float length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
           // Opposite normals cancel: fall back to the unperturbed normal.

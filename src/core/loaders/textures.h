@@ -14,6 +14,7 @@ namespace unilight::loaders {
 enum class TextureKind {
   Color,   // sRGB-encoded colour: mips averaged in linear light
   Normal,  // tangent-space normals, linear: mips averaged as vectors and renormalized
+  Linear,  // linear data (metallic-roughness, occlusion): mips averaged channel by channel
 };
 
 // Bytes of level 0 and every mip of a width x height RGBA8 texture.

@@ -15,7 +15,11 @@ class TiledTechnique final : public LightingTechnique {
     set_ = gpu::DescriptorSet(*ctx.device, TechniqueCuller::outputBindings(VK_SHADER_STAGE_FRAGMENT_BIT));
     ctx.techniqueSet = &set_;
     culler_.create(ctx, CullMode::TilesWithDepth, set_);
-    depthPrepass_ = makeScenePipeline(ctx, shaders::surface_vert, {}, {}, {}, true, VK_COMPARE_OP_GREATER);
+    // Depth only; with alphaMode MASK materials the pre-pass must cut out what shading cuts out.
+    depthPrepass_ = makeScenePipeline(ctx, shaders::surface_vert,
+                                      sceneHasAlphaMask(*ctx.scene) ? std::span<const uint32_t>(shaders::depth_prepass_masked_frag)
+                                                                    : std::span<const uint32_t>(),
+                                      {}, {}, true, VK_COMPARE_OP_GREATER);
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                  {ctx.hdrFormat}, false, VK_COMPARE_OP_GREATER_OR_EQUAL);

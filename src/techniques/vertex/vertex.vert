@@ -14,6 +14,8 @@ void main() {
   GpuMaterial m = materials[draw.materialIndex];
   vec3 N = normalize(inNormal);
   vec3 V = normalize(frame.cameraPosition.xyz - inPosition);
+  // glTF doubleSided: a vertex seen from behind is lit on that side (per vertex, as the rest).
+  if (m.modes.y != 0u && dot(N, V) < 0.0) N = -N;
   SurfaceBrdf brdf = makeSurfaceBrdf(shadingModel(), N, V, m.baseColorFactor.rgb, m.pbr.x, m.pbr.y, m.params.y);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   uint count = frame.counts.x;

@@ -78,7 +78,10 @@ class VisibilityTechnique final : public LightingTechnique {
       rasterizer_.create(ctx);
       set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, rasterizer_.visibility().handle());
     } else {
-      raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
+      // With alphaMode MASK materials the raster needs the texture coordinates for the alpha test.
+      const bool masked = sceneHasAlphaMask(*ctx.scene);
+      raster_ = makeScenePipeline(ctx, masked ? shaders::surface_vert : shaders::visibility_position_vert,
+                                  masked ? shaders::visibility_masked_frag : shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
     }
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);

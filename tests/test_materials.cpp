@@ -1,0 +1,140 @@
+// glTF material modes every technique must honour (docs/gltf-loader.md): alphaMode MASK cuts a
+// surface out where its base colour's alpha is below alphaCutoff, so what lies behind shows
+// through; doubleSided lights a back face with the normal reversed, and a single-sided back face
+// is not drawn at all. (The BRDF itself is test_pbr_reference.cpp's.)
+//
+// Scenes: a white floor (y = 0) and above it, at y = 1, a 4 m red quad facing +y. Lambert shading
+// with ambient only (no light) makes the two tell apart by colour alone: the quad is (a, 0, 0),
+// the floor (a, a, a). Which plane a pixel sees is worked out with the independent camera.
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/mesh_builder.h"
+#include "gpu_test_util.h"
+#include "independent_camera.h"
+
+namespace unilight::test {
+namespace {
+
+constexpr uint32_t kW = 64, kH = 48;
+constexpr float kQuadHalf = 2.0f, kQuadHeight = 1.0f;
+
+// Floor (material 0) and the raised quad (material 1), its u running 0..1 across x in [-2, 2].
+Scene floorAndQuad(const Material& quadMaterial) {
+  Scene scene;
+  scene.name = "floor and quad";
+  core::addDefaultTexturesAndMaterial(scene);
+  scene.materials.push_back(quadMaterial);
+  core::MeshBuilder mb(scene);
+  mb.addQuad(glm::vec3(-4, 0, 4), glm::vec3(8, 0, 0), glm::vec3(0, 0, -8), 2, 2, glm::vec2(1.0f), 0);
+  mb.addQuad(glm::vec3(-kQuadHalf, kQuadHeight, kQuadHalf), glm::vec3(2 * kQuadHalf, 0, 0),
+             glm::vec3(0, 0, -2 * kQuadHalf), 1, 1, glm::vec2(1.0f / (2 * kQuadHalf)), 1);
+  core::finishScene(scene);
+  return scene;
+}
+
+class MaterialModesTest : public GpuTest, public ::testing::WithParamInterface<std::string> {
+ protected:
+  Image render(const Scene& scene, const Camera& camera, const LightSet& lights, float ambient) {
+    const RendererOptions options{.technique = tech(GetParam()), .width = kW, .height = kH,
+                                  .shading = Shading::Lambert, .ambient = ambient};
+    auto renderer = engine().createRenderer(scene, options);
+    renderer->renderFrame(camera, lights, 0.0);
+    return renderer->readback();
+  }
+};
+
+// Left half of the quad's texture opaque, right half transparent (alpha 0): with MASK the right
+// half shows the floor, the left half the quad; with OPAQUE the whole quad shows.
+TEST_P(MaterialModesTest, MaskCutsOut) {
+  Camera camera;
+  camera.position = {0.3f, 5.0f, 3.5f};
+  camera.target = {0.0f, 0.5f, 0.0f};
+  const IndependentCamera cam(camera, kW, kH);
+  for (AlphaMode mode : {AlphaMode::Mask, AlphaMode::Opaque}) {
+    SCOPED_TRACE(mode == AlphaMode::Mask ? "MASK" : "OPAQUE");
+    Material quad;
+    quad.baseColorFactor = {1.0f, 0.0f, 0.0f, 1.0f};
+    quad.normalScale = 0.0f;
+    quad.alphaMode = mode;
+    quad.alphaCutoff = 0.5f;
+    Scene scene = floorAndQuad(quad);
+    Texture halves;
+    halves.width = 2;
+    halves.height = 1;
+    halves.mips = {{255, 255, 255, 255, 255, 255, 255, 0}};
+    scene.materials[1].baseColorTexture = uint32_t(scene.textures.size());
+    scene.textures.push_back(halves);
+    const Image image = render(scene, camera, LightSet(), 0.5f);
+    int quadPixels = 0, floorPixels = 0, wrong = 0;
+    std::string firstWrong;
+    for (uint32_t y = 0; y < kH; ++y)
+      for (uint32_t x = 0; x < kW; ++x) {
+        const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
+        if (!P || std::fabs(P->z) > kQuadHalf - 0.2) continue;
+        const double u = (P->x + kQuadHalf) / (2 * kQuadHalf);
+        const bool cutOut = mode == AlphaMode::Mask && u > 0.6 && u < 0.9;
+        if (!(u > 0.1 && u < 0.4) && !cutOut && !(mode == AlphaMode::Opaque && u > 0.1 && u < 0.9)) continue;
+        const glm::u8vec4 p = pixelAt(image, x, y);
+        const bool showsFloor = p.g > 100, showsQuad = p.r > 100 && p.g < 10;
+        (cutOut ? floorPixels : quadPixels) += 1;
+        if (cutOut ? showsFloor : showsQuad) continue;
+        if (wrong++ < 4) firstWrong += fmt::format("  ({}, {}) u {:.2f}: {} {} {}\n", x, y, u, p.r, p.g, p.b);
+      }
+    EXPECT_GT(quadPixels, 80);
+    if (mode == AlphaMode::Mask) EXPECT_GT(floorPixels, 80);
+    EXPECT_EQ(wrong, 0) << firstWrong;
+  }
+}
+
+// Seen from below with a light below: a double-sided quad is lit on its back face (the normal
+// reversed); a single-sided one is not drawn, so the pixels are the black of nothing.
+TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
+  Camera camera;
+  camera.position = {0.3f, -2.5f, 3.0f};
+  camera.target = {0.0f, 1.0f, 0.0f};
+  const IndependentCamera cam(camera, kW, kH);
+  PointLight light;
+  light.position = {0.2f, -0.5f, 0.4f};
+  light.color = {1.0f, 1.0f, 1.0f};
+  light.intensity = 1.5f;
+  light.range = 100.0f;
+  const LightSet lights(std::vector<PointLight>{light});
+  for (bool doubleSided : {true, false}) {
+    SCOPED_TRACE(doubleSided ? "double-sided" : "single-sided");
+    Material quad;
+    quad.baseColorFactor = {1.0f, 0.0f, 0.0f, 1.0f};
+    quad.normalScale = 0.0f;
+    quad.doubleSided = doubleSided;
+    Scene scene = floorAndQuad(quad);
+    scene.draws.erase(scene.draws.begin());  // the floor would hide the quad from below
+    core::finishScene(scene);
+    const Image image = render(scene, camera, lights, 0.0f);
+    int pixels = 0, wrong = 0;
+    std::string firstWrong;
+    for (uint32_t y = 0; y < kH; ++y)
+      for (uint32_t x = 0; x < kW; ++x) {
+        const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
+        if (!P || std::fabs(P->x) > kQuadHalf - 0.2 || std::fabs(P->z) > kQuadHalf - 0.2) continue;
+        ++pixels;
+        // Lit from below: 1.5 / d (A1) x N.L is at least 0.25 over this quad (red > 120 encoded; the
+        // vertex technique interpolates it across the two triangles, so > 100 is asked).
+        const glm::u8vec4 p = pixelAt(image, x, y);
+        if (doubleSided ? p.r > 100 : p.r == 0) continue;
+        if (wrong++ < 4) firstWrong += fmt::format("  ({}, {}): {} {} {}\n", x, y, p.r, p.g, p.b);
+      }
+    EXPECT_GT(pixels, 200);
+    EXPECT_EQ(wrong, 0) << firstWrong;
+  }
+}
+
+// visibility-compute rasterizes in compute without the material: it draws MASK as opaque and both
+// faces of every triangle (docs/gltf-loader.md), so it is not held to these.
+INSTANTIATE_TEST_SUITE_P(Techniques, MaterialModesTest,
+                         ::testing::Values("unified", "vertex", "normalmap", "tiled", "clustered", "unified-culled",
+                                           "deferred", "visibility"),
+                         [](const auto& info) { return testName(info.param); });
+
+}  // namespace
+}  // namespace unilight::test
