@@ -107,8 +107,10 @@ TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
     quad.baseColorFactor = {1.0f, 0.0f, 0.0f, 1.0f};
     quad.normalScale = 0.0f;
     quad.doubleSided = doubleSided;
+
     Scene scene = floorAndQuad(quad);
     scene.draws.erase(scene.draws.begin());  // the floor would hide the quad from below
+    scene.physicalMaterials = true;          // glTF's meaning of doubleSided (built-in scenes keep the seed's)
     core::finishScene(scene);
     const Image image = render(scene, camera, lights, 0.0f);
     int pixels = 0, wrong = 0;

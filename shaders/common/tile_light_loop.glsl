@@ -18,6 +18,7 @@ uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 di
   uint base = list * frame.cullCapacity.y;
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
+  if (covered) accumulateDirectionalLights(P, surface, diffuse, specularSum);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
@@ -25,9 +26,7 @@ uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 di
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        GpuPointLight l = sLights[j];
-        accumulatePointLight(P - l.positionRange.xyz, surface, l.color.rgb, l.attenuation, l.positionRange.w,
-                             diffuse, specularSum);
+        accumulateLightAt(sLights[j], P, surface, diffuse, specularSum);
       }
     }
     barrier();

@@ -19,13 +19,17 @@ void TechniqueRenderer::uploadScene() {
                                        "indices");
 
   std::vector<gs::GpuMaterial> materials;
-  for (const Material& m : scene_.materials)
+  for (const Material& m : scene_.materials) {
+    // glTF's doubleSided lights a back face with the normal reversed; the built-in scenes (no
+    // physical materials) keep the seed's way, both faces lit with the front's normal.
+    const bool reverseBackFaces = m.doubleSided && scene_.physicalMaterials;
     materials.push_back({m.baseColorFactor,
                          glm::vec4(m.normalScale, m.shininess, m.specularStrength, m.alphaCutoff),
                          glm::uvec4(m.baseColorTexture, m.normalTexture, m.metallicRoughnessTexture, m.occlusionTexture),
                          glm::vec4(m.metallicFactor, m.roughnessFactor, m.occlusionStrength, 0.0f),
                          glm::vec4(m.emissiveFactor, 0.0f),
-                         glm::uvec4(uint32_t(m.alphaMode), m.doubleSided ? 1u : 0u, m.emissiveTexture, 0u)});
+                         glm::uvec4(uint32_t(m.alphaMode), reverseBackFaces ? 1u : 0u, m.emissiveTexture, 0u)});
+  }
   materials_ = gpu::createBufferWithData(device_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
 

@@ -17,6 +17,7 @@ void main() {
   SurfacePoint s = surfacePoint();
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
   for (uint k = 0u; k < draw.lightCount; ++k)
     accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
   if (kCountLights != 0u) {
