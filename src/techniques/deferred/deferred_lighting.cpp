@@ -26,7 +26,8 @@ void invalid(const std::string& what) {
 
 }  // namespace
 
-DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) : device(d), options(o) {
+DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, const techniques::TileShading& shading)
+    : device(d), options(o) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
   if (o.width == 0 || o.height == 0 || o.width > maxDim || o.height > maxDim)
     throw Error(ErrorKind::InvalidArgument, fmt::format("DeferredLighting: size {}x{} is outside 1x1 .. {}x{}",
@@ -63,8 +64,9 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) :
   sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
   VkDescriptorSetLayout layouts[] = {set_.layout()};
   static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
-  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0,
-                            {{UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u}});
+  std::vector<gpu::SpecializationValue> spec = shading.specialization(device);
+  spec.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
+  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
 }
 
 void DeferredLighting::Impl::check(const DeferredFrame& f) const {
@@ -84,6 +86,8 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
                         "a LightCuller made with CullDepth::Image at {}x{}",
                         l.tilesX, l.tilesY, l.slices, l.tileSize, options.width, options.height, tilesX_,
                         tilesY_, UL_TILE_SIZE, options.width, options.height));
+  if (f.lights.directional.size() > UL_MAX_DIRECTIONAL_LIGHTS)
+    invalid(fmt::format("{} directional lights; at most {}", f.lights.directional.size(), UL_MAX_DIRECTIONAL_LIGHTS));
   if (options.countLights && !f.lightCounts) invalid("lightCounts is VK_NULL_HANDLE but countLights is on");
   if (!options.countLights && f.lightCounts) invalid("lightCounts given but countLights is off");
 }
@@ -118,6 +122,8 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, g.surface ? 1u : 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
+  u.counts = glm::uvec4(0u, uint32_t(f.lights.directional.size()), 0u, 0u);
+  for (size_t k = 0; k < f.lights.directional.size(); ++k) u.directionalLights[k / 4][k % 4] = f.lights.directional[k];
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));
 
   if (ownBarriers)  // the G-buffer's writes, the culling, the light upload and last frame's reads first
