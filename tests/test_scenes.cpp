@@ -167,7 +167,9 @@ class NormalTangentFixture : public GpuTest {
     for (size_t i = 0; i < std::size(kLightSides); ++i) {
       const LightSide& side = kLightSides[i];
       const Image img =
-          render(scene, {.technique = tech(technique), .width = kNttW, .height = kNttH}, cam, ntLight(scene, side.dir));
+          // Lambert: the side contrast below is calibrated on the seed's model (the glTF default is pbr).
+          render(scene, {.technique = tech(technique), .width = kNttW, .height = kNttH, .shading = Shading::Lambert},
+                 cam, ntLight(scene, side.dir));
       for (size_t k = 0; k < spheres.size(); ++k) {
         const Sphere& s = spheres[k];
         const SideBrightness b = sideBrightness(img, m, s, side.dir);

@@ -82,6 +82,7 @@ int runRender(const RenderOptions& o) {
   ro.height = o.height;
   const uint64_t frames = o.frames;
   ro.specular = o.specular;
+  ro.shading = o.scene.shading;
   ro.ambient = o.ambient;
   ro.lightsPerPass = o.lightsPerPass;
   ro.view = o.view;
@@ -113,6 +114,7 @@ int runRender(const RenderOptions& o) {
   std::cout << fmt::format("lights: {}\n", loaded.lightsDescription);
   applyDisplayOptions(o.display, o.scene.scenePath.empty(), ro);
   std::cout << fmt::format("display: {}\n", describeDisplay(ro));
+  std::cout << fmt::format("shading: {}\n", shadingName(resolveShading(ro.shading, loaded.scene, ro.specular)));
 
   std::vector<Image> images;
   std::vector<std::string> labels;

@@ -13,8 +13,9 @@
 //                         .shading = {.cameraPosition = eye}});
 //   // ... submit, wait; if culler.finishFrame().recordAgain, record both again ...
 //
-// The colour is the point-light equation of every other technique (unilight/glsl/point_light.h):
-// albedo x (ambient + sum of diffuse) + specular strength x sum of Blinn-Phong specular.
+// The colour is the light equation of every other technique (unilight/glsl/point_light.h) with its
+// surface response (brdf.h): albedo x (ambient + sum of diffuse) + specular strength x sum of
+// Blinn-Phong specular, or with `shading.pbr` the glTF metallic-roughness BRDF.
 // docs/library.md, "DeferredLighting", has the synchronization contract.
 #pragma once
 
@@ -50,6 +51,10 @@ struct DeferredGBuffer {
   // READ_ONLY_OPTIMAL (depth also DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL).
   VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL;
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_GENERAL;
+  // The PBR channels (both or neither; in `layout`): without them a pixel is metallic 0,
+  // roughness 1, occlusion 1 and emits nothing.
+  VkImageView surface = VK_NULL_HANDLE;   // x: metallic, y: roughness, z: occlusion
+  VkImageView emissive = VK_NULL_HANDLE;  // rgb: linear emitted radiance, added after the lights
 };
 
 // The light buffers: GpuLights' or the caller's own, in the same layout (GpuLights' header).
@@ -65,6 +70,9 @@ struct DeferredShading {
   glm::vec3 cameraPosition{0.0f};  // the eye in world space (view vector of the specular term)
   float ambient = 0.0f;            // added to the diffuse sum, times albedo
   bool specular = false;           // Blinn-Phong specular on
+  // glTF 2.0 metallic-roughness (unilight/glsl/brdf.h) instead of Lambert / Blinn-Phong: base
+  // colour in albedo.rgb, metallic and roughness from gbuffer.surface.
+  bool pbr = false;
 };
 
 struct DeferredFrame {

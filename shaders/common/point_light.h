@@ -13,8 +13,8 @@
 // angle between its direction and P - Pl: 1 within the inner cone, 0 beyond the outer one, smooth
 // between. A directional light gives c (glTF: lux) along its direction everywhere.
 // Beyond a light's range it adds nothing: every technique applies this same cut-off, which is what
-// lets the culled techniques reproduce the brute-force loop exactly. Blinn-Phong specular is the
-// optional extra the article left to the reader.
+// lets the culled techniques reproduce the brute-force loop exactly. The surface's response
+// (Lambert, Blinn-Phong, glTF PBR) is brdf.h's accumulateSurfaceResponse.
 #ifndef UNILIGHT_POINT_LIGHT_H
 #define UNILIGHT_POINT_LIGHT_H
 
@@ -26,6 +26,8 @@ using ::unilight::gpu_shared::GpuPointLight;  // include shared_types.h first
 #define UL_FN
 #define UL_INOUT(T) inout T
 #endif
+
+#include "brdf.h"
 
 // What a light gives a surface point: the unit vector from the point towards the light, and the
 // radiance arriving along it (zero beyond the range, outside a spot's cone, or at the light).
@@ -72,25 +74,21 @@ UL_FN LightSample sampleLight(GpuPointLight l, vec3 toP, vec3 axis) {
   return s;
 }
 
-// The surface's response to a light sample: Lambert diffuse, and Blinn-Phong specular when asked.
-UL_FN void accumulateLightSample(LightSample s, vec3 N, vec3 V, bool specular, float shininess,
-                                 UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
-  float nDotL = max(dot(N, s.toLight), 0.0f);
-  diffuse += s.radiance * nDotL;
-  if (specular && nDotL > 0.0f) {
-    vec3 H = normalize(V + s.toLight);
-    specularSum += s.radiance * pow(max(dot(N, H), 0.0f), shininess);
-  }
+// The surface's response to a light sample (brdf.h: Lambert, Blinn-Phong or glTF PBR).
+UL_FN void accumulateLightSample(LightSample s, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,
+                                 UL_INOUT(vec3) specularSum) {
+  accumulateSurfaceResponse(surface, s.toLight, s.radiance, diffuse, specularSum);
 }
 
 // A light's terms at a surface point, added to diffuse and specularSum (toP and axis as sampleLight's).
-UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, vec3 N, vec3 V, bool specular,
-                           float shininess, UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
-  accumulateLightSample(sampleLight(l, toP, axis), N, V, specular, shininess, diffuse, specularSum);
+UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,
+                           UL_INOUT(vec3) specularSum) {
+  accumulateLightSample(sampleLight(l, toP, axis), surface, diffuse, specularSum);
 }
 
-// The seed's point light with the article's attenuation, from its parts (toP = P - Pl): for
-// callers that keep their own light arrays (unilight/glsl/lights.glsl's users, examples/).
+// The seed's point light with the article's attenuation and surface response (Lambert, with
+// Blinn-Phong when `specular`), from its parts (toP = P - Pl): for callers that keep their own
+// light arrays (unilight/glsl/lights.glsl's users, examples/).
 UL_FN void accumulatePointLight(vec3 toP, vec3 N, vec3 V, vec3 lightColor, vec4 attenuation,
                                 float range, bool specular, float shininess,
                                 UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
@@ -101,13 +99,9 @@ UL_FN void accumulatePointLight(vec3 toP, vec3 N, vec3 V, vec3 lightColor, vec4 
   l.direction = vec4(0.0f);
   l.cone = vec4(0.0f);
   l.kind = uvec4(UL_LIGHT_POINT, UL_FALLOFF_ATTENUATION, 0u, 0u);
-  accumulateLight(l, toP, vec3(0.0f), N, V, specular, shininess, diffuse, specularSum);
-}
-
-// Final colour of a lit surface: albedo x (ambient + diffuse) + specular strength x specular.
-UL_FN vec3 composeSurface(vec3 albedo, float ambient, vec3 diffuse, vec3 specularSum,
-                          float specularStrength) {
-  return albedo * (vec3(ambient) + diffuse) + specularSum * specularStrength;
+  SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0f),
+                                        0.0f, 1.0f, shininess);
+  accumulateLight(l, toP, vec3(0.0f), surface, diffuse, specularSum);
 }
 
 // A tangent-space normal-map texel (unorm rgb) to a unit normal; glTF conventions (+Y is green).

@@ -43,6 +43,8 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
+#define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
+#define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -54,6 +56,9 @@ using uint = uint32_t;
 #define UL_MATERIAL_SET 1
 #define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB
 #define UL_MATERIAL_BINDING_NORMAL 1      // sampler2D, tangent-space normal map
+#define UL_MATERIAL_BINDING_METALLIC_ROUGHNESS 2  // sampler2D, linear: g roughness, b metallic (glTF)
+#define UL_MATERIAL_BINDING_OCCLUSION 3   // sampler2D, linear: r ambient occlusion (glTF)
+#define UL_MATERIAL_BINDING_EMISSIVE 4    // sampler2D, sRGB: emissive colour
 
 // ---- Descriptor set 1 of the visibility technique's shading pass ------------------------------
 #define UL_VIS_SET 1
@@ -127,7 +132,7 @@ using uint = uint32_t;
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
 #define UL_SPEC_DEPTH_SOURCE 3      // tile depth: 0 the depth image, 1 the compute raster's buffer
 #define UL_SPEC_SHADE_LANES 4       // tile light loop: 0 lights staged in shared memory, n: n lanes of a subgroup hold them
-#define UL_SPEC_SPECULAR 5          // tile light loop: 0 off, 1 on, 2 the frame's UL_FLAG_SPECULAR
+#define UL_SPEC_SPECULAR 5          // tile light loop's shading model: 0 Lambert, 1 Blinn-Phong, 3 PBR, 2 the frame's flags.y
 #define UL_MAX_SHADE_LANES 16       // tile light loop: the most subgroup lanes one step broadcasts
 #define UL_SPEC_CULL_GROUP 6        // coarse and fine culling: invocations of a workgroup (default UL_COARSE_WORKGROUP, UL_CULL_WORKGROUP)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
@@ -141,6 +146,16 @@ using uint = uint32_t;
 
 // Frame flags (FrameUniforms.flags.x)
 #define UL_FLAG_SPECULAR 1u
+
+// Shading models (FrameUniforms.flags.y): the surface response of brdf.h
+#define UL_SHADING_LAMBERT 0u
+#define UL_SHADING_BLINN_PHONG 1u
+#define UL_SHADING_PBR 2u
+
+// Material alpha modes (GpuMaterial.modes.x), as glTF's alphaMode
+#define UL_ALPHA_OPAQUE 0u
+#define UL_ALPHA_MASK 1u
+#define UL_ALPHA_BLEND 2u
 
 // Light types (GpuLightParams.kind.x) and falloffs (kind.y): unilight::LightType, LightFalloff.
 #define UL_LIGHT_POINT 0u
@@ -178,8 +193,11 @@ struct GpuLightParams {  // GpuPointLight without positionRange; all zero is a s
 
 struct GpuMaterial {
   vec4 baseColorFactor; // linear rgba multiplier of the base-colour texture
-  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: unused
-  uvec4 textures;       // x: base-colour texture index, y: normal-map texture index (scene's)
+  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: alpha cut-off
+  uvec4 textures;       // scene texture indices: x base colour, y normal map, z metallic-roughness, w occlusion
+  vec4 pbr;             // x: metallic factor, y: roughness factor, z: occlusion strength, w: unused
+  vec4 emissive;        // rgb: emissive factor x KHR_materials_emissive_strength, a: unused
+  uvec4 modes;          // x: UL_ALPHA_*, y: 1 reverse a back face's normal (glTF doubleSided), z: emissive texture index, w: unused
 };
 
 // Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
@@ -195,7 +213,7 @@ struct FrameUniforms {
   vec4 shading;         // x: ambient, y, z, w: unused (exposure and the heat-map scale are the resolve's push constants)
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
   uvec4 counts;         // x: light count, y: directional lights (directionalLights), z, w: unused
-  uvec4 flags;          // x: UL_FLAG_*, y, z, w: unused (the coarse grid is cullCapacity's z, w)
+  uvec4 flags;          // x: UL_FLAG_*, y: shading model (UL_SHADING_*, brdf.h), z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y

@@ -10,13 +10,14 @@
 //    register) a load inside a loop is one scalar load per lane and component, so staging cost a
 //    light's components x 8 loads per light and subgroup; lanes cost its components, and a
 //    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
-// Specular is a specialization constant where the technique knows it (kSpecular 0 or 1): llvmpipe
-// runs both sides of every branch, so a specular term switched off by a uniform still cost its
-// pow per evaluation.
+// The shading model is a specialization constant where the technique knows it (kSpecular: 0
+// Lambert, 1 Blinn-Phong, 3 PBR; 2 the frame's flags.y): llvmpipe runs both sides of every branch,
+// so a specular term switched off by a uniform still cost its pow per evaluation.
 // Include after the light-list bindings (lightListCounts, lightLists), lighting.glsl and
 // light_lists.glsl; call from uniform control flow (barriers, subgroup broadcasts).
 #ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
 #define UNILIGHT_TILE_LIGHT_LOOP_GLSL
+#include "surface_point.glsl"
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require
 
@@ -25,11 +26,14 @@ layout(constant_id = UL_SPEC_SPECULAR) const uint kSpecular = 2u;
 
 shared GpuPointLight sLights[UL_SHADE_BATCH];
 
-bool tileSpecular() { return kSpecular == 2u ? specularEnabled() : kSpecular == 1u; }
+// The surface response's model for this pipeline (brdf.h's UL_SHADING_*).
+uint tileShadingModel() {
+  return kSpecular == 2u ? shadingModel() : kSpecular == 3u ? UL_SHADING_PBR
+                                          : kSpecular == 1u ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
+}
 
-void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec3 N, vec3 V, float shininess,
+void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
                                 inout vec3 diffuse, inout vec3 specularSum) {
-  bool spec = tileSpecular();
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
@@ -37,7 +41,7 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        accumulateLightAt(sLights[j], P, N, V, spec, shininess, diffuse, specularSum);
+        accumulateLightAt(sLights[j], P, surface, diffuse, specularSum);
       }
     }
     barrier();
@@ -51,12 +55,11 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, vec
     GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j), \
                                     subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j), \
                                     subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));  \
-    accumulateLightAt(l, P, N, V, spec, shininess, diffuse, specularSum);                              \
+    accumulateLightAt(l, P, surface, diffuse, specularSum);                                            \
   }
 
-void accumulateTileLightsLanes(uint count, uint base, vec3 P, vec3 N, vec3 V, float shininess,
-                               inout vec3 diffuse, inout vec3 specularSum) {
-  bool spec = tileSpecular();
+void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surface, inout vec3 diffuse,
+                               inout vec3 specularSum) {
   uint lanes = min(kShadeLanes, gl_SubgroupSize);
   for (uint first = 0u; first < count; first += lanes) {
     // Lanes past the list's end load its last light, which no statement below reads.
@@ -73,28 +76,30 @@ void accumulateTileLightsLanes(uint count, uint base, vec3 P, vec3 N, vec3 V, fl
 // Sums the tile's lights at P into diffuse and specularSum; returns the list's length, the lights
 // each covered pixel evaluated. With lanes, uncovered pixels evaluate them too (a broadcast needs
 // every lane), and their sums are never used.
-uint accumulateTileLights(bool covered, vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specularSum) {
+uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 diffuse, out vec3 specularSum) {
+  surface.model = tileShadingModel();
   uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
   uint count = lightListCounts[list];
   uint base = list * frame.cullCapacity.y;
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
-  if (covered) accumulateDirectionalLights(P, N, V, shininess, diffuse, specularSum);
+  if (covered) accumulateDirectionalLights(P, surface, diffuse, specularSum);
   if (kShadeLanes == 0u)
-    accumulateTileLightsShared(count, base, covered, P, N, V, shininess, diffuse, specularSum);
+    accumulateTileLightsShared(count, base, covered, P, surface, diffuse, specularSum);
   else
-    accumulateTileLightsLanes(count, base, P, N, V, shininess, diffuse, specularSum);
+    accumulateTileLightsLanes(count, base, P, surface, diffuse, specularSum);
   return count;
 }
 
 // A pixel of a tile lit by its list: the colour to store (black where nothing covers it); records
 // the lights it evaluated for the light-count view. Every pixel of the workgroup calls it, inside
 // the image or not (the barriers above).
-vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, vec3 P, vec3 N, vec3 V, vec3 albedo,
-                    float shininess, float specularStrength) {
+vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, SurfacePoint s) {
   vec3 diffuse, specularSum;
-  uint count = accumulateTileLights(covered, P, N, V, shininess, diffuse, specularSum);
+  uint count = accumulateTileLights(covered, s.P, surfaceBrdf(s), diffuse, specularSum);
   if (inside) recordLightCount(pixel, covered ? count : 0u);
-  return covered ? composeSurface(albedo, frame.shading.x, diffuse, specularSum, specularStrength) : vec3(0.0);
+  if (!covered) return vec3(0.0);
+  return composeShaded(tileShadingModel(), s.albedo, s.metallic, s.occlusion, s.emissive, frame.shading.x, diffuse,
+                       specularSum, s.specularStrength);
 }
 #endif

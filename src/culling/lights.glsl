@@ -60,11 +60,14 @@ void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float 
                         inout vec3 diffuse, inout vec3 specularSum) {
   uint base = list * ulCull.cullCapacity.y;
   uint n = ulLightListCounts[list];
+  // The seed's surface response: Lambert, with Blinn-Phong when `specular` (brdf.h).
+  SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0), 0.0,
+                                        1.0, shininess);
   for (uint k = 0u; k < n; ++k) {
     uint i = ulLightLists[base + k];
     GpuLightParams p = ulLightParams[i];
     GpuPointLight l = GpuPointLight(ulLightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
-    accumulateLight(l, P - lightPosition(l), p.direction.xyz, N, V, specular, shininess, diffuse, specularSum);
+    accumulateLight(l, P - lightPosition(l), p.direction.xyz, surface, diffuse, specularSum);
   }
 }
 

@@ -11,7 +11,9 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
 }
 
 TileShading TechniqueCuller::tileShading(const RenderContext& ctx) {
-  return {ctx.shadeLanes, ctx.options.specular ? 1 : 0};
+  // The renderer's shading is resolved (never Auto): fixed for the pipeline.
+  const Shading s = ctx.options.shading;
+  return {ctx.shadeLanes, s == Shading::Pbr ? 3 : s == Shading::BlinnPhong ? 1 : 0};
 }
 
 std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {

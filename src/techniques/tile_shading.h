@@ -16,7 +16,8 @@ namespace unilight::techniques {
 struct TileShading {
   int32_t lanes = -1;     // -1: the device's pick (subgroup lanes on CPU devices, shared memory elsewhere),
                           // 0: shared memory, n: n subgroup lanes (at most UL_MAX_SHADE_LANES)
-  int32_t specular = -1;  // -1: the frame's UL_FLAG_SPECULAR, 0: off, 1: on (fixed for the pipeline)
+  int32_t specular = -1;  // the shading model, fixed for the pipeline: 0 Lambert, 1 Blinn-Phong, 3 PBR;
+                          // -1: the frame's (FrameUniforms.flags.y)
 
   // The UL_SPEC_SHADE_LANES and UL_SPEC_SPECULAR values for device.
   std::vector<gpu::SpecializationValue> specialization(const gpu::Device& device) const {

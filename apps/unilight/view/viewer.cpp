@@ -332,6 +332,7 @@ void Viewer::recreateRenderer() {
   ro.width = rendererWidth_;
   ro.height = rendererHeight_;
   ro.specular = rendererSettings_.specular;
+  ro.shading = sceneOptions_.shading;
   ro.ambient = config_.ambient;
   ro.exposure = rendererSettings_.exposure;
   ro.autoExposure = rendererSettings_.autoExposure;
@@ -513,6 +514,7 @@ std::string Viewer::renderArguments() const {
   args += fmt::format(" --tonemap {}", toneMapName(r.toneMap));
   if (r.autoExposure) args += r.exposure == 1.0f ? " --exposure auto" : fmt::format(" --exposure auto{:+g}ev", std::log2(r.exposure));
   else args += fmt::format(" --exposure {}", r.exposure);
+  if (sceneOptions_.shading != Shading::Auto) args += fmt::format(" --shading {}", shadingName(sceneOptions_.shading));
   if (r.lightsPerPass != 4) args += fmt::format(" --lights-per-pass {}", r.lightsPerPass);
   if (!sceneOptions_.scenePath.empty()) args += " --scene " + sceneOptions_.scenePath;
   return args;

@@ -47,6 +47,8 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, c
       {UL_BINDING_GBUFFER_POSITION, kTex, 1, kCompute},
       {UL_BINDING_GBUFFER_NORMAL, kTex, 1, kCompute},
       {UL_BINDING_GBUFFER_ALBEDO, kTex, 1, kCompute},
+      {UL_BINDING_GBUFFER_SURFACE, kTex, 1, kCompute},
+      {UL_BINDING_GBUFFER_EMISSIVE, kTex, 1, kCompute},
       {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kCompute},
   };
   set_ = gpu::DescriptorSet(device, bindings);
@@ -73,6 +75,8 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
   if (!g.position) invalid("gbuffer.position is VK_NULL_HANDLE");
   if (!g.normal) invalid("gbuffer.normal is VK_NULL_HANDLE");
   if (!g.albedo) invalid("gbuffer.albedo is VK_NULL_HANDLE");
+  if (!g.surface != !g.emissive) invalid("gbuffer.surface and gbuffer.emissive come together (one is VK_NULL_HANDLE)");
+  if (f.shading.pbr && !g.surface) invalid("shading.pbr needs gbuffer.surface and gbuffer.emissive");
   if (!f.target) invalid("target is VK_NULL_HANDLE");
   if (!f.lights.positions || !f.lights.params) invalid("lights.positions or lights.params is VK_NULL_HANDLE");
   const CullOutput& l = f.lists;
@@ -102,6 +106,9 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   set_.writeImage(UL_BINDING_GBUFFER_POSITION, kTex, g.position, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_NORMAL, kTex, g.normal, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_ALBEDO, kTex, g.albedo, sampler_.handle(), g.layout);
+  // Without PBR channels the shader does not read them (flags.z): albedo stands in for the binding.
+  set_.writeImage(UL_BINDING_GBUFFER_SURFACE, kTex, g.surface ? g.surface : g.albedo, sampler_.handle(), g.layout);
+  set_.writeImage(UL_BINDING_GBUFFER_EMISSIVE, kTex, g.emissive ? g.emissive : g.albedo, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, f.target, VK_NULL_HANDLE,
                   VK_IMAGE_LAYOUT_GENERAL);
 
@@ -111,7 +118,8 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   u.viewport = glm::vec4(float(options.width), float(options.height), 1.0f / float(options.width),
                          1.0f / float(options.height));
   u.shading = glm::vec4(f.shading.ambient, 0.0f, 0.0f, 0.0f);
-  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
+  const uint32_t model = f.shading.pbr ? UL_SHADING_PBR : f.shading.specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
+  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, g.surface ? 1u : 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
   u.counts = glm::uvec4(0u, uint32_t(f.lights.directional.size()), 0u, 0u);
