@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "caller_device.h"
+#include "core/gpu_light.h"
 #include "gpu_test_util.h"
 #include "shared_types.h"
 #include "techniques/renderer.h"
@@ -26,11 +27,12 @@ const double kTimes[] = {0.0, 0.75, 17.25, 600.0, 3600.0};
 // by Vulkan's bound, 2^-11, times the motion's amplitude; the sum, by a few float ulps.
 float tolerance(const PointLight& l) {
   return 2.0f * std::ldexp(1.0f, -11) * (std::fabs(l.motion.orbitRadius) + std::fabs(l.motion.bobHeight)) +
-         4e-7f * (1.0f + glm::length(l.position));
+         4e-7f * (1.0f + glm::length(l.position) + effectiveRange(l));
 }
 
-// The largest distance between the GPU's positions and positionAt, in units of tolerance(); and
-// whether every range equals the host's.
+// The largest distance between the GPU's culling spheres and the sphere at positionAt (a spot's
+// centre sits ahead of its position: the GPU moves it with the light), in units of tolerance(); and
+// whether every radius equals the host's.
 struct Agreement {
   float worst = 0.0f;
   size_t worstLight = 0, rangeMismatches = 0;
@@ -38,20 +40,36 @@ struct Agreement {
 Agreement compare(const std::vector<glm::vec4>& gpu, const LightSet& lights, double t) {
   Agreement a;
   for (size_t i = 0; i < lights.size(); ++i) {
-    const float d = glm::length(glm::vec3(gpu[i]) - lights.positionAt(i, t)) / tolerance(lights[i]);
+    const glm::vec4 host = core::gpuLightSphere(lights[i], lights.positionAt(i, t), kDefaultLightThreshold);
+    const float d = glm::length(glm::vec3(gpu[i]) - glm::vec3(host)) / tolerance(lights[i]);
     if (!(d <= a.worst)) {
       a.worst = d;
       a.worstLight = i;
     }
-    a.rangeMismatches += gpu[i].w != effectiveRange(lights[i]);
+    a.rangeMismatches += gpu[i].w != host.w;
   }
   return a;
 }
 
 Scene smallCourtyard() { return makeCourtyardScene({.textureSize = 32}); }
 
+// Moving point lights, every fifth a spot (its sphere's centre ahead of it) and a few directional
+// (no motion: their sphere stays out of every tile's reach).
 LightSet movingLights(const Scene& scene, uint64_t count, uint32_t seed = 7) {
-  return LightSet::procedural({.count = count, .seed = seed, .radius = 1.5f}, scene.bounds.min, scene.bounds.max);
+  const LightSet procedural =
+      LightSet::procedural({.count = count, .seed = seed, .radius = 1.5f}, scene.bounds.min, scene.bounds.max);
+  std::vector<PointLight> lights(procedural.lights().begin(), procedural.lights().end());
+  for (size_t i = 0; i < lights.size(); ++i) {
+    if (i % 5 == 1) {
+      lights[i].type = LightType::Spot;
+      lights[i].direction = glm::vec3(0.3f, -1.0f, 0.2f);
+      lights[i].innerConeAngle = 0.3f;
+      lights[i].outerConeAngle = i % 2 ? 0.5f : 1.0f;
+    } else if (i % 500 == 3) {
+      lights[i].type = LightType::Directional;
+    }
+  }
+  return LightSet(lights);
 }
 
 TEST(PublicGpuLights, AnimatedPositionsEqualPositionAtAtSeveralTimes) {

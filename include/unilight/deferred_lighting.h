@@ -13,13 +13,15 @@
 //                         .shading = {.cameraPosition = eye}});
 //   // ... submit, wait; if culler.finishFrame().recordAgain, record both again ...
 //
-// The colour is the point-light equation of every other technique (unilight/glsl/point_light.h):
-// albedo x (ambient + sum of diffuse) + specular strength x sum of Blinn-Phong specular.
+// The colour is the light equation of every other technique (unilight/glsl/point_light.h) with its
+// surface response (brdf.h): albedo x (ambient + sum of diffuse) + specular strength x sum of
+// Blinn-Phong specular, or with `shading.pbr` the glTF metallic-roughness BRDF.
 // docs/library.md, "DeferredLighting", has the synchronization contract.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
@@ -49,18 +51,28 @@ struct DeferredGBuffer {
   // READ_ONLY_OPTIMAL (depth also DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL).
   VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL;
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_GENERAL;
+  // The PBR channels (both or neither; in `layout`): without them a pixel is metallic 0,
+  // roughness 1, occlusion 1 and emits nothing.
+  VkImageView surface = VK_NULL_HANDLE;   // x: metallic, y: roughness, z: occlusion
+  VkImageView emissive = VK_NULL_HANDLE;  // rgb: linear emitted radiance, added after the lights
 };
 
 // The light buffers: GpuLights' or the caller's own, in the same layout (GpuLights' header).
 struct DeferredLights {
-  VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: world xyz, range w
+  VkBuffer positions = VK_NULL_HANDLE;  // vec4 a light: its culling sphere (world xyz, radius w)
   VkBuffer params = VK_NULL_HANDLE;     // GpuLightParams a light (unilight/glsl/shared_types.h)
+  // The indices of the directional lights, at most 16: they reach every pixel, so no list holds
+  // them; every covered pixel adds them before its tile's list.
+  std::span<const uint32_t> directional;
 };
 
 struct DeferredShading {
   glm::vec3 cameraPosition{0.0f};  // the eye in world space (view vector of the specular term)
   float ambient = 0.0f;            // added to the diffuse sum, times albedo
   bool specular = false;           // Blinn-Phong specular on
+  // glTF 2.0 metallic-roughness (unilight/glsl/brdf.h) instead of Lambert / Blinn-Phong: base
+  // colour in albedo.rgb, metallic and roughness from gbuffer.surface.
+  bool pbr = false;
 };
 
 struct DeferredFrame {
@@ -84,7 +96,8 @@ class DeferredLighting {
   // a render pass). Points its own descriptor set at frame's views and buffers and writes its own
   // uniform buffer on the host now: the previous frame recorded with this object must have
   // completed (one frame in flight). Throws Error (InvalidArgument) naming a missing view or
-  // buffer, or lists that are not the 16 px tiles of a CullDepth::Image culler of this size.
+  // buffer, over 16 directional lights, or lists that are not the 16 px tiles of a
+  // CullDepth::Image culler of this size.
   void record(VkCommandBuffer cmd, const DeferredFrame& frame);
 
   const DeferredLightingOptions& options() const;

@@ -1,9 +1,10 @@
-// Point lights on the GPU, in the arrays unilight's shaders and culler read: positions (a vec4 a
-// light: world xyz, range w), computed on the GPU every frame from each light's motion
-// (GpuLightMotion: base position, range, orbit and bob), and colour x intensity and attenuation
-// (GpuLightParams). Motion and colours are uploaded when the light set changes, and then only the
-// lights it changed (LightSet::set / edit / add record them): an animated frame uploads 16 bytes of
-// push constants, whatever the count.
+// Lights on the GPU, in the arrays unilight's shaders and culler read: positions (a vec4 a light:
+// the sphere culling tests, a point light's world xyz and range w, a spot's cone bound), computed
+// on the GPU every frame from each light's motion (GpuLightMotion: base sphere, orbit and bob), and
+// colour x intensity, attenuation, type, direction and cone (GpuLightParams, 80 bytes). Motion and
+// params are uploaded when the light set changes, and then only the lights it changed
+// (LightSet::set / edit / add record them): an animated frame uploads 16 bytes of push constants,
+// whatever the count.
 //
 //   unilight::GpuLights gpuLights(engine);
 //   gpuLights.stage(lights, timeSeconds);          // host: what changed since the last stage, and the time

@@ -13,17 +13,34 @@ layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer Material
 
 GpuPointLight loadLight(uint i) {
   GpuLightParams p = lightParams[i];
-  return GpuPointLight(lightPositions[i], p.color, p.attenuation);
+  return GpuPointLight(lightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
 }
 
-bool specularEnabled() { return (frame.flags.x & UL_FLAG_SPECULAR) != 0u; }
+// The frame's surface response: UL_SHADING_LAMBERT, _BLINN_PHONG or _PBR (brdf.h).
+uint shadingModel() { return frame.flags.y; }
+
+// Light i's own position (point_light.h's lightPosition), reading only what it needs.
+vec3 lightPositionOf(uint i) {
+  vec4 sphere = lightPositions[i];
+  if (lightParams[i].kind.x != UL_LIGHT_SPOT) return sphere.xyz;
+  return sphere.xyz - lightParams[i].direction.xyz * lightParams[i].cone.w;
+}
+
+// World-space evaluation of a loaded light at P for the surface s.
+void accumulateLightAt(GpuPointLight l, vec3 P, SurfaceBrdf s, inout vec3 diffuse, inout vec3 specularSum) {
+  accumulateLight(l, P - lightPosition(l), l.direction.xyz, s, diffuse, specularSum);
+}
 
 // World-space evaluation of light i at P (the unified loop body).
-void accumulateLightWorld(uint i, vec3 P, vec3 N, vec3 V, float shininess,
-                          inout vec3 diffuse, inout vec3 specularSum) {
-  GpuPointLight l = loadLight(i);
-  accumulatePointLight(P - l.positionRange.xyz, N, V, l.color.rgb, l.attenuation,
-                       l.positionRange.w, specularEnabled(), shininess, diffuse, specularSum);
+void accumulateLightWorld(uint i, vec3 P, SurfaceBrdf s, inout vec3 diffuse, inout vec3 specularSum) {
+  accumulateLightAt(loadLight(i), P, s, diffuse, specularSum);
+}
+
+// Directional lights reach every pixel and no culled list holds them: the culled techniques add
+// them with this loop before their list's (the brute-force techniques meet them in their own loop).
+uint directionalLight(uint k) { return frame.directionalLights[k / 4u][k % 4u]; }
+void accumulateDirectionalLights(vec3 P, SurfaceBrdf s, inout vec3 diffuse, inout vec3 specularSum) {
+  for (uint k = 0u; k < frame.counts.y; ++k) accumulateLightWorld(directionalLight(k), P, s, diffuse, specularSum);
 }
 
 #endif

@@ -44,6 +44,8 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_POSITION 14 // sampler2D rgba32f: G-buffer world position (the raster's own P)
 #define UL_BINDING_VIEW_SPHERES 15  // buffer vec4[]: each light's culling sphere in view space, once a frame
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
+#define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
+#define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -55,6 +57,9 @@ using uint = uint32_t;
 #define UL_MATERIAL_SET 1
 #define UL_MATERIAL_BINDING_BASE_COLOR 0  // sampler2D, sRGB
 #define UL_MATERIAL_BINDING_NORMAL 1      // sampler2D, tangent-space normal map
+#define UL_MATERIAL_BINDING_METALLIC_ROUGHNESS 2  // sampler2D, linear: g roughness, b metallic (glTF)
+#define UL_MATERIAL_BINDING_OCCLUSION 3   // sampler2D, linear: r ambient occlusion (glTF)
+#define UL_MATERIAL_BINDING_EMISSIVE 4    // sampler2D, sRGB: emissive colour
 
 // ---- Descriptor set 1 of the visibility technique's shading pass ------------------------------
 #define UL_VIS_SET 1
@@ -90,6 +95,23 @@ using uint = uint32_t;
 #define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
 #define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
+#define UL_RESOLVE_BINDING_EXPOSURE 3 // buffer ExposureState: the auto-exposure result (read with UL_RESOLVE_AUTO_EXPOSURE)
+#define UL_RESOLVE_BINDING_PARTIALS 4 // buffer vec2[]: per-workgroup sum of log luminance and pixel count
+// The resolve writes packed RGBA8 words to a buffer that a copy moves into the display image:
+// lavapipe's storage-image stores cost ~5x its buffer stores (measured in the commit that made this).
+#define UL_RESOLVE_BINDING_DISPLAY_WORDS 5 // buffer uint[] per pixel: packUnorm4x8 of the display colour
+
+// Tone curves (the resolve's UL_SPEC_TONEMAP), applied to the exposed HDR colour before sRGB encoding.
+#define UL_TONEMAP_NONE 0u          // clamp to [0, 1] (the seed's display transform)
+#define UL_TONEMAP_ACES 1u          // ACES filmic, Narkowicz's 2015 fit
+#define UL_TONEMAP_PBR_NEUTRAL 2u   // Khronos PBR Neutral (2024)
+#define UL_TONEMAP_AGX 3u           // AgX (Sobotka), as Blender 4 / three.js apply it
+
+// Auto exposure: a reduction over the HDR image, then one workgroup that turns it into an exposure.
+#define UL_EXPOSURE_TILE_X 64       // pixels a reduce workgroup covers across (one invocation a column)
+#define UL_EXPOSURE_TILE_Y 16       // pixels each reduce invocation sums down its column
+#define UL_EXPOSURE_FINAL_WORKGROUP 256
+#define UL_EXPOSURE_MIN_LUMINANCE 1.0e-4f // pixels darker than this (the unlit background) are left out
 
 // ---- Light culling ---------------------------------------------------------------------------
 // Two levels: lights are first culled per coarse tile (128 px, whole light set), then per tile
@@ -112,6 +134,15 @@ using uint = uint32_t;
 #define UL_SPEC_COUNT_LIGHTS 1      // 1: write lights-evaluated-per-pixel into the count buffer
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
 #define UL_SPEC_DEPTH_SOURCE 3      // tile depth: 0 the depth image, 1 the compute raster's buffer
+#define UL_SPEC_SHADE_LANES 4       // tile light loop: 0 lights staged in shared memory, n: n lanes of a subgroup hold them
+#define UL_SPEC_SPECULAR 5          // tile light loop's shading model: 0 Lambert, 1 Blinn-Phong, 3 PBR, 2 the frame's flags.y
+#define UL_MAX_SHADE_LANES 16       // tile light loop: the most subgroup lanes one step broadcasts
+#define UL_SPEC_CULL_GROUP 6        // coarse and fine culling: invocations of a workgroup (default UL_COARSE_WORKGROUP, UL_CULL_WORKGROUP)
+// The resolve's modes are fixed per renderer: as specialization constants the unused curves
+// compile away (as a run-time switch, lavapipe ran every curve for every pixel).
+#define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*
+#define UL_SPEC_AUTO_EXPOSURE 8     // resolve: 1 multiplies the exposure by ExposureState.exposure
+#define UL_SPEC_HEATMAP 9           // resolve: 1 draws the light-count heat map instead of the lit image
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -119,25 +150,55 @@ using uint = uint32_t;
 // Frame flags (FrameUniforms.flags.x)
 #define UL_FLAG_SPECULAR 1u
 
-// A point light. color holds colour x intensity in rgb. range: beyond it the light adds nothing.
-// On the GPU it lives in arrays: positionRange in UL_BINDING_LIGHTS (written on the GPU each
-// frame from GpuLightMotion), the rest (GpuLightParams) in UL_BINDING_LIGHT_PARAMS.
-// Shaders assemble it with loadLight(i) (lighting.glsl).
+// Shading models (FrameUniforms.flags.y): the surface response of brdf.h
+#define UL_SHADING_LAMBERT 0u
+#define UL_SHADING_BLINN_PHONG 1u
+#define UL_SHADING_PBR 2u
+
+// Material alpha modes (GpuMaterial.modes.x), as glTF's alphaMode
+#define UL_ALPHA_OPAQUE 0u
+#define UL_ALPHA_MASK 1u
+#define UL_ALPHA_BLEND 2u
+
+// Light types (GpuLightParams.kind.x) and falloffs (kind.y): unilight::LightType, LightFalloff.
+#define UL_LIGHT_POINT 0u
+#define UL_LIGHT_SPOT 1u
+#define UL_LIGHT_DIRECTIONAL 2u
+#define UL_FALLOFF_ATTENUATION 0u   // att = 1 / (A0 + A1 d + A2 d^2), cut off at the range
+#define UL_FALLOFF_WINDOW 1u        // glTF: att = clamp(1 - (d / range)^4, 0, 1)^2 / d^2
+// Directional lights reach every pixel, so no list holds them: FrameUniforms carries their indices.
+#define UL_MAX_DIRECTIONAL_LIGHTS 16
+// A directional light's culling sphere is a point this far from the origin (metres): it touches no
+// tile or cluster, and its view-space coordinates stay far inside a float's range.
+#define UL_UNCULLED_DISTANCE 1.0e30
+
+// A light (point, spot or directional). On the GPU it lives in arrays: positionRange in
+// UL_BINDING_LIGHTS (written on the GPU each frame from GpuLightMotion), the rest (GpuLightParams)
+// in UL_BINDING_LIGHT_PARAMS. Shaders assemble it with loadLight(i) (lighting.glsl), and take its
+// position and range with lightPosition / lightRange (point_light.h): positionRange is the sphere
+// the culling passes test, which is the light's own position and range only for point lights.
 struct GpuPointLight {
-  vec4 positionRange;   // xyz: world position, w: range
-  vec4 color;           // rgb: colour x intensity, a: unused
+  vec4 positionRange;   // xyz, w: the culling sphere's centre and radius (point: position, range)
+  vec4 color;           // rgb: colour x intensity (directional: the illuminance), a: unused
   vec4 attenuation;     // x: A0, y: A1, z: A2 (att = 1 / (A0 + A1 d + A2 d^2)), w: unused
+  vec4 direction;       // xyz: unit direction the light travels in (spot, directional), w: unused
+  vec4 cone;            // spot: x, y: cone scale and offset (factor clamp(cos * x + y, 0, 1)^2),
+                        // z: range, w: distance from the light's position to the sphere's centre
+  uvec4 kind;           // x: UL_LIGHT_*, y: UL_FALLOFF_*, z, w: unused
 };
-struct GpuLightParams {
-  vec4 color;           // as GpuPointLight
+struct GpuLightParams {  // GpuPointLight without positionRange; all zero is a seed point light
+  vec4 color;
   vec4 attenuation;
+  vec4 direction;
+  vec4 cone;
+  uvec4 kind;
 };
 
 // A light's motion (LightMotion), uploaded once per change of the light set: the GPU derives the
 // frame's positions from it (lightPositionAt, light_motion.h), so an animated frame uploads only
 // the time. 48 bytes a light.
 struct GpuLightMotion {
-  vec4 basePositionRange; // xyz: base world position, w: range (the cut-off threshold's, derived once)
+  vec4 basePositionRange; // xyz, w: the culling sphere at the base position (core::gpuLightSphere)
   vec4 orbit;           // x: orbit radius (m), y: orbit speed (rad/s), z: orbit phase (rad), w: bob height (m)
   vec4 bob;             // x: bob speed (rad/s), y: bob phase (rad), z, w: unused
 };
@@ -153,8 +214,11 @@ struct LightAnimationConstants {
 
 struct GpuMaterial {
   vec4 baseColorFactor; // linear rgba multiplier of the base-colour texture
-  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: unused
-  uvec4 textures;       // x: base-colour texture index, y: normal-map texture index (scene's)
+  vec4 params;          // x: normal scale, y: Blinn-Phong shininess, z: specular strength, w: alpha cut-off
+  uvec4 textures;       // scene texture indices: x base colour, y normal map, z metallic-roughness, w occlusion
+  vec4 pbr;             // x: metallic factor, y: roughness factor, z: occlusion strength, w: unused
+  vec4 emissive;        // rgb: emissive factor x KHR_materials_emissive_strength, a: unused
+  uvec4 modes;          // x: UL_ALPHA_*, y: 1 reverse a back face's normal (glTF doubleSided), z: emissive texture index, w: unused
 };
 
 // Per-frame constants (std140). Matrices are named by direction: clipFromWorld maps world to clip.
@@ -169,12 +233,14 @@ struct FrameUniforms {
   vec4 projection;      // x: near, y: far, z: tan(fovY/2) * aspect, w: tan(fovY/2)
   vec4 shading;         // x: ambient, y, z, w: unused (exposure and the heat-map scale are the resolve's push constants)
   vec4 clusterDepth;    // x: log(far/near) / slices, y: near, z: slices / log(far/near), w: unused
-  uvec4 counts;         // x: light count, y, z, w: unused (the light-list grid is cullGrid's)
-  uvec4 flags;          // x: UL_FLAG_*, y, z, w: unused (the coarse grid is cullCapacity's z, w)
+  uvec4 counts;         // x: light count, y: directional lights (directionalLights), z, w: unused
+  uvec4 flags;          // x: UL_FLAG_*, y: shading model (UL_SHADING_*, brdf.h), z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
   uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
+  // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
+  uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };
 
 // Per-tile view-space depth bounds from the depth buffer (tiled and deferred).
@@ -186,9 +252,21 @@ struct TileDepth {
 };
 
 // Push constants of the resolve pass (HDR -> display, or the light-count heat map).
+// The tone curve, auto exposure and heat map are the resolve's specialization constants.
 struct ResolveConstants {
-  uvec4 sizeModeScale;  // x: width, y: height, z: 0 lit / 1 heat map, w: heat-map full-scale count
-  vec4 exposure;        // x: exposure
+  uvec4 sizeModeScale;  // x: width, y: height, z: unused (the view is UL_SPEC_HEATMAP), w: heat-map full-scale count
+  vec4 exposure;        // x: exposure (a multiplier; with auto exposure, applied on top of it), y: auto-exposure key
+  uvec4 exposureGrid;   // x: auto-exposure reduce workgroups (partials to add), y, z, w: unused
+};
+
+// The auto-exposure result, written on the GPU by exposure_final.comp and read by the resolve.
+// Log-average luminance (Reinhard et al. 2002): exp(mean of log L over the pixels above
+// UL_EXPOSURE_MIN_LUMINANCE); exposure = key / that (1 when no pixel is lit).
+struct ExposureState {
+  float logAverage;     // mean of log(L) over the counted pixels
+  float pixels;         // pixels counted
+  float averageLuminance; // exp(logAverage)
+  float exposure;       // key / averageLuminance
 };
 
 // Per-draw push constants (shared by every raster pass).

@@ -41,7 +41,8 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 
 }  // namespace
 
-LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity)
+LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
+                        int32_t workgroupSize)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -78,11 +79,27 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   VkDescriptorSetLayout sets[] = {set_.layout()};
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
   preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, sizeof(gs::LightAnimationConstants));
+  // Workgroups of one subgroup on CPU devices: lavapipe runs a workgroup's subgroups as coroutines
+  // and every barrier switches between them (a fine-culling barrier per 64 lights, three per tile
+  // of tile depth); with one subgroup there is nothing to switch to. GPUs keep the wide groups
+  // (UL_*_WORKGROUP). The lists are the same either way: both passes append in light order.
+  if (workgroupSize > 0 && !std::has_single_bit(uint32_t(workgroupSize)))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightCuller: culling workgroup size {} is not a power of two", workgroupSize));
+  const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.info().type == "CPU");
+  const uint32_t group = workgroupSize > 0 ? uint32_t(workgroupSize) : device.subgroupSize();
+  std::vector<gpu::SpecializationValue> coarseSpec = spec, listsSpec = spec;
+  std::vector<gpu::SpecializationValue> depthSpec = {
+      {UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}};
+  if (oneSubgroup) {
+    coarseSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_COARSE_WORKGROUP)});
+    listsSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_CULL_WORKGROUP)});
+    depthSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_TILE_SIZE * UL_TILE_SIZE)});
+  }
   if (source != CullDepthSource::None)
-    tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0,
-                                       {{UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}});
-  coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, spec);
-  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, spec);
+    tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
+  coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
+  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, listsSpec);
 
   uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::MemoryUse::Upload, "culling uniforms");
@@ -133,14 +150,13 @@ void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity)
                             "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
                             (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
                             listCapacity, limit >> 20));
-  if (coarseData_) device.waitIdle();
-  coarseData_ = gpu::Buffer(device, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
+  gpu::growBuffer(device, coarseData_, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
   coarseCapacity_ = coarseCapacity;
   set_.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
   // The lists the caller binds change only when they grow (finishFrame), not with the light count.
   if (listCapacity == listCapacity_ && lightLists_) return;
-  lightLists_ = gpu::Buffer(device, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
-  listCounts_ = gpu::Buffer(device, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
+  gpu::growBuffer(device, lightLists_, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
+  gpu::growBuffer(device, listCounts_, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
   listCapacity_ = listCapacity;
   set_.writeBuffer(UL_BINDING_LIGHT_INDICES, kBuf, lightLists_.handle());
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
@@ -155,10 +171,9 @@ void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity)
 
 void LightCuller::Impl::ensureSphereCapacity(uint32_t lightCount) {
   if (viewSpheres_ && lightCount <= sphereCapacity_) return;
-  uint32_t capacity = std::max<uint32_t>(1024, std::bit_ceil(lightCount));
-  if (viewSpheres_) device.waitIdle();
-  viewSpheres_ = gpu::Buffer(device, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
-                             "view-space light spheres");
+  const uint32_t capacity = uint32_t(gpu::capacityToFit(sphereCapacity_, lightCount, 1024));
+  gpu::growBuffer(device, viewSpheres_, uint64_t(capacity) * 16, kStorage, gpu::MemoryUse::DeviceLocal,
+                  "view-space light spheres");
   sphereCapacity_ = capacity;
   set_.writeBuffer(UL_BINDING_VIEW_SPHERES, kBuf, viewSpheres_.handle());
 }
@@ -269,9 +284,7 @@ CullResult LightCuller::Impl::finishFrame() {
   r.longestList = s.maxListLength;
   if (!s.overflow) return r;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped.
-  uint64_t coarse = std::max<uint64_t>(coarseCapacity_, std::bit_ceil(uint64_t(s.maxCoarseLength)));
-  uint64_t fine = std::max<uint64_t>(listCapacity_, std::bit_ceil(uint64_t(s.maxListLength)));
-  allocate(coarse, fine);
+  allocate(gpu::capacityToFit(coarseCapacity_, s.maxCoarseLength), gpu::capacityToFit(listCapacity_, s.maxListLength));
   r.recordAgain = true;
   return r;
 }

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/gpu_light.h"
 #include "core/light_motion_cpp.h"
 #include "core/parallel.h"
 #include "embedded_shaders.h"
@@ -41,18 +42,17 @@ GpuLights::Impl::Impl(gpu::Device& d, size_t initialCapacity) : device(d) {
 
 bool GpuLights::Impl::ensureCapacity(size_t lightCount) {
   if (lightCount <= capacity && positions) return false;
-  size_t newCapacity = std::max<size_t>(1024, std::bit_ceil(lightCount));
-  if (positions) device.waitIdle();
-  positions = gpu::Buffer(device, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
-                          "light positions (animated on the GPU)");
-  motion = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightMotion), kStorage, gpu::MemoryUse::DeviceLocal,
-                       "light motion");
-  motionStaging = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightMotion), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                              gpu::MemoryUse::Upload, "light motion staging");
-  params = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightParams), kStorage, gpu::MemoryUse::DeviceLocal,
-                       "light colours and attenuation");
-  paramsStaging = gpu::Buffer(device, newCapacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                              gpu::MemoryUse::Upload, "light colours and attenuation staging");
+  const size_t newCapacity = gpu::capacityToFit(capacity, lightCount, 1024);
+  gpu::growBuffer(device, positions, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
+                  "light positions (animated on the GPU)");
+  gpu::growBuffer(device, motion, newCapacity * sizeof(gs::GpuLightMotion), kStorage, gpu::MemoryUse::DeviceLocal,
+                  "light motion");
+  gpu::growBuffer(device, motionStaging, newCapacity * sizeof(gs::GpuLightMotion), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                  gpu::MemoryUse::Upload, "light motion staging");
+  gpu::growBuffer(device, params, newCapacity * sizeof(gs::GpuLightParams), kStorage, gpu::MemoryUse::DeviceLocal,
+                  "light colours and attenuation");
+  gpu::growBuffer(device, paramsStaging, newCapacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                  gpu::MemoryUse::Upload, "light colours and attenuation staging");
   capacity = newCapacity;
   animateSet.writeBuffer(UL_BINDING_LIGHTS, kBuf, positions.handle());
   animateSet.writeBuffer(UL_BINDING_LIGHT_MOTION, kBuf, motion.handle());
@@ -70,8 +70,11 @@ void GpuLights::Impl::stageLights(const LightSet& lights, LightRange r, float th
     for (size_t k = begin; k < end; ++k) {
       const size_t i = r.first + k;
       const PointLight& l = lights[i];
-      motionOut[i] = motion::packMotion(l, effectiveRange(l, threshold));
-      paramsOut[i] = {glm::vec4(l.color * l.intensity, 0.0f), glm::vec4(l.attenuation, 0.0f)};
+      // The motion moves the culling sphere's centre with the light (a spot's sits ahead of it along
+      // its direction, which does not move); a directional light's sphere stays out of every tile's reach.
+      motionOut[i] = motion::packMotion(core::gpuLightSphere(l, l.position, threshold), l.motion,
+                                        l.type != LightType::Directional);
+      paramsOut[i] = core::gpuLightParams(l, threshold);
     }
   });
   addPending(r);

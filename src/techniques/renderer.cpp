@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
 
+#include "core/gpu_light.h"
 #include "core/parallel.h"
 #include "embedded_shaders.h"
 #include "gpu/vk_check.h"
@@ -43,11 +45,31 @@ void validateCamera(const Camera& c) {
     fail(fmt::format("far plane {} must be beyond the near plane", c.farPlane));
 }
 
+// The scene with its draws in glTF's order of alpha modes: opaque, then MASK, then BLEND, so that
+// what a cut-out or blended surface shows behind it is already drawn (forward techniques).
+Scene inDrawOrder(const Scene& scene) {
+  Scene ordered = scene;
+  auto modeOf = [&](const DrawChunk& d) {
+    return d.material < scene.materials.size() ? uint32_t(scene.materials[d.material].alphaMode) : 0u;
+  };
+  std::stable_sort(ordered.draws.begin(), ordered.draws.end(),
+                   [&](const DrawChunk& a, const DrawChunk& b) { return modeOf(a) < modeOf(b); });
+  return ordered;
+}
+
+uint32_t shadingModelOf(Shading shading) {
+  switch (shading) {
+    case Shading::BlinnPhong: return UL_SHADING_BLINN_PHONG;
+    case Shading::Pbr: return UL_SHADING_PBR;
+    default: return UL_SHADING_LAMBERT;
+  }
+}
+
 }  // namespace
 
 TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
                                      const RendererOptions& options, const RendererTestingOptions& testing)
-    : device_(device), scene_(scene), options_(options) {
+    : device_(device), scene_(inDrawOrder(scene)), options_(options) {
   const TechniqueInfo* info = findTechnique(options.technique);
   if (!info)
     throw Error(ErrorKind::InvalidArgument,
@@ -73,7 +95,10 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
                 fmt::format("the light-count view is for culled techniques; '{}' evaluates every "
                             "light everywhere",
                             info->name));
+  if (uint32_t(options.shading) > uint32_t(Shading::Pbr))
+    throw Error(ErrorKind::InvalidArgument, fmt::format("shading id {} is not a shading model", uint32_t(options.shading)));
   scene_.validate();
+  options_.shading = resolveShading(options.shading, scene_, options.specular);
   technique_ = info->create();
   recorder_ = std::make_unique<gpu::FrameRecorder>(device, device.info().gpuTimestamps);
   uploadScene();
@@ -84,6 +109,8 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.scene = &scene_;
   ctx_.options = options_;
   ctx_.initialListCapacity = testing.initialListCapacity;
+  ctx_.shadeLanes = testing.shadeLanes;
+  ctx_.cullGroup = testing.cullGroup;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;
@@ -114,16 +141,14 @@ void TechniqueRenderer::createTargets() {
   // over one frame; pass boundaries carry the barriers.
   gpu::ImageDesc hdr{w, h, 1, VK_FORMAT_R16G16B16A16_SFLOAT,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT};  // read back by captureExposure (tests)
   hdr_ = gpu::createImageInLayout(device_, hdr, VK_IMAGE_LAYOUT_GENERAL, "HDR target");
   gpu::ImageDesc depth{w, h, 1, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT};
   depth_ = gpu::createImageInLayout(device_, depth, VK_IMAGE_LAYOUT_GENERAL, "depth buffer");
-  gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
-                         VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
-  display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
   lightCount_ = gpu::Buffer(device_, size_t(w) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light-count buffer");
   VkCommandBuffer cmd = device_.beginOneShot();
@@ -147,27 +172,22 @@ void TechniqueRenderer::createTargets() {
   const gpu::DescriptorBinding material[] = {
       {UL_MATERIAL_BINDING_BASE_COLOR, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
       {UL_MATERIAL_BINDING_NORMAL, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_METALLIC_ROUGHNESS, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_OCCLUSION, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_MATERIAL_BINDING_EMISSIVE, kTex, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
   };
   for (const Material& m : scene_.materials) {
     gpu::DescriptorSet& set = materialSets_.emplace_back(device_, material);
-    set.writeImage(UL_MATERIAL_BINDING_BASE_COLOR, kTex, textures_[m.baseColorTexture].view(),
-                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    set.writeImage(UL_MATERIAL_BINDING_NORMAL, kTex, textures_[m.normalTexture].view(),
-                   materialSampler_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    const std::pair<uint32_t, uint32_t> textureOf[] = {
+        {UL_MATERIAL_BINDING_BASE_COLOR, m.baseColorTexture}, {UL_MATERIAL_BINDING_NORMAL, m.normalTexture},
+        {UL_MATERIAL_BINDING_METALLIC_ROUGHNESS, m.metallicRoughnessTexture},
+        {UL_MATERIAL_BINDING_OCCLUSION, m.occlusionTexture}, {UL_MATERIAL_BINDING_EMISSIVE, m.emissiveTexture}};
+    for (auto [binding, texture] : textureOf)
+      set.writeImage(binding, kTex, textures_[texture].view(), materialSampler_.handle(),
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
 
-  const gpu::DescriptorBinding resolve[] = {
-      {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-      {UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-      {UL_RESOLVE_BINDING_COUNT, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
-  };
-  resolveSet_ = gpu::DescriptorSet(device_, resolve);
-  resolveSet_.writeImage(UL_RESOLVE_BINDING_HDR, kTex, hdr_.view(), pointSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
-  resolveSet_.writeImage(UL_RESOLVE_BINDING_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, display_.view(),
-                         VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-  resolveSet_.writeBuffer(UL_RESOLVE_BINDING_COUNT, kBuf, lightCount_.handle());
-  VkDescriptorSetLayout layouts[] = {resolveSet_.layout()};
-  resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants));
+  display_ = std::make_unique<DisplayPass>(device_, options_, hdr_, lightCount_);
 }
 
 void TechniqueRenderer::ensureLightCapacity(size_t count) {
@@ -180,8 +200,9 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
+  directionalLights_ = core::packDirectionalLights(lights.lights(), ctx_.frame);  // throws before staging
   // Only what changed since the last frame's set (nothing, for the same lights moving): the
-  // positions at t are computed on the GPU.
+  // culling spheres at t are computed on the GPU.
   lights_->stage(lights, options_.lightThreshold);
   lights_->setTime(t);
   ctx_.lightCount = uint32_t(lights.size());
@@ -222,8 +243,8 @@ void TechniqueRenderer::updateFrameUniforms(const Camera& camera) {
   const float logDepth = std::log(farPlane / nearPlane);
   f.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), nearPlane,
                              float(UL_CLUSTER_SLICES) / logDepth, 0.0f);
-  f.counts = glm::uvec4(ctx_.lightCount, 0u, 0u, 0u);  // the list grid is the culler's (cullGrid)
-  f.flags = glm::uvec4(options_.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
+  f.counts = glm::uvec4(ctx_.lightCount, directionalLights_, 0u, 0u);  // the list grid is the culler's (cullGrid)
+  f.flags = glm::uvec4(options_.shading == Shading::BlinnPhong ? UL_FLAG_SPECULAR : 0u, shadingModelOf(options_.shading), 0u, 0u);
 }
 
 void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
@@ -236,17 +257,6 @@ void TechniqueRenderer::recordUpload(VkCommandBuffer cmd) {
     lights_->recordAnimate(cmd);
   }
   if (ctx_.countLights()) vkCmdFillBuffer(cmd, lightCount_.handle(), 0, VK_WHOLE_SIZE, 0);
-}
-
-void TechniqueRenderer::recordResolve(VkCommandBuffer cmd) {
-  gs::ResolveConstants pc{};
-  pc.sizeModeScale = glm::uvec4(options_.width, options_.height,
-                                options_.view == ViewMode::LightCount ? 1u : 0u,
-                                heatmapFullScale(ctx_.lightCount));
-  pc.exposure = glm::vec4(options_.exposure, 0, 0, 0);
-  gpu::dispatchCompute(cmd, resolvePipeline_, {{0, resolveSet_.set()}},
-                       (options_.width + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
-                       (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
 }
 
 FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& lights, double t) {
@@ -279,7 +289,8 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     recorder_->beginFrame();
     recordUpload(recorder_->beginPass("upload"));
     technique_->record(ctx_, *recorder_);
-    recordResolve(recorder_->beginPass("resolve"));
+    if (display_->autoExposure()) display_->recordExposure(recorder_->beginPass("exposure"));
+    display_->recordResolve(recorder_->beginPass("resolve"), heatmapFullScale(ctx_.lightCount));
     stats.passes = recorder_->submitAndWait();
     stats.details = recorder_->details();
     if (!technique_->finishFrame(ctx_, stats) || attempt >= 8) break;
@@ -297,7 +308,7 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
 Image TechniqueRenderer::readback() {
   if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "readback before any frame was rendered");
   std::vector<uint8_t> pixels =
-      gpu::readImage(device_, display_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 4);
+      gpu::readImage(device_, display_->image().handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 4);
   Image image;
   image.width = options_.width;
   image.height = options_.height;
@@ -307,8 +318,9 @@ Image TechniqueRenderer::readback() {
 }
 
 RenderTarget TechniqueRenderer::displayImage() const {
-  // Written by the resolve pass each frame; lives in GENERAL from creation (createTargets).
-  return {display_.handle(), display_.view(), display_.desc().format, VK_IMAGE_LAYOUT_GENERAL,
+  // Written by the resolve pass each frame; lives in GENERAL from creation (DisplayPass).
+  const gpu::Image& display = display_->image();
+  return {display.handle(), display.view(), display.desc().format, VK_IMAGE_LAYOUT_GENERAL,
           options_.width, options_.height};
 }
 
@@ -323,7 +335,7 @@ TechniqueRenderer::CullingCapture TechniqueRenderer::captureCulling() {
   const std::vector<glm::vec4> positions = readLightPositions();
   out.lights.resize(ctx_.lightCount);
   for (uint32_t i = 0; i < ctx_.lightCount; ++i)
-    out.lights[i] = {positions[i], lights_->stagedParams(i).color, lights_->stagedParams(i).attenuation};
+    out.lights[i] = core::gpuLight(positions[i], lights_->stagedParams(i));
   size_t pixels = size_t(options_.width) * options_.height;
   const gpu::Buffer* visibility = technique_->visibilityBuffer();
   std::vector<uint8_t> bytes =
@@ -355,6 +367,21 @@ std::vector<glm::vec4> TechniqueRenderer::readLightPositions() {
   return out;
 }
 
+TechniqueRenderer::ExposureCapture TechniqueRenderer::captureExposure() {
+  if (!haveFrame_) throw Error(ErrorKind::InvalidArgument, "no frame rendered yet");
+  ExposureCapture out;
+  const size_t pixels = size_t(options_.width) * options_.height;
+  std::vector<uint8_t> bytes =
+      gpu::readImage(device_, hdr_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, options_.width, options_.height, 8);
+  std::vector<uint16_t> halves(pixels * 4);
+  std::memcpy(halves.data(), bytes.data(), halves.size() * 2);
+  out.hdr.resize(pixels);
+  for (size_t i = 0; i < pixels; ++i)
+    for (int c = 0; c < 4; ++c) out.hdr[i][c] = glm::unpackHalf1x16(halves[i * 4 + c]);
+  if (options_.autoExposure) out.gpu = display_->readExposure();
+  return out;
+}
+
 LightCountStats TechniqueRenderer::lightCountStats() {
   if (options_.view != ViewMode::LightCount)
     throw Error(ErrorKind::InvalidArgument, "light-count statistics need the light-count view");
@@ -380,11 +407,37 @@ std::vector<std::pair<std::string, uint64_t>> TechniqueRenderer::memoryUsage() c
       {"lights (positions, motion and params on the device, motion and params staging)",
        lights_->positions.size() + lights_->motion.size() + lights_->motionStaging.size() + lights_->params.size() +
            lights_->paramsStaging.size()},
-      {"targets (HDR, depth, display, light counts)",
-       hdr_.bytes() + depth_.bytes() + display_.bytes() + lightCount_.size()},
+      {"targets (HDR, depth, light counts)", hdr_.bytes() + depth_.bytes() + lightCount_.size()},
+      {"display (image, resolve words, auto exposure)", display_->bytes()},
   };
   for (auto& e : technique_->memoryUsage()) out.push_back(e);
   return out;
 }
 
 }  // namespace unilight::techniques
+
+namespace unilight {
+
+std::string_view shadingName(Shading shading) {
+  switch (shading) {
+    case Shading::Auto: return "auto";
+    case Shading::Lambert: return "lambert";
+    case Shading::BlinnPhong: return "blinn-phong";
+    case Shading::Pbr: return "pbr";
+  }
+  return "?";
+}
+
+std::optional<Shading> shadingFromName(std::string_view name) {
+  for (Shading s : {Shading::Auto, Shading::Lambert, Shading::BlinnPhong, Shading::Pbr})
+    if (shadingName(s) == name) return s;
+  return std::nullopt;
+}
+
+Shading resolveShading(Shading shading, const Scene& scene, bool specular) {
+  if (shading != Shading::Auto) return shading;
+  if (specular) return Shading::BlinnPhong;
+  return scene.physicalMaterials ? Shading::Pbr : Shading::Lambert;
+}
+
+}  // namespace unilight

@@ -7,6 +7,7 @@
 
 #include "gpu/frame_timer.h"
 #include "lights/gpu_lights_internal.h"
+#include "techniques/display_pass.h"
 #include "techniques/technique_culler.h"
 #include "techniques/technique.h"
 #include "techniques/testing.h"
@@ -26,6 +27,7 @@ class TechniqueRenderer : public Renderer {
   LightCountStats countLightsInRange() override;
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override;
   unilight::Technique technique() const override { return options_.technique; }
+  Shading shading() const override { return options_.shading; }
   RenderTarget displayImage() const override;
 
   // Tests and debugging: the last frame's inputs and GPU culling output, read back (waits for
@@ -37,8 +39,15 @@ class TechniqueRenderer : public Renderer {
     std::vector<float> depth;               // reverse-Z depth per pixel, rows top to bottom
   };
   CullingCapture captureCulling();
-  // Tests: the last frame's light positions + ranges as the GPU computed them (slow: waits).
+  // Tests: the last frame's culling spheres as the GPU computed them (slow: waits).
   std::vector<glm::vec4> readLightPositions();
+  // Tests: the last frame's HDR image (linear rgba, rows top to bottom) and the auto-exposure
+  // result the GPU computed from it (zeros unless autoExposure is on). Waits for the GPU.
+  struct ExposureCapture {
+    std::vector<glm::vec4> hdr;
+    gs::ExposureState gpu{};
+  };
+  ExposureCapture captureExposure();
 
  private:
   void uploadScene();
@@ -47,7 +56,6 @@ class TechniqueRenderer : public Renderer {
   void updateFrameUniforms(const Camera& camera);
   void packLights(const LightSet& lights, double timeSeconds);
   void recordUpload(VkCommandBuffer cmd);
-  void recordResolve(VkCommandBuffer cmd);
 
   gpu::Device& device_;
   const Scene scene_;
@@ -58,14 +66,15 @@ class TechniqueRenderer : public Renderer {
   gpu::Buffer vertices_, indices_, materials_, frameUniforms_;
   std::vector<gpu::Image> textures_;
   gpu::Sampler materialSampler_, pointSampler_;
-  // Lights (the public GpuLights): motion (48 bytes) and colour and attenuation (32 bytes) copied
-  // only for the lights the set changed; positions + ranges computed on the GPU every frame.
+  // Lights (the public GpuLights): motion (48 bytes) and colour, attenuation, type and cone (80 bytes)
+  // copied only for the lights the set changed; culling spheres computed on the GPU every frame.
   std::unique_ptr<GpuLights::Impl> lights_;
-  gpu::Image hdr_, depth_, display_;
+  gpu::Image hdr_, depth_;
   gpu::Buffer lightCount_;
-  gpu::DescriptorSet frameSet_, resolveSet_;
+  uint32_t directionalLights_ = 0;  // frame.counts.y: how many of ctx_.frame.directionalLights are set
+  gpu::DescriptorSet frameSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
-  gpu::Pipeline resolvePipeline_;
+  std::unique_ptr<DisplayPass> display_;  // auto exposure and the resolve; owns the display image
   std::unique_ptr<gpu::FrameRecorder> recorder_;
   bool haveFrame_ = false;
 };

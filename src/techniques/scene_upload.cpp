@@ -19,10 +19,17 @@ void TechniqueRenderer::uploadScene() {
                                        "indices");
 
   std::vector<gs::GpuMaterial> materials;
-  for (const Material& m : scene_.materials)
+  for (const Material& m : scene_.materials) {
+    // glTF's doubleSided lights a back face with the normal reversed; the built-in scenes (no
+    // physical materials) keep the seed's way, both faces lit with the front's normal.
+    const bool reverseBackFaces = m.doubleSided && scene_.physicalMaterials;
     materials.push_back({m.baseColorFactor,
-                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, 0.0f),
-                         glm::uvec4(m.baseColorTexture, m.normalTexture, 0, 0)});
+                         glm::vec4(m.normalScale, m.shininess, m.specularStrength, m.alphaCutoff),
+                         glm::uvec4(m.baseColorTexture, m.normalTexture, m.metallicRoughnessTexture, m.occlusionTexture),
+                         glm::vec4(m.metallicFactor, m.roughnessFactor, m.occlusionStrength, 0.0f),
+                         glm::vec4(m.emissiveFactor, 0.0f),
+                         glm::uvec4(uint32_t(m.alphaMode), reverseBackFaces ? 1u : 0u, m.emissiveTexture, 0u)});
+  }
   materials_ = gpu::createBufferWithData(device_, materials.data(), materials.size() * sizeof(gs::GpuMaterial),
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "materials");
 
@@ -68,7 +75,7 @@ void TechniqueRenderer::uploadScene() {
     textures_.push_back(std::move(image));
   }
   materialSampler_ = gpu::Sampler(device_, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT, true);
-  pointSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
+  pointSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);  // countLightsInRange's depth
   frameUniforms_ = gpu::Buffer(device_, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                gpu::MemoryUse::Upload, "frame uniforms");
 }

@@ -1,9 +1,11 @@
 // deferred — raster writes a G-buffer (albedo + shininess, world normal + specular strength,
-// world position, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled
+// world position, metallic + roughness + occlusion, emissive, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled
 // does); then unilight::DeferredLighting, the public component (deferred_lighting.cpp), does all
 // the per-pixel lighting, one workgroup per tile with the tile's lights staged in shared memory.
 // On GPUs whose fragment units are a small slice of the chip (the H100's are on 2 of 66 TPCs) this
 // keeps the light loop on every SM.
+#include <array>
+
 #include "embedded_shaders.h"
 #include "techniques/deferred/deferred_lighting_internal.h"
 #include "techniques/scene_pass.h"
@@ -23,28 +25,33 @@ class DeferredTechnique final : public LightingTechnique {
     gpu::ImageDesc positionDesc = desc;
     positionDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
     position_ = gpu::createImageInLayout(device, positionDesc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer position");
+    surface_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer surface");
+    emissive_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer emissive");
     // No set of its own: the culler owns its set, and the lighting its own (DeferredLighting).
     culler_.create(ctx, CullMode::TilesWithDepth);
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
-                                 {desc.format, desc.format, positionDesc.format}, true, VK_COMPARE_OP_GREATER);
+                                 {desc.format, desc.format, positionDesc.format, desc.format, desc.format}, true, VK_COMPARE_OP_GREATER);
     lighting_ = std::make_unique<DeferredLighting::Impl>(
-        device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0});
+        device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0},
+        TechniqueCuller::tileShading(ctx));
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view()};
+    VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view(), surface_.view(), emissive_.view()};
     drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
     DeferredFrame frame;
     frame.gbuffer = {.depth = ctx.depth->view(), .position = position_.view(), .normal = normal_.view(),
-                     .albedo = albedo_.view()};
+                     .albedo = albedo_.view(), .surface = surface_.view(), .emissive = emissive_.view()};
     frame.target = ctx.hdr->view();
     frame.lists = culler_.output();
-    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle()};
+    for (uint32_t k = 0; k < ctx.frame.counts.y; ++k) directional_[k] = ctx.frame.directionalLights[k / 4][k % 4];
+    frame.lights = {ctx.lightPositions->handle(), ctx.lightParams->handle(),
+                    std::span<const uint32_t>(directional_.data(), ctx.frame.counts.y)};
     frame.shading = {glm::vec3(ctx.frame.cameraPosition), ctx.frame.shading.x,
-                     (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u};
+                     (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u, ctx.frame.flags.y == UL_SHADING_PBR};
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();
     lighting_->record(recorder.beginPass("lighting"), frame, false);  // the pass carries the barriers
   }
@@ -53,19 +60,28 @@ class DeferredTechnique final : public LightingTechnique {
   const TechniqueCuller* culler() const override { return &culler_; }
   std::vector<std::pair<std::string, uint64_t>> memoryUsage() const override {
     auto m = culler_.memoryUsage();
-    m.push_back({"G-buffer", albedo_.bytes() + normal_.bytes() + position_.bytes()});
+    m.push_back({"G-buffer", albedo_.bytes() + normal_.bytes() + position_.bytes() + surface_.bytes() + emissive_.bytes()});
     return m;
   }
 
  private:
   TechniqueCuller culler_;
-  gpu::Image albedo_, normal_, position_;
+  gpu::Image albedo_, normal_, position_, surface_, emissive_;
   gpu::Pipeline gbuffer_;
   std::unique_ptr<DeferredLighting::Impl> lighting_;
+  std::array<uint32_t, UL_MAX_DIRECTIONAL_LIGHTS> directional_{};  // this frame's, from the frame uniforms
 };
 
 }  // namespace
 
-std::unique_ptr<LightingTechnique> createDeferredTechnique() { return std::make_unique<DeferredTechnique>(); }
+TechniqueInfo describeDeferred() {
+  return {.name = "deferred",
+          .description = "G-buffer raster, then tiled culling and all lighting in compute (the fast path "
+                         "where fragment units are scarce)",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return std::make_unique<DeferredTechnique>();
+          }};
+}
 
 }  // namespace unilight::techniques

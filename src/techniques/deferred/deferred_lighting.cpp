@@ -26,7 +26,8 @@ void invalid(const std::string& what) {
 
 }  // namespace
 
-DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) : device(d), options(o) {
+DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, const techniques::TileShading& shading)
+    : device(d), options(o) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
   if (o.width == 0 || o.height == 0 || o.width > maxDim || o.height > maxDim)
     throw Error(ErrorKind::InvalidArgument, fmt::format("DeferredLighting: size {}x{} is outside 1x1 .. {}x{}",
@@ -46,6 +47,8 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) :
       {UL_BINDING_GBUFFER_POSITION, kTex, 1, kCompute},
       {UL_BINDING_GBUFFER_NORMAL, kTex, 1, kCompute},
       {UL_BINDING_GBUFFER_ALBEDO, kTex, 1, kCompute},
+      {UL_BINDING_GBUFFER_SURFACE, kTex, 1, kCompute},
+      {UL_BINDING_GBUFFER_EMISSIVE, kTex, 1, kCompute},
       {UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, kCompute},
   };
   set_ = gpu::DescriptorSet(device, bindings);
@@ -61,8 +64,9 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o) :
   sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
   VkDescriptorSetLayout layouts[] = {set_.layout()};
   static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
-  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0,
-                            {{UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u}});
+  std::vector<gpu::SpecializationValue> spec = shading.specialization(device);
+  spec.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
+  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
 }
 
 void DeferredLighting::Impl::check(const DeferredFrame& f) const {
@@ -71,6 +75,8 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
   if (!g.position) invalid("gbuffer.position is VK_NULL_HANDLE");
   if (!g.normal) invalid("gbuffer.normal is VK_NULL_HANDLE");
   if (!g.albedo) invalid("gbuffer.albedo is VK_NULL_HANDLE");
+  if (!g.surface != !g.emissive) invalid("gbuffer.surface and gbuffer.emissive come together (one is VK_NULL_HANDLE)");
+  if (f.shading.pbr && !g.surface) invalid("shading.pbr needs gbuffer.surface and gbuffer.emissive");
   if (!f.target) invalid("target is VK_NULL_HANDLE");
   if (!f.lights.positions || !f.lights.params) invalid("lights.positions or lights.params is VK_NULL_HANDLE");
   const CullOutput& l = f.lists;
@@ -80,6 +86,8 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
                         "a LightCuller made with CullDepth::Image at {}x{}",
                         l.tilesX, l.tilesY, l.slices, l.tileSize, options.width, options.height, tilesX_,
                         tilesY_, UL_TILE_SIZE, options.width, options.height));
+  if (f.lights.directional.size() > UL_MAX_DIRECTIONAL_LIGHTS)
+    invalid(fmt::format("{} directional lights; at most {}", f.lights.directional.size(), UL_MAX_DIRECTIONAL_LIGHTS));
   if (options.countLights && !f.lightCounts) invalid("lightCounts is VK_NULL_HANDLE but countLights is on");
   if (!options.countLights && f.lightCounts) invalid("lightCounts given but countLights is off");
 }
@@ -98,6 +106,9 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   set_.writeImage(UL_BINDING_GBUFFER_POSITION, kTex, g.position, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_NORMAL, kTex, g.normal, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_ALBEDO, kTex, g.albedo, sampler_.handle(), g.layout);
+  // Without PBR channels the shader does not read them (flags.z): albedo stands in for the binding.
+  set_.writeImage(UL_BINDING_GBUFFER_SURFACE, kTex, g.surface ? g.surface : g.albedo, sampler_.handle(), g.layout);
+  set_.writeImage(UL_BINDING_GBUFFER_EMISSIVE, kTex, g.emissive ? g.emissive : g.albedo, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, f.target, VK_NULL_HANDLE,
                   VK_IMAGE_LAYOUT_GENERAL);
 
@@ -107,9 +118,12 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   u.viewport = glm::vec4(float(options.width), float(options.height), 1.0f / float(options.width),
                          1.0f / float(options.height));
   u.shading = glm::vec4(f.shading.ambient, 0.0f, 0.0f, 0.0f);
-  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, 0u, 0u, 0u);
+  const uint32_t model = f.shading.pbr ? UL_SHADING_PBR : f.shading.specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
+  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, g.surface ? 1u : 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
+  u.counts = glm::uvec4(0u, uint32_t(f.lights.directional.size()), 0u, 0u);
+  for (size_t k = 0; k < f.lights.directional.size(); ++k) u.directionalLights[k / 4][k % 4] = f.lights.directional[k];
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));
 
   if (ownBarriers)  // the G-buffer's writes, the culling, the light upload and last frame's reads first

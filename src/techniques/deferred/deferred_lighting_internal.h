@@ -8,13 +8,15 @@
 #include "gpu/device.h"
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
+#include "techniques/tile_shading.h"
 #include "unilight/deferred_lighting.h"
 
 namespace unilight {
 
 struct DeferredLighting::Impl {
-  // Throws Error (InvalidArgument) for a 0 or oversized size.
-  Impl(gpu::Device& device, const DeferredLightingOptions& options);
+  // Throws Error (InvalidArgument) for a 0 or oversized size. shading: the renderer's deferred
+  // technique fixes specular (and tests the lanes); the public class takes the device's pick.
+  Impl(gpu::Device& device, const DeferredLightingOptions& options, const techniques::TileShading& shading = {});
 
   // Checks frame (Error naming what is wrong), points the set at it, writes the uniforms and
   // records the dispatch. ownBarriers: the public contract's leading and trailing barriers.

@@ -78,12 +78,15 @@ class VisibilityTechnique final : public LightingTechnique {
       rasterizer_.create(ctx);
       set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, rasterizer_.visibility().handle());
     } else {
-      raster_ = makeScenePipeline(ctx, shaders::visibility_position_vert, shaders::visibility_frag, {},
+      // With alphaMode MASK materials the raster needs the texture coordinates for the alpha test.
+      const bool masked = sceneHasAlphaMask(*ctx.scene);
+      raster_ = makeScenePipeline(ctx, masked ? shaders::surface_vert : shaders::visibility_position_vert,
+                                  masked ? shaders::visibility_masked_frag : shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
     }
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
     shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
-                           ctx.setLayouts(shadeSet_.layout()), 0, {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+                           ctx.setLayouts(shadeSet_.layout()), 0, TechniqueCuller::tileShadingSpecialization(ctx));
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
@@ -133,6 +136,14 @@ class VisibilityTechnique final : public LightingTechnique {
 std::unique_ptr<LightingTechnique> createVisibilityBufferTechnique(bool computeRaster) {
   return std::make_unique<VisibilityTechnique>(computeRaster);
 }
-std::unique_ptr<LightingTechnique> createVisibilityTechnique() { return createVisibilityBufferTechnique(false); }
+TechniqueInfo describeVisibility() {
+  return {.name = "visibility",
+          .description = "visibility buffer (triangle ids only in raster), then tiled culling and all "
+                         "attribute fetch, texturing and lighting in compute",
+          .culled = true,
+          .create = []() -> std::unique_ptr<LightingTechnique> {
+            return createVisibilityBufferTechnique(false);
+          }};
+}
 
 }  // namespace unilight::techniques
