@@ -88,6 +88,7 @@ using uint = uint32_t;
 #define UL_SWR_BINDING_BLOCKS 3     // buffer uvec2[]: (piece, block index within its box) to raster
 #define UL_SWR_BINDING_STATE 4      // buffer RasterState
 #define UL_SWR_BINDING_VISIBILITY 5 // buffer uint64_t[] per pixel: the visibility buffer it writes (depth << 32 | triangle + 1)
+#define UL_SWR_BINDING_BACK_FACE_CULL 6 // buffer uint[]: bit t set if triangle t is single-sided (glTF: its back face is not drawn)
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result

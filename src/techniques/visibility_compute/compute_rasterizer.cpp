@@ -46,12 +46,22 @@ void ComputeRasterizer::create(RenderContext& ctx) {
       {UL_SWR_BINDING_BLOCKS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_STATE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_VISIBILITY, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_BACK_FACE_CULL, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
   };
+  // One bit a triangle: single-sided (glTF), so setup drops its back face as the raster passes do.
+  std::vector<uint32_t> backFaceCull(triangles_ / 32 + 1, 0u);
+  for (const auto& d : ctx.scene->draws) {
+    if (ctx.scene->materials[d.material].doubleSided) continue;
+    for (uint32_t t = d.firstIndex / 3; t < (d.firstIndex + d.indexCount) / 3; ++t) backFaceCull[t / 32] |= 1u << (t % 32);
+  }
+  backFaceCull_ = gpu::createBufferWithData(device, backFaceCull.data(), backFaceCull.size() * sizeof(uint32_t),
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "compute raster back-face culling");
   set_ = gpu::DescriptorSet(device, bindings);
   set_.writeBuffer(UL_SWR_BINDING_VERTICES, kBuf, ctx.vertices->handle());
   set_.writeBuffer(UL_SWR_BINDING_INDICES, kBuf, ctx.indices->handle());
   set_.writeBuffer(UL_SWR_BINDING_STATE, kBuf, state_.handle());
   set_.writeBuffer(UL_SWR_BINDING_VISIBILITY, kBuf, visibility_.handle());
+  set_.writeBuffer(UL_SWR_BINDING_BACK_FACE_CULL, kBuf, backFaceCull_.handle());
   VkDescriptorSetLayout sets[] = {ctx.frameSet->layout(), set_.layout()};
   setupPipeline_ = gpu::Pipeline(device, shaders::raster_setup_comp, sets, sizeof(uint32_t));
   // One push-constant range for all three, so their layouts stay compatible across binds.

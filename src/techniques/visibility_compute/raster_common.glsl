@@ -8,6 +8,7 @@ layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_INDICES) readonly buff
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_TRIANGLES) buffer TriangleBlock { RasterTriangle pieces[]; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BLOCKS) buffer BlockBlock { uvec2 rasterBlocks[]; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_STATE) buffer StateBlock { RasterState rasterState; };
+layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BACK_FACE_CULL) readonly buffer BackFaceCullBlock { uint backFaceCull[]; };
 
 // Edge function of a -> b at p (subpixels): positive on the inside of a piece in setup's winding
 // (clockwise on screen, y down). Exact: coordinates stay within 2^24, so products fit in 64 bits.

@@ -37,7 +37,11 @@ void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
   ivec2 a = ivec2(fx.x, fy.x), b = ivec2(fx.y, fy.y), c = ivec2(fx.z, fy.z);
   int64_t area = edgeFunction(a, b, c);
   if (area == 0) return;
-  if (area < 0) {  // no face culling: give every piece the winding whose edge functions are positive inside
+  // Vulkan's front face here is counter-clockwise in framebuffer coordinates (y down), which is a
+  // negative edge function: a positive one is a back face, not drawn for a single-sided material
+  // (the raster passes' VK_CULL_MODE_BACK_BIT). Clipping keeps the winding of its triangle.
+  if (area > 0 && ((backFaceCull[triangle >> 5u] >> (triangle & 31u)) & 1u) != 0u) return;
+  if (area < 0) {  // give every piece the winding whose edge functions are positive inside
     area = -area;
     ivec2 t = b; b = c; c = t;
     float tz = z.y; z.y = z.z; z.z = tz;
