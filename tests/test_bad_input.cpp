@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "cli_test_util.h"
+#include "expect_invalid.h"
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
 
@@ -56,20 +57,6 @@ INSTANTIATE_TEST_SUITE_P(
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// Runs f, expecting Error(InvalidArgument) with `field` in its message.
-template <typename F>
-void expectInvalidArgument(F&& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "no error for a bad " << field;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos)
-        << "message does not name '" << field << "': " << e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a unilight::Error: " << e.what();
-  }
-}
 
 class BadApiInputTest : public GpuTest, public ::testing::WithParamInterface<std::string> {};
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "caller_device.h"
+#include "expect_invalid.h"
 #include "core/gpu_light.h"
 #include "core/lighting_reference.h"
 #include "shared_types.h"
@@ -306,16 +307,7 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
 TEST(PublicDeferredLighting, BadInputIsNamed) {
   CallerDevice caller;
   Engine engine(caller.context());
-  auto expectInvalid = [](auto&& call, const std::string& fragment) {
-    try {
-      call();
-      ADD_FAILURE() << "no error for " << fragment;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
-  };
-  expectInvalid([&] { DeferredLighting d(engine, {.width = 64, .height = 0}); }, "64x0");
+  expectInvalidArgument([&] { DeferredLighting d(engine, {.width = 64, .height = 0}); }, "64x0");
   DeferredLighting lighting(engine, {.width = 64, .height = 48});
   LightCuller clusters(engine, {.width = 64, .height = 48, .depth = CullDepth::None});
   LightCuller tiles(engine, {.width = 64, .height = 48, .depth = CullDepth::Image});
@@ -329,25 +321,25 @@ TEST(PublicDeferredLighting, BadInputIsNamed) {
   caller.submit([&](VkCommandBuffer cmd) {
     DeferredFrame f = good;
     f.gbuffer.normal = VK_NULL_HANDLE;
-    expectInvalid([&] { lighting.record(cmd, f); }, "gbuffer.normal");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "gbuffer.normal");
     f = good;
     f.target = VK_NULL_HANDLE;
-    expectInvalid([&] { lighting.record(cmd, f); }, "target");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "target");
     f = good;
     f.lights.params = VK_NULL_HANDLE;
-    expectInvalid([&] { lighting.record(cmd, f); }, "lights.params");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "lights.params");
     f = good;
     f.lists = clusters.output();
-    expectInvalid([&] { lighting.record(cmd, f); }, "CullDepth::Image");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "CullDepth::Image");
     f = good;
     f.lightCounts = positions->buffer;
-    expectInvalid([&] { lighting.record(cmd, f); }, "countLights is off");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "countLights is off");
   });
   caller.submit([&](VkCommandBuffer cmd) {
     DeferredFrame f = good;
     const std::vector<uint32_t> suns(17, 0u);
     f.lights.directional = suns;
-    expectInvalid([&] { lighting.record(cmd, f); }, "17 directional lights");
+    expectInvalidArgument([&] { lighting.record(cmd, f); }, "17 directional lights");
   });
   EXPECT_TRUE(caller.takeMessages().empty());
 }

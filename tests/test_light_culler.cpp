@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "caller_device.h"
+#include "expect_invalid.h"
 #include "core/culling_reference.h"
 #include "gpu_test_util.h"
 #include "shared_types.h"
@@ -203,24 +204,15 @@ TEST(PublicGpuLights, UploadsEverythingThenOnlyTheStagedRange) {
 
 TEST(PublicLightCuller, BadInputIsNamed) {
   CullerFixture f;
-  auto expectInvalid = [](auto&& call, const std::string& fragment) {
-    try {
-      call();
-      ADD_FAILURE() << "no error for " << fragment;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
-  };
-  expectInvalid([&] { LightCuller c(f.engine, {.width = 0, .height = 10}); }, "0x10");
+  expectInvalidArgument([&] { LightCuller c(f.engine, {.width = 0, .height = 10}); }, "0x10");
   LightCuller withDepth(f.engine, {.width = 32, .height = 32, .depth = CullDepth::Image});
   f.caller.submit([&](VkCommandBuffer cmd) {
-    expectInvalid([&] { withDepth.record(cmd, {}, CullView{}); }, "setDepth");
+    expectInvalidArgument([&] { withDepth.record(cmd, {}, CullView{}); }, "setDepth");
   });
   LightCuller clusters(f.engine, {.width = 32, .height = 32});
-  expectInvalid([&] { clusters.setDepth(VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL); }, "CullDepth::None");
+  expectInvalidArgument([&] { clusters.setDepth(VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL); }, "CullDepth::None");
   f.caller.submit([&](VkCommandBuffer cmd) {
-    expectInvalid([&] { clusters.record(cmd, {}, CullView{.nearPlane = 1.0f, .farPlane = 0.5f}); }, "near");
+    expectInvalidArgument([&] { clusters.record(cmd, {}, CullView{.nearPlane = 1.0f, .farPlane = 0.5f}); }, "near");
   });
   EXPECT_TRUE(f.caller.takeMessages().empty());
 }
