@@ -38,7 +38,8 @@ set(UNILIGHT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recove
 # The code under test, compiled once with the sanitizers for both targets (the object files carry
 # the coverage instrumentation; -fsanitize=fuzzer-no-link, since they have no LLVMFuzzerTestOneInput).
 add_library(fuzz_loader_objects OBJECT ${UNILIGHT_LOADER_SOURCES} "${UNILIGHT_ROOT}/src/core/lights.cpp")
-target_include_directories(fuzz_loader_objects PUBLIC "${UNILIGHT_ROOT}/include" "${UNILIGHT_ROOT}/src")
+target_include_directories(fuzz_loader_objects PUBLIC "${UNILIGHT_ROOT}/include" "${UNILIGHT_ROOT}/src"
+                           "${UNILIGHT_ROOT}/shaders/common")  # light_motion_cpp.h includes shared_types.h
 target_compile_definitions(fuzz_loader_objects PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_compile_options(fuzz_loader_objects PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
