@@ -12,6 +12,9 @@ float occlusionOf(GpuMaterial m, vec4 texel) { return 1.0 + m.pbr.z * (texel.r -
 vec3 emissiveOf(GpuMaterial m, vec4 texel) { return texel.rgb * m.emissive.rgb; }
 // alphaMode MASK: the fragment is cut out below alphaCutoff.
 bool maskedOut(GpuMaterial m, float alpha) { return m.modes.x == UL_ALPHA_MASK && alpha < m.params.w; }
+// The alpha a forward pass writes: alphaMode BLEND's base-colour alpha, which its blended pipeline
+// uses as coverage (scene_pass.h); 1 for OPAQUE and MASK (glTF: their alpha is ignored).
+float coverageOf(GpuMaterial m, float alpha) { return m.modes.x == UL_ALPHA_BLEND ? alpha : 1.0; }
 
 #ifndef UL_MATERIAL_TEXELS_ONLY
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;

@@ -1,17 +1,19 @@
 // What every forward per-pixel fragment shader starts with: the material, the normal map's
 // normal taken to world space through the interpolated tangent frame (flipped on the back face of
 // a double-sided material), the view vector, and the surface response's inputs (brdf.h).
-// A fragment that alphaMode MASK cuts out is discarded here.
+// A fragment that alphaMode MASK cuts out is discarded here; coverage is the alpha it is blended
+// with (alphaMode BLEND's base-colour alpha, else 1: coverageOf).
 #ifndef UNILIGHT_SURFACE_FRAGMENT_GLSL
 #define UNILIGHT_SURFACE_FRAGMENT_GLSL
 #include "material.glsl"
 #include "surface_point.glsl"
 
-SurfacePoint surfacePoint() {
+SurfacePoint surfacePoint(out float coverage) {
   GpuMaterial m = materials[draw.materialIndex];
   SurfacePoint s;
   vec4 base = sampleBaseColor(m, vUv);
   if (maskedOut(m, base.a)) discard;
+  coverage = coverageOf(m, base.a);
   s.P = vWorldPosition;
   vec3 N = normalize(vNormal);
   vec4 T = vec4(normalize(vTangent.xyz), vTangent.w < 0.0 ? -1.0 : 1.0);
@@ -28,6 +30,11 @@ SurfacePoint surfacePoint() {
   s.shininess = m.params.y;
   s.specularStrength = m.params.z;
   return s;
+}
+
+SurfacePoint surfacePoint() {
+  float coverage;
+  return surfacePoint(coverage);
 }
 
 #endif

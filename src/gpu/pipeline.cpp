@@ -174,11 +174,27 @@ Pipeline::Pipeline(Device& device, const GraphicsPipelineDesc& desc,
   std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size());
   for (auto& b : blends) {
     b.colorWriteMask = 0xF;
-    if (desc.additiveBlend) {
-      b.blendEnable = VK_TRUE;
-      b.srcColorBlendFactor = b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-      b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-      b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+    if (desc.blend == Blend::None) continue;
+    b.blendEnable = VK_TRUE;
+    b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+    switch (desc.blend) {
+      case Blend::Add:
+        b.srcColorBlendFactor = b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+        b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        break;
+      case Blend::Over:
+        b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        break;
+      case Blend::AddCovered:
+        b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        break;
+      case Blend::None: break;
     }
   }
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};

@@ -50,6 +50,14 @@ struct SpecializationValue {
   uint32_t value;
 };
 
+// How a graphics pipeline's fragments combine with its colour targets.
+enum class Blend {
+  None,        // the fragment replaces the target
+  Add,         // target += fragment, alpha too (additive light passes)
+  Over,        // Porter-Duff "over" of a straight-alpha fragment: rgb = a * rgb + (1 - a) * target
+  AddCovered,  // rgb += a * rgb, target alpha kept: a later additive pass of an "over" surface
+};
+
 struct GraphicsPipelineDesc {
   std::span<const uint32_t> vertexShader;
   std::span<const uint32_t> fragmentShader;  // empty: depth-only
@@ -58,7 +66,7 @@ struct GraphicsPipelineDesc {
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   bool depthWrite = true;
   VkCompareOp depthCompare = VK_COMPARE_OP_GREATER;  // reverse-Z
-  bool additiveBlend = false;
+  Blend blend = Blend::None;
   bool vertexInput = true;  // the scene's Vertex layout at binding 0
 };
 

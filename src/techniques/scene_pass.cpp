@@ -2,6 +2,7 @@
 #include "techniques/scene_pass.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace unilight::techniques {
 
@@ -17,6 +18,12 @@ bool sceneHasAlphaMask(const Scene& scene) {
                      [](const Material& m) { return m.alphaMode == AlphaMode::Mask; });
 }
 
+bool sceneHasAlphaBlend(const Scene& scene) {
+  return std::any_of(scene.draws.begin(), scene.draws.end(), [&](const DrawChunk& d) {
+    return scene.materials[d.material].alphaMode == AlphaMode::Blend;
+  });
+}
+
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
   VkBuffer vb = ctx.vertices->handle();
   VkDeviceSize offset = 0;
@@ -24,10 +31,47 @@ void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
   vkCmdBindIndexBuffer(cmd, ctx.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
 }
 
-void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
-                     gs::DrawConstants base, std::span<const glm::uvec2> perDrawLights) {
+namespace {
+
+bool isBlended(const Scene& scene, const DrawChunk& d) {
+  return scene.materials[d.material].alphaMode == AlphaMode::Blend;
+}
+
+// The renderer's scene holds its BLEND draws last (renderer.cpp's inDrawOrder): the first of them.
+uint32_t firstBlendedDraw(const Scene& scene) {
+  const auto firstBlended = std::find_if(scene.draws.begin(), scene.draws.end(),
+                                         [&](const DrawChunk& d) { return isBlended(scene, d); });
+  assert(std::all_of(firstBlended, scene.draws.end(), [&](const DrawChunk& d) { return isBlended(scene, d); }));
+  return uint32_t(firstBlended - scene.draws.begin());
+}
+
+}  // namespace
+
+std::vector<uint32_t> blendedDrawsBackToFront(const RenderContext& ctx) {
+  const Scene& scene = *ctx.scene;
+  std::vector<uint32_t> order;
+  std::vector<float> viewDepth(scene.draws.size());
+  for (uint32_t i = firstBlendedDraw(scene); i < scene.draws.size(); ++i) {
+    order.push_back(i);
+    viewDepth[i] = -(ctx.frame.viewFromWorld * glm::vec4(scene.draws[i].bounds.center(), 1.0f)).z;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return viewDepth[a] > viewDepth[b]; });
+  return order;
+}
+
+std::vector<uint32_t> drawsOf(const RenderContext& ctx, DrawSet set) {
+  if (set == DrawSet::Blended) return blendedDrawsBackToFront(ctx);
+  const uint32_t end = set == DrawSet::All ? uint32_t(ctx.scene->draws.size()) : firstBlendedDraw(*ctx.scene);
+  std::vector<uint32_t> draws(end);
+  for (uint32_t i = 0; i < end; ++i) draws[i] = i;
+  return draws;
+}
+
+void drawSceneChunkList(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
+                        gs::DrawConstants base, std::span<const uint32_t> draws,
+                        std::span<const glm::uvec2> perDrawLights) {
   uint32_t boundMaterial = UINT32_MAX;
-  for (size_t i = 0; i < ctx.scene->draws.size(); ++i) {
+  for (uint32_t i : draws) {
     const DrawChunk& d = ctx.scene->draws[i];
     if (d.material != boundMaterial) {
       VkDescriptorSet set = (*ctx.materialSets)[d.material].set();
@@ -49,6 +93,11 @@ void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLa
                        sizeof(pc), &pc);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, 0, 0);
   }
+}
+
+void drawSceneChunks(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelineLayout layout,
+                     gs::DrawConstants base, std::span<const glm::uvec2> perDrawLights, DrawSet set) {
+  drawSceneChunkList(cmd, ctx, layout, base, drawsOf(ctx, set), perDrawLights);
 }
 
 void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
@@ -88,30 +137,65 @@ void beginRendering(VkCommandBuffer cmd, const RenderContext& ctx, std::span<con
 
 void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& p, bool clear,
                    bool clearDepth, bool withColor, std::span<const VkImageView> targets,
-                   std::span<const glm::uvec2> perDrawLights) {
+                   std::span<const glm::uvec2> perDrawLights, DrawSet set) {
   if (targets.empty()) beginHdrRendering(cmd, ctx, clear, clearDepth, withColor);
   else beginRendering(cmd, ctx, targets, clear, clearDepth);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
   ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout());
   bindSceneGeometry(cmd, ctx);
-  drawSceneChunks(cmd, ctx, p.layout(), {}, perDrawLights);
+  drawSceneChunks(cmd, ctx, p.layout(), {}, perDrawLights, set);
+  vkCmdEndRendering(cmd);
+}
+
+namespace {
+
+// The Blended draws back to front with `blended`, inside a rendering scope with the geometry bound.
+void drawBlendedDraws(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& blended,
+                      std::span<const glm::uvec2> perDrawLights) {
+  const std::vector<uint32_t> backToFront = blendedDrawsBackToFront(ctx);
+  if (backToFront.empty()) return;
+  assert(blended.handle() != VK_NULL_HANDLE);  // made by makeBlendedPipeline for a scene with BLEND draws
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended.handle());
+  ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended.layout());
+  drawSceneChunkList(cmd, ctx, blended.layout(), {}, backToFront, perDrawLights);
+}
+
+}  // namespace
+
+void drawForwardPass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& opaque,
+                     const gpu::Pipeline& blended, bool clearDepth, std::span<const glm::uvec2> perDrawLights) {
+  beginHdrRendering(cmd, ctx, true, clearDepth);
+  bindSceneGeometry(cmd, ctx);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque.handle());
+  ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque.layout());
+  drawSceneChunks(cmd, ctx, opaque.layout(), {}, perDrawLights, DrawSet::Opaque);
+  drawBlendedDraws(cmd, ctx, blended, perDrawLights);
+  vkCmdEndRendering(cmd);
+}
+
+void drawBlendedPass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& blended) {
+  if (!sceneHasAlphaBlend(*ctx.scene)) return;
+  beginHdrRendering(cmd, ctx, false, false);
+  bindSceneGeometry(cmd, ctx);
+  drawBlendedDraws(cmd, ctx, blended, {});
   vkCmdEndRendering(cmd);
 }
 
 void SinglePassTechnique::create(RenderContext& ctx) {
   pipeline_ = makeScenePipeline(ctx, vertexShader_, fragmentShader_, {}, {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+  blended_ = makeBlendedPipeline(ctx, vertexShader_, fragmentShader_, {});
 }
 
 void SinglePassTechnique::record(RenderContext& ctx, gpu::FrameRecorder& recorder) {
   // One pass: raster and lighting are the same draw.
-  drawScenePass(recorder.beginPass("raster+lighting"), ctx, pipeline_, true, true);
+  drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_, blended_, true);
 }
 
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
                                 std::span<const uint32_t> fragmentShader,
                                 std::vector<gpu::SpecializationValue> specialization,
                                 std::vector<VkFormat> colorFormats, bool depthWrite,
-                                VkCompareOp depthCompare, bool additiveBlend) {
+                                VkCompareOp depthCompare, gpu::Blend blend) {
   gpu::GraphicsPipelineDesc desc;
   desc.vertexShader = vertexShader;
   desc.fragmentShader = fragmentShader;
@@ -120,9 +204,17 @@ gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32
   desc.depthFormat = ctx.depthFormat;
   desc.depthWrite = depthWrite;
   desc.depthCompare = depthCompare;
-  desc.additiveBlend = additiveBlend;
+  desc.blend = blend;
   const auto sets = ctx.rasterSetLayouts();
   return gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+}
+
+gpu::Pipeline makeBlendedPipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                  std::span<const uint32_t> fragmentShader,
+                                  std::vector<gpu::SpecializationValue> specialization) {
+  if (!sceneHasAlphaBlend(*ctx.scene)) return {};
+  return makeScenePipeline(ctx, vertexShader, fragmentShader, std::move(specialization), {ctx.hdrFormat}, false,
+                           VK_COMPARE_OP_GREATER, gpu::Blend::Over);
 }
 
 }  // namespace unilight::techniques

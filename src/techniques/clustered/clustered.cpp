@@ -19,13 +19,15 @@ class ClusteredTechnique final : public LightingTechnique {
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                  {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+    forwardBlended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
+                                          {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawScenePass(recorder.beginPass("raster+lighting"), ctx, forward_, true, true);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, true);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -35,7 +37,7 @@ class ClusteredTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline forward_;
+  gpu::Pipeline forward_, forwardBlended_;  // opaque and MASK draws; BLEND ones, back to front
 };
 
 }  // namespace

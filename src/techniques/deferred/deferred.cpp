@@ -3,7 +3,8 @@
 // does); then unilight::DeferredLighting, the public component (deferred_lighting.cpp), does all
 // the per-pixel lighting, one workgroup per tile with the tile's lights staged in shared memory.
 // On GPUs whose fragment units are a small slice of the chip (the H100's are on 2 of 66 TPCs) this
-// keeps the light loop on every SM.
+// keeps the light loop on every SM. alphaMode BLEND draws are left out of the G-buffer and drawn
+// after the lighting, forward, back to front, with the brute-force loop (unified's fragment shader).
 #include <array>
 
 #include "embedded_shaders.h"
@@ -31,6 +32,9 @@ class DeferredTechnique final : public LightingTechnique {
     culler_.create(ctx, CullMode::TilesWithDepth);
     gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
                                  {desc.format, desc.format, positionDesc.format, desc.format, desc.format}, true, VK_COMPARE_OP_GREATER);
+    // BLEND surfaces loop over every light: the tile lists were culled against the G-buffer's
+    // depth, which a transparent surface in front of it lies outside of (README).
+    blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
     lighting_ = std::make_unique<DeferredLighting::Impl>(
         device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0},
         TechniqueCuller::tileShading(ctx));
@@ -40,7 +44,8 @@ class DeferredTechnique final : public LightingTechnique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view(), surface_.view(), emissive_.view()};
-    drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
+    // G-buffer of the opaque draws (BLEND ones come after the lighting)
+    drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets, {}, DrawSet::Opaque);
     culler_.record(recorder.beginPass("cull"), ctx);
     DeferredFrame frame;
     frame.gbuffer = {.depth = ctx.depth->view(), .position = position_.view(), .normal = normal_.view(),
@@ -54,6 +59,8 @@ class DeferredTechnique final : public LightingTechnique {
                      (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u, ctx.frame.flags.y == UL_SHADING_PBR};
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();
     lighting_->record(recorder.beginPass("lighting"), frame, false);  // the pass carries the barriers
+    // Transparents: forward, back to front over the lit image.
+    if (sceneHasAlphaBlend(*ctx.scene)) drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -67,7 +74,7 @@ class DeferredTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::Image albedo_, normal_, position_, surface_, emissive_;
-  gpu::Pipeline gbuffer_;
+  gpu::Pipeline gbuffer_, blended_;
   std::unique_ptr<DeferredLighting::Impl> lighting_;
   std::array<uint32_t, UL_MAX_DIRECTIONAL_LIGHTS> directional_{};  // this frame's, from the frame uniforms
 };

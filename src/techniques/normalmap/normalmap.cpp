@@ -1,7 +1,10 @@
 // normalmap — classic tangent-space normal mapping. The vertex shader takes K lights into
 // tangent space (K: a specialization constant, default 4, the SM3.0-era interpolator budget);
 // N > K lights take ceil(N / K) additive passes over the whole scene. The first pass lays down
-// depth; the others test GREATER_OR_EQUAL (reverse-Z) against it and add their K lights.
+// depth; the others test GREATER_OR_EQUAL (reverse-Z) against it and add their K lights. BLEND
+// draws come after, one at a time back to front, each taking all its passes before the next: its
+// first pass blends "over" what is drawn (a * colour + (1 - a) * behind), later ones add
+// a * colour, so together they make the "over" of its whole lit colour.
 #include <algorithm>
 
 #include "embedded_shaders.h"
@@ -25,35 +28,52 @@ class NormalMapTechnique final : public LightingTechnique {
     // The first pass overwrites (nearer fragments replace farther ones) and lays down depth;
     // blending it would keep the light of surfaces drawn before the nearer ones hid them.
     firstPass_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
-    desc.additiveBlend = true;  // RGBA16F target: passes add without 8-bit rounding each time
+    desc.blend = gpu::Blend::Add;  // RGBA16F target: passes add without 8-bit rounding each time
     desc.depthWrite = false;
     desc.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     laterPasses_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    if (!sceneHasAlphaBlend(*ctx.scene)) return;
+    // BLEND draws lay down no depth: every pass of theirs tests in front of the opaque depth.
+    desc.depthCompare = VK_COMPARE_OP_GREATER;
+    desc.blend = gpu::Blend::Over;
+    blendedFirstPass_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    desc.blend = gpu::Blend::AddCovered;
+    blendedLaterPasses_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
   }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkCommandBuffer cmd = recorder.beginPass("raster+lighting");
     beginHdrRendering(cmd, ctx, true, true);
     bindSceneGeometry(cmd, ctx);
-    const uint32_t passes = std::max(1u, (ctx.lightCount + lightsPerPass_ - 1) / lightsPerPass_);
-    for (uint32_t pass = 0; pass < passes; ++pass) {
-      const gpu::Pipeline& p = pass == 0 ? firstPass_ : laterPasses_;
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
-      ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout());
-      gs::DrawConstants dc{};
-      dc.firstLight = pass * lightsPerPass_;
-      dc.lightCount = std::min(lightsPerPass_, ctx.lightCount - std::min(ctx.lightCount, dc.firstLight));
-      dc.drawFlags = pass == 0 ? 1u : 0u;
-      drawSceneChunks(cmd, ctx, p.layout(), dc);
-    }
+    const std::vector<uint32_t> opaque = drawsOf(ctx, DrawSet::Opaque);
+    drawPasses(cmd, ctx, firstPass_, laterPasses_, opaque);
+    for (uint32_t blended : blendedDrawsBackToFront(ctx))
+      drawPasses(cmd, ctx, blendedFirstPass_, blendedLaterPasses_, std::span<const uint32_t>(&blended, 1));
     vkCmdEndRendering(cmd);
   }
 
   bool evaluatesAllLights() const override { return true; }
 
  private:
+  // The ceil(N / K) passes over the given draws: the first with `first`, the others with `later`.
+  void drawPasses(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& first,
+                  const gpu::Pipeline& later, std::span<const uint32_t> draws) const {
+    const uint32_t passes = std::max(1u, (ctx.lightCount + lightsPerPass_ - 1) / lightsPerPass_);
+    for (uint32_t pass = 0; pass < passes; ++pass) {
+      const gpu::Pipeline& p = pass == 0 ? first : later;
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.handle());
+      ctx.bindFrameSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout());
+      gs::DrawConstants dc{};
+      dc.firstLight = pass * lightsPerPass_;
+      dc.lightCount = std::min(lightsPerPass_, ctx.lightCount - std::min(ctx.lightCount, dc.firstLight));
+      dc.drawFlags = pass == 0 ? 1u : 0u;
+      drawSceneChunkList(cmd, ctx, p.layout(), dc, draws);
+    }
+  }
+
   uint32_t lightsPerPass_ = UL_DEFAULT_LIGHTS_PER_PASS;
   gpu::Pipeline firstPass_, laterPasses_;
+  gpu::Pipeline blendedFirstPass_, blendedLaterPasses_;  // only for a scene with BLEND draws
 };
 
 }  // namespace

@@ -37,5 +37,5 @@ void main() {
   float ambient = first ? frame.shading.x : 0.0;
   vec3 emissive = first ? sampleEmissive(m, vUv) : vec3(0.0);
   outColor = vec4(composeShaded(shadingModel(), base.rgb, mr.x, sampleOcclusion(m, vUv), emissive, ambient, diffuse,
-                                specularSum, m.params.z), 1.0);
+                                specularSum, m.params.z), coverageOf(m, base.a));
 }

@@ -15,7 +15,8 @@ layout(early_fragment_tests) in;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  SurfacePoint s = surfacePoint();
+  float coverage;
+  SurfacePoint s = surfacePoint(coverage);
   uvec2 pixel = uvec2(gl_FragCoord.xy);
   float viewDepth = -(frame.viewFromWorld * vec4(s.P, 1.0)).z;
   uint list = listIndexOf(pixel, viewDepth, kCullMode == 1u);
@@ -26,5 +27,5 @@ void main() {
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
   for (uint k = 0u; k < count; ++k) accumulateLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
   recordLightCount(pixel, count);
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }

@@ -1,6 +1,7 @@
 // tiled (Forward+) — a depth pre-pass; compute then bounds each 16x16 tile's depth, culls lights
 // per coarse tile and per tile (view-space box + 2.5D depth mask); the forward pass shades each
-// pixel with its tile's list only, testing GREATER_OR_EQUAL against the pre-pass depth.
+// pixel with its tile's list only, testing GREATER_OR_EQUAL against the pre-pass depth. BLEND draws
+// are left out of the pre-pass and drawn last, back to front, with the brute-force loop.
 #include "embedded_shaders.h"
 #include "techniques/scene_pass.h"
 #include "techniques/technique_culler.h"
@@ -23,14 +24,18 @@ class TiledTechnique final : public LightingTechnique {
     forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                  {ctx.hdrFormat}, false, VK_COMPARE_OP_GREATER_OR_EQUAL);
+    // BLEND surfaces loop over every light: the tile lists were culled against the opaque depth,
+    // which a transparent surface in front of it lies outside of (README).
+    forwardBlended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
-    drawScenePass(recorder.beginPass("raster"), ctx, depthPrepass_, true, true, false);  // depth pre-pass
+    // Depth pre-pass of the opaque draws: BLEND surfaces hide nothing behind them.
+    drawScenePass(recorder.beginPass("raster"), ctx, depthPrepass_, true, true, false, {}, {}, DrawSet::Opaque);
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawScenePass(recorder.beginPass("raster+lighting"), ctx, forward_, true, false);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, false);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -40,7 +45,7 @@ class TiledTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline depthPrepass_, forward_;
+  gpu::Pipeline depthPrepass_, forward_, forwardBlended_;
 };
 
 }  // namespace

@@ -9,10 +9,11 @@
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  SurfacePoint s = surfacePoint();
+  float coverage;
+  SurfacePoint s = surfacePoint(coverage);
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   uint count = frame.counts.x;
   for (uint i = 0u; i < count; ++i) accumulateLightWorld(i, s.P, brdf, diffuse, specularSum);
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }

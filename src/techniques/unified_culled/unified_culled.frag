@@ -14,7 +14,8 @@ layout(early_fragment_tests) in;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  SurfacePoint s = surfacePoint();
+  float coverage;
+  SurfacePoint s = surfacePoint(coverage);
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
@@ -24,5 +25,5 @@ void main() {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
     lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
   }
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }

@@ -14,5 +14,5 @@ void main() {
   if (maskedOut(m, base.a)) discard;
   float metallic = sampleMetallicRoughness(m, vUv).x;
   outColor = vec4(composeShaded(shadingModel(), base.rgb, metallic, sampleOcclusion(m, vUv), sampleEmissive(m, vUv),
-                                frame.shading.x, vDiffuse, vSpecular, 1.0), 1.0);
+                                frame.shading.x, vDiffuse, vSpecular, 1.0), coverageOf(m, base.a));
 }

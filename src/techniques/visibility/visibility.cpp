@@ -6,6 +6,9 @@
 // fragment stage almost nothing to do. visibility-compute goes further: the same technique with
 // the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
 // runs on the graphics units at all (its own file: visibility_compute/visibility_compute.cpp).
+// alphaMode BLEND: visibility leaves BLEND draws out of its raster and draws them after the
+// shading, forward, back to front with the brute-force loop (unified's fragment shader);
+// visibility-compute rasterizes them as opaque surfaces (docs/gltf-loader.md).
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -83,6 +86,9 @@ class VisibilityTechnique final : public LightingTechnique {
       raster_ = makeScenePipeline(ctx, masked ? shaders::surface_vert : shaders::visibility_position_vert,
                                   masked ? shaders::visibility_masked_frag : shaders::visibility_frag, {},
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
+      // BLEND surfaces loop over every light: the tile lists were culled against the raster's
+      // depth, which a transparent surface in front of it lies outside of (README).
+      blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
     }
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
     shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
@@ -96,13 +102,16 @@ class VisibilityTechnique final : public LightingTechnique {
     if (computeRaster_)
       rasterizer_.record(recorder.beginPass("raster"), ctx);  // (depth << 32 | triangle id) in compute
     else
-      drawScenePass(recorder.beginPass("raster"), ctx, raster_, true, true, true,
-                    std::span<const VkImageView>(&target, 1));  // triangle ids + depth
+      drawScenePass(recorder.beginPass("raster"), ctx, raster_, true, true, true, std::span<const VkImageView>(&target, 1),
+                    {}, DrawSet::Opaque);  // triangle ids + depth of the opaque draws (BLEND ones come last)
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
     gpu::dispatchCompute(cmd, shade_,
                          {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_VIS_SET, shadeSet_.set()}, {UL_TECHNIQUE_SET, set_.set()}},
                          ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
+    // Transparents (visibility's raster): forward, back to front over the lit image.
+    if (!computeRaster_ && sceneHasAlphaBlend(*ctx.scene))
+      drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
@@ -129,6 +138,7 @@ class VisibilityTechnique final : public LightingTechnique {
   gpu::Sampler pointSampler_;
   gpu::DescriptorSet shadeSet_, set_;
   gpu::Pipeline raster_, shade_;
+  gpu::Pipeline blended_;  // visibility's forward pass of BLEND draws
 };
 
 }  // namespace

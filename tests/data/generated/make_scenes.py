@@ -4,6 +4,8 @@
   closed-room.gltf   a 6 m x 3 m x 5 m room closed on every side (floor, four walls, roof: slabs
                      0.2 m thick), with a table and a cabinet inside; seen from outside it is a box.
   sparse-outdoor.gltf a 240 m x 240 m ground with seven small objects (0.5 to 3 m) 30 to 100 m apart.
+  blend-panes.gltf   a 6 m floor and two overlapping alphaMode BLEND panes above it (thin boxes, 1 m and
+                     0.5 m up), the nearer pane first in the file (tests/test_blend.cpp).
 
 Boxes only, positions and normals, one material each (baseColorFactor, no textures), every face
 wound counter-clockwise seen from outside its box. Run from anywhere: python3 make_scenes.py
@@ -37,7 +39,8 @@ def box(lo, hi):
 
 
 def write_gltf(path, objects):
-    """objects: list of (name, [boxes], rgba). One mesh and node per object."""
+    """objects: list of (name, [boxes], rgba) or (name, [boxes], rgba, alphaMode). One mesh and node
+    per object."""
     blob = bytearray()
     accessors, views, meshes, nodes, materials = [], [], [], [], []
 
@@ -48,7 +51,7 @@ def write_gltf(path, objects):
         blob.extend(data)
         return len(views) - 1
 
-    for name, boxes, rgba in objects:
+    for name, boxes, rgba, *alpha_mode in objects:
         positions, normals, indices = [], [], []
         for lo, hi in boxes:
             p, n, i = box(lo, hi)
@@ -66,6 +69,8 @@ def write_gltf(path, objects):
         accessors.append({"bufferView": iv, "componentType": 5125, "count": len(indices), "type": "SCALAR"})
         materials.append({"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgba, "metallicFactor": 0.0,
                                                                  "roughnessFactor": 0.8}})
+        if alpha_mode:
+            materials[-1]["alphaMode"] = alpha_mode[0]
         meshes.append({"name": name, "primitives": [{"attributes": {"POSITION": len(accessors) - 3,
                                                                     "NORMAL": len(accessors) - 2},
                                                      "indices": len(accessors) - 1,
@@ -116,6 +121,17 @@ def sparse_outdoor():
     ])
 
 
+def blend_panes():
+    # The nearer pane (seen from above) comes first in the file: a renderer that draws BLEND in file
+    # order rather than back to front blends the far pane over the near one.
+    write_gltf(os.path.join(HERE, "blend-panes.gltf"), [
+        ("floor", [((-3, -0.1, -3), (3, 0, 3))], [0.8, 0.8, 0.8, 1.0]),
+        ("near pane", [((-1.5, 0.98, -1.5), (0.5, 1.0, 0.5))], [0.9, 0.25, 0.1, 0.5], "BLEND"),
+        ("far pane", [((-0.5, 0.48, -0.5), (1.5, 0.5, 1.5))], [0.1, 0.35, 0.9, 0.6], "BLEND"),
+    ])
+
+
 if __name__ == "__main__":
     closed_room()
     sparse_outdoor()
+    blend_panes()
