@@ -131,11 +131,7 @@ TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
   }
 }
 
-// visibility-compute rasterizes in compute without the material: it draws MASK as opaque and both
-// faces of every triangle (docs/gltf-loader.md), so it is not held to these.
-INSTANTIATE_TEST_SUITE_P(Techniques, MaterialModesTest,
-                         ::testing::Values("unified", "vertex", "normalmap", "tiled", "clustered", "unified-culled",
-                                           "deferred", "visibility"),
+INSTANTIATE_TEST_SUITE_P(Techniques, MaterialModesTest, ::testing::ValuesIn(techniqueNames()),
                          [](const auto& info) { return testName(info.param); });
 
 }  // namespace

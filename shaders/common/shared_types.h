@@ -90,6 +90,9 @@ using uint = uint32_t;
 #define UL_SWR_BINDING_STATE 4      // buffer RasterState
 #define UL_SWR_BINDING_VISIBILITY 5 // buffer uint64_t[] per pixel: the visibility buffer it writes (depth << 32 | triangle + 1)
 #define UL_SWR_BINDING_BACK_FACE_CULL 6 // buffer uint[]: bit t set if triangle t is single-sided (glTF: its back face is not drawn)
+#define UL_SWR_BINDING_TRIANGLE_MATERIALS 7 // buffer uint[]: material of each triangle (alphaMode MASK's alpha test), or:
+#define UL_SWR_UNDRAWN_TRIANGLE 0xFFFFFFFFu  // a triangle of the index buffer that no draw holds (not rasterized)
+#define UL_SWR_BINDING_TEXTURES 8    // sampler2D[UL_VIS_MAX_TEXTURES]: every scene texture (MASK's base-colour alpha)
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result

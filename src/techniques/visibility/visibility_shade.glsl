@@ -23,43 +23,9 @@ layout(set = UL_VIS_SET, binding = UL_VIS_BINDING_VISIBILITY) uniform usampler2D
 // Triangle ids from the compute rasterizer's buffer (visibility-compute) instead of the image.
 layout(std430, set = UL_TECHNIQUE_SET, binding = UL_BINDING_VISIBILITY_BUFFER) readonly buffer VisibilityBufferBlock { uvec2 visibilityBuffer[]; };
 #endif
-layout(set = UL_VIS_SET, binding = UL_VIS_BINDING_TEXTURES) uniform sampler2D sceneTextures[UL_VIS_MAX_TEXTURES];
-
-// Texture i of the scene. A switch over constant indices rather than sceneTextures[i]: Mesa
-// 22.3's lavapipe fails to compile a variable index into a sampler array (LLVM 'Cannot emit
-// physreg copy'); i is uniform across the workgroup, so the switch costs one branch.
-#if UL_VIS_MAX_TEXTURES != 24
-#error "sampleSceneTexture has one case per texture slot: update it with UL_VIS_MAX_TEXTURES"
-#endif
-vec4 sampleSceneTexture(uint i, vec2 uv, vec2 dx, vec2 dy) {
-  switch (i) {
-    case 0u: return textureGrad(sceneTextures[0], uv, dx, dy);
-    case 1u: return textureGrad(sceneTextures[1], uv, dx, dy);
-    case 2u: return textureGrad(sceneTextures[2], uv, dx, dy);
-    case 3u: return textureGrad(sceneTextures[3], uv, dx, dy);
-    case 4u: return textureGrad(sceneTextures[4], uv, dx, dy);
-    case 5u: return textureGrad(sceneTextures[5], uv, dx, dy);
-    case 6u: return textureGrad(sceneTextures[6], uv, dx, dy);
-    case 7u: return textureGrad(sceneTextures[7], uv, dx, dy);
-    case 8u: return textureGrad(sceneTextures[8], uv, dx, dy);
-    case 9u: return textureGrad(sceneTextures[9], uv, dx, dy);
-    case 10u: return textureGrad(sceneTextures[10], uv, dx, dy);
-    case 11u: return textureGrad(sceneTextures[11], uv, dx, dy);
-    case 12u: return textureGrad(sceneTextures[12], uv, dx, dy);
-    case 13u: return textureGrad(sceneTextures[13], uv, dx, dy);
-    case 14u: return textureGrad(sceneTextures[14], uv, dx, dy);
-    case 15u: return textureGrad(sceneTextures[15], uv, dx, dy);
-    case 16u: return textureGrad(sceneTextures[16], uv, dx, dy);
-    case 17u: return textureGrad(sceneTextures[17], uv, dx, dy);
-    case 18u: return textureGrad(sceneTextures[18], uv, dx, dy);
-    case 19u: return textureGrad(sceneTextures[19], uv, dx, dy);
-    case 20u: return textureGrad(sceneTextures[20], uv, dx, dy);
-    case 21u: return textureGrad(sceneTextures[21], uv, dx, dy);
-    case 22u: return textureGrad(sceneTextures[22], uv, dx, dy);
-    case 23u: return textureGrad(sceneTextures[23], uv, dx, dy);
-    default: return vec4(1.0);
-  }
-}
+#define UL_SCENE_TEXTURES_SET UL_VIS_SET
+#define UL_SCENE_TEXTURES_BINDING UL_VIS_BINDING_TEXTURES
+#include "scene_textures.glsl"
 
 shared uint sMaterialMask[UL_VIS_MAX_MATERIALS / 32];
 
@@ -72,13 +38,7 @@ vec2 vertexUv(uint v) { uint b = v * UL_VERTEX_FLOATS + 10u; return vec2(vertexF
 
 // Barycentrics (b1, b2) of the ray through a pixel position against the triangle's plane.
 vec2 barycentricsAt(vec2 pixel, vec3 p0, vec3 e1, vec3 e2) {
-  vec3 dir = mat3(frame.worldFromView) * viewRayAt(pixel);
-  vec3 origin = frame.cameraPosition.xyz;
-  vec3 pv = cross(dir, e2);
-  float invDet = 1.0 / dot(e1, pv);
-  vec3 tv = origin - p0;
-  vec3 qv = cross(tv, e1);
-  return vec2(dot(tv, pv), dot(dir, qv)) * invDet;
+  return barycentricsOfRay(mat3(frame.worldFromView) * viewRayAt(pixel), p0, e1, e2);
 }
 
 void main() {

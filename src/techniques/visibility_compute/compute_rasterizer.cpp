@@ -47,7 +47,12 @@ void ComputeRasterizer::create(RenderContext& ctx) {
       {UL_SWR_BINDING_STATE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_VISIBILITY, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_SWR_BINDING_BACK_FACE_CULL, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_TRIANGLE_MATERIALS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_SWR_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, UL_VIS_MAX_TEXTURES, VK_SHADER_STAGE_COMPUTE_BIT},
   };
+  if (ctx.textures->size() > UL_VIS_MAX_TEXTURES)
+    throw Error(ErrorKind::Unsupported, fmt::format("the compute rasterizer samples at most {} textures (alphaMode MASK); "
+                                                    "this scene has {}", UL_VIS_MAX_TEXTURES, ctx.textures->size()));
   // One bit a triangle: single-sided (glTF), so setup drops its back face as the raster passes do.
   std::vector<uint32_t> backFaceCull(triangles_ / 32 + 1, 0u);
   for (const auto& d : ctx.scene->draws) {
@@ -56,12 +61,25 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   }
   backFaceCull_ = gpu::createBufferWithData(device, backFaceCull.data(), backFaceCull.size() * sizeof(uint32_t),
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "compute raster back-face culling");
+  // Each triangle's material: the blocks pass alpha-tests alphaMode MASK ones (raster_blocks.comp);
+  // setup skips triangles no draw holds, as the raster passes never draw them.
+  std::vector<uint32_t> triangleMaterials(triangles_ + 1, UL_SWR_UNDRAWN_TRIANGLE);
+  for (const auto& d : ctx.scene->draws)
+    std::fill_n(triangleMaterials.begin() + d.firstIndex / 3, d.indexCount / 3, d.material);
+  triangleMaterials_ = gpu::createBufferWithData(device, triangleMaterials.data(), triangleMaterials.size() * sizeof(uint32_t),
+                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "compute raster triangle materials");
   set_ = gpu::DescriptorSet(device, bindings);
   set_.writeBuffer(UL_SWR_BINDING_VERTICES, kBuf, ctx.vertices->handle());
   set_.writeBuffer(UL_SWR_BINDING_INDICES, kBuf, ctx.indices->handle());
   set_.writeBuffer(UL_SWR_BINDING_STATE, kBuf, state_.handle());
   set_.writeBuffer(UL_SWR_BINDING_VISIBILITY, kBuf, visibility_.handle());
   set_.writeBuffer(UL_SWR_BINDING_BACK_FACE_CULL, kBuf, backFaceCull_.handle());
+  set_.writeBuffer(UL_SWR_BINDING_TRIANGLE_MATERIALS, kBuf, triangleMaterials_.handle());
+  for (uint32_t i = 0; i < UL_VIS_MAX_TEXTURES; ++i) {
+    const gpu::Image& t = (*ctx.textures)[i < ctx.textures->size() ? i : 0];
+    set_.writeImage(UL_SWR_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, t.view(), ctx.materialSampler,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, i);
+  }
   VkDescriptorSetLayout sets[] = {ctx.frameSet->layout(), set_.layout()};
   setupPipeline_ = gpu::Pipeline(device, shaders::raster_setup_comp, sets, sizeof(uint32_t));
   // One push-constant range for all three, so their layouts stay compatible across binds.

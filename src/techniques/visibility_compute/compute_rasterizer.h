@@ -27,7 +27,7 @@ class ComputeRasterizer {
 
   uint32_t triangles_ = 0;
   uint64_t pieceCapacity_ = 0, blockCapacity_ = 0;
-  gpu::Buffer visibility_, pieces_, blocks_, state_, stateReadback_, backFaceCull_;
+  gpu::Buffer visibility_, pieces_, blocks_, state_, stateReadback_, backFaceCull_, triangleMaterials_;
   gpu::DescriptorSet set_;
   gpu::Pipeline setupPipeline_, argsPipeline_, blocksPipeline_;
 };

@@ -9,6 +9,12 @@ layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_TRIANGLES) buffer Tria
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BLOCKS) buffer BlockBlock { uvec2 rasterBlocks[]; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_STATE) buffer StateBlock { RasterState rasterState; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BACK_FACE_CULL) readonly buffer BackFaceCullBlock { uint backFaceCull[]; };
+layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_TRIANGLE_MATERIALS) readonly buffer TriangleMaterialBlock { uint triangleMaterials[]; };
+
+vec3 vertexPosition(uint v) {
+  uint b = v * UL_VERTEX_FLOATS;
+  return vec3(vertexFloats[b], vertexFloats[b + 1u], vertexFloats[b + 2u]);
+}
 
 // Edge function of a -> b at p (subpixels): positive on the inside of a piece in setup's winding
 // (clockwise on screen, y down). Exact: coordinates stay within 2^24, so products fit in 64 bits.

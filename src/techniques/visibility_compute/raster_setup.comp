@@ -10,11 +10,6 @@
 layout(local_size_x = UL_SWR_SETUP_WORKGROUP) in;
 layout(push_constant) uniform SetupConstants { uint triangleCount; } pc;
 
-vec3 vertexPosition(uint v) {
-  uint b = v * UL_VERTEX_FLOATS;
-  return vec3(vertexFloats[b], vertexFloats[b + 1u], vertexFloats[b + 2u]);
-}
-
 // Clip planes as dot(plane, clip) >= 0: near (reverse-Z: z <= w), then the guard band in x, y.
 vec4 clipPlane(int i, vec2 guard) {
   if (i == 0) return vec4(0.0, 0.0, -1.0, 1.0);
@@ -78,6 +73,7 @@ void main() {
   uint group = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
   uint tri = group * uint(UL_SWR_SETUP_WORKGROUP) + gl_LocalInvocationIndex;
   if (tri >= pc.triangleCount) return;
+  if (triangleMaterials[tri] == UL_SWR_UNDRAWN_TRIANGLE) return;  // the raster passes draw only the scene's draws
   vec4 c[3];
   for (int k = 0; k < 3; ++k) {
     c[k] = clipPosition(frame.clipFromWorld, vertexPosition(sceneIndices[tri * 3u + uint(k)]));
