@@ -150,18 +150,18 @@ TEST_F(Viewer, MatchesRender) {
 }
 
 // tests/viewer/whole_ui.json: every technique, 1 and 100,000 lights, the heat map, two resizes, a
-// minimize, a vsync toggle, a mouse orbit, a zoom and a step of flight. Every screenshot is rendered again headless from the state
+// minimize, a vsync toggle, a mouse orbit, a zoom, a step of flight and two shading models. Every screenshot is rendered again headless from the state
 // the script asked for (its expect_render) at the camera the viewer reports, and must match.
 TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
   const fs::path scriptPath = fs::path(UNILIGHT_VIEWER_SCRIPTS) / "whole_ui.json";
   const std::vector<std::string> common = {"--seed", "3", "--radius", "1", "--static-lights", "--validation"};
-  std::vector<std::string> view = {"view",   "--script", scriptPath.string(), "--frames", "46", "--size",
+  std::vector<std::string> view = {"view",   "--script", scriptPath.string(), "--frames", "49", "--size",
                                    "192x108", "--technique", "vertex", "--lights", "64"};
   view.insert(view.end(), common.begin(), common.end());
   const CliResult r = runIn(dir.path(), x.display(), view);
   expectClean(r, "view --script");
   // Frames 38..41 are minimized: nothing is drawn or presented while the window has no pixels.
-  EXPECT_NE(r.out.find("view: 42 frames presented"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("view: 45 frames presented"), std::string::npos) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"((\d+) swapchain recreations)"))) << r.out;
   EXPECT_GE(std::stoi(m[1]), 3) << "two resizes and a vsync toggle";
@@ -197,7 +197,7 @@ TEST_F(Viewer, ScriptedRunMatchesRenderAtEveryStep) {
     EXPECT_LE(maxDifference(loadPng(dir / name), loadPng(dir / ("render-" + name)), lightCountView), 2);
     ++checked;
   }
-  EXPECT_EQ(checked, 15);
+  EXPECT_EQ(checked, 17);
 }
 
 // No growth over 10,000 frames: resident memory (the viewer, ImGui, the driver) and the renderer's
@@ -262,6 +262,7 @@ TEST_F(Viewer, BadInputIsExit2NamingIt) {
       {"[{\"frame\": 1, \"key\": \"NOPE\"}]", {}, "unknown key 'NOPE'"},
       {"[{\"frame\": 1, \"set\": {\"lights\": 2000000}}]", {}, "\"lights\""},
       {"[{\"frame\": 1, \"set\": {\"technique\": \"fast\"}}]", {}, "unknown technique 'fast'"},
+      {"[{\"frame\": 1, \"set\": {\"shading\": \"glossy\"}}]", {}, "'glossy': expected lambert, blinn-phong, pbr or auto"},
       {"[{\"frame\": 0, \"resize\": [0, 10]}]", {}, "\"resize\""},
       {"[{\"frame\": 0, \"key\": \"F\", \"close\": true}]", {}, "exactly one action"},
       // Checked when it runs: the viewer is up, the scene does not load, the run ends with exit 2.

@@ -84,6 +84,9 @@ void checkSetting(const std::string& name, const json& v, const std::string& whe
   } else if (name == "tonemap") {
     std::string s = text(v, at);
     if (!parseToneMap(s)) bad(at, fmt::format("'{}': expected none, aces, pbr-neutral or agx", s));
+  } else if (name == "shading") {
+    std::string s = text(v, at);
+    if (!shadingFromName(s)) bad(at, fmt::format("'{}': expected lambert, blinn-phong, pbr or auto", s));
   } else if (name == "paused" || name == "specular" || name == "vsync" || name == "ui" || name == "auto_exposure") {
     boolean(v, at);
   } else if (name == "view") {
@@ -93,7 +96,7 @@ void checkSetting(const std::string& name, const json& v, const std::string& whe
     if (text(v, at).empty()) bad(at, "empty");
   } else {
     bad(at, "unknown setting (known: technique, lights, seed, radius, intensity, attenuation, paused, speed, "
-            "view, specular, lights_per_pass, exposure, auto_exposure, tonemap, vsync, ui, open, camera)");
+            "view, specular, lights_per_pass, exposure, auto_exposure, tonemap, shading, vsync, ui, open, camera)");
   }
 }
 

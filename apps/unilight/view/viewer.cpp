@@ -64,6 +64,7 @@ struct RendererSettings {
   uint32_t lightsPerPass = 4;
   bool autoExposure = false;
   ToneMap toneMap = ToneMap::None;
+  Shading shading = Shading::Auto;  // --shading; Auto: pbr for glTF materials, lambert for the courtyard
   bool operator==(const RendererSettings&) const = default;
 };
 
@@ -303,7 +304,7 @@ Viewer::Viewer(const ViewerConfig& config)
 
   camera_.reset(config.loaded.camera, scene_.bounds);
   rendererSettings_ = {config.technique, config.view,         config.specular, config.exposure,
-                       config.lightsPerPass, config.autoExposure, config.toneMap};
+                       config.lightsPerPass, config.autoExposure, config.toneMap, config.scene.shading};
   lightSettings_.count = config.scene.procedural.count;
   lightSettings_.seed = config.scene.procedural.seed;
   lightSettings_.radius = config.scene.procedural.radius;
@@ -332,7 +333,7 @@ void Viewer::recreateRenderer() {
   ro.width = rendererWidth_;
   ro.height = rendererHeight_;
   ro.specular = rendererSettings_.specular;
-  ro.shading = sceneOptions_.shading;
+  ro.shading = rendererSettings_.shading;
   ro.ambient = config_.ambient;
   ro.exposure = rendererSettings_.exposure;
   ro.autoExposure = rendererSettings_.autoExposure;
@@ -405,6 +406,8 @@ void Viewer::applySetting(const std::string& name, const nlohmann::json& v) {
     rendererSettings_.autoExposure = v.get<bool>();
   } else if (name == "tonemap") {
     rendererSettings_.toneMap = *parseToneMap(v.get<std::string>());  // checked by the script loader
+  } else if (name == "shading") {
+    rendererSettings_.shading = *shadingFromName(v.get<std::string>());  // checked by the script loader
   } else if (name == "paused") {
     paused_ = v.get<bool>();
   } else if (name == "specular") {
@@ -514,7 +517,7 @@ std::string Viewer::renderArguments() const {
   args += fmt::format(" --tonemap {}", toneMapName(r.toneMap));
   if (r.autoExposure) args += r.exposure == 1.0f ? " --exposure auto" : fmt::format(" --exposure auto{:+g}ev", std::log2(r.exposure));
   else args += fmt::format(" --exposure {}", r.exposure);
-  if (sceneOptions_.shading != Shading::Auto) args += fmt::format(" --shading {}", shadingName(sceneOptions_.shading));
+  if (r.shading != Shading::Auto) args += fmt::format(" --shading {}", shadingName(r.shading));
   if (r.lightsPerPass != 4) args += fmt::format(" --lights-per-pass {}", r.lightsPerPass);
   if (!sceneOptions_.scenePath.empty()) args += " --scene " + sceneOptions_.scenePath;
   return args;
@@ -924,6 +927,13 @@ void Viewer::uiView() {
   int toneMap = int(rendererSettings_.toneMap);
   ImGui::Combo("tone map", &toneMap, "none (clamp)\0aces (Narkowicz 2015)\0pbr-neutral (Khronos)\0agx (Sobotka)\0");
   rendererSettings_.toneMap = ToneMap(toneMap);
+  // The surface response (--shading). It shows what runs (auto resolved); picking one fixes it.
+  constexpr Shading kShadings[] = {Shading::Lambert, Shading::BlinnPhong, Shading::Pbr};
+  const Shading running = renderer_->shading();
+  int shading = int(std::find(std::begin(kShadings), std::end(kShadings), running) - std::begin(kShadings));
+  if (ImGui::Combo("shading", &shading, "lambert\0blinn-phong\0pbr (glTF metallic-roughness)\0") &&
+      kShadings[shading] != running)
+    rendererSettings_.shading = kShadings[shading];
   ImGui::Checkbox("auto exposure", &rendererSettings_.autoExposure);
   ImGui::SliderFloat(rendererSettings_.autoExposure ? "exposure x auto" : "exposure", &exposureEdit_, 0.05f, 20.0f,
                      "%.2f", ImGuiSliderFlags_Logarithmic);
