@@ -67,7 +67,9 @@ TEST_P(DefaultView, IsNeitherBlackNorClipped) {
 INSTANTIATE_TEST_SUITE_P(Scenes, DefaultView,
                          ::testing::Values(ViewCase{"ClosedRoom", "generated/closed-room.gltf"},
                                            ViewCase{"SparseOutdoor", "generated/sparse-outdoor.gltf"},
-                                           ViewCase{"SingleObject", "avocado/Avocado.gltf"}),
+                                           ViewCase{"SingleObject", "avocado/Avocado.gltf"},
+                                           // In millimetres: lights fitted to the scene's scale (it was black).
+                                           ViewCase{"MillimetreRoom", "hotel-room-lotus-carpet/scene.gltf"}),
                          [](const auto& info) { return info.param.name; });
 
 bool inside(const Aabb& box, glm::vec3 p) {
@@ -125,6 +127,40 @@ TEST(SurfaceLights, LieNearTheSurfacesOnTheRoomsInside) {
   const LightSet other = placeLightsOnSurfaces({.count = 200, .seed = 5, .animate = false}, room);
   EXPECT_EQ(again[17].position, lights[17].position);
   EXPECT_NE(other[17].position, lights[17].position);
+}
+
+// Fitted to the scene (no radius, intensity or attenuation given): the same room modelled in
+// millimetres gets the same lights, 1,000 times as far apart and reaching 1,000 times as far, and
+// with 100 times the count each reaches a tenth as far (about 8 lights a surface point).
+TEST(SurfaceLights, AreFittedToTheScenesScaleAndCount) {
+  const Scene room = loadGltfScene((kData / "generated/closed-room.gltf").string());
+  Scene millimetres = room;
+  for (Vertex& v : millimetres.vertices) v.position *= 1000.0f;
+  millimetres.bounds = {room.bounds.min * 1000.0f, room.bounds.max * 1000.0f};
+  const LightSet metres = placeLightsOnSurfaces({.count = 64, .seed = 2}, room);
+  const LightSet mm = placeLightsOnSurfaces({.count = 64, .seed = 2}, millimetres);
+  ASSERT_EQ(mm.size(), metres.size());
+  const float diagonal = glm::length(room.bounds.extent());
+  for (size_t i = 0; i < metres.size(); ++i) {
+    EXPECT_LE(glm::length(mm[i].position - metres[i].position * 1000.0f), 1e-3f * diagonal * 1000.0f) << i;
+    EXPECT_NEAR(effectiveRange(mm[i]), 1000.0f * effectiveRange(metres[i]), 1e-3f * effectiveRange(mm[i])) << i;
+    EXPECT_EQ(mm[i].falloff, LightFalloff::InverseSquareWindow);
+  }
+  // sqrt(8 A / (pi N)) over the area of every triangle (the walls' outsides too: 311 m^2).
+  double area = 0.0;
+  for (size_t k = 0; k + 2 < room.indices.size(); k += 3) {
+    const glm::vec3 a = room.vertices[room.indices[k]].position;
+    area += 0.5 * glm::length(glm::cross(room.vertices[room.indices[k + 1]].position - a,
+                                         room.vertices[room.indices[k + 2]].position - a));
+  }
+  const float range = effectiveRange(metres[0]);
+  EXPECT_NEAR(range, std::sqrt(8.0 * area / (3.14159265 * 64.0)), 1e-3 * range) << "area " << area;
+  const LightSet many = placeLightsOnSurfaces({.count = 6400, .seed = 2}, room);
+  EXPECT_NEAR(effectiveRange(many[0]), 0.1f * range, 1e-3f * range);
+  // Any of range, intensity or attenuation given: the seed's lights, as LightSet::procedural.
+  const LightSet given = placeLightsOnSurfaces({.count = 64, .seed = 2, .radius = 3.0f}, room);
+  EXPECT_EQ(given[0].falloff, LightFalloff::Attenuation);
+  EXPECT_EQ(given[0].range, 3.0f);
 }
 
 // A scene with lights of its own gets generated lights only when --lights is given; the banner

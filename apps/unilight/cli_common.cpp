@@ -194,7 +194,8 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
            given("--seed")([](const std::string& t) { return uint32_t(parseCount("--seed", t, 0xFFFFFFFFu)); }),
            "seed of the procedural lights' placement and colours", "1");
   addTyped(cmd, "--radius", p.radius, given("--radius")([](const std::string& t) { return parseNonNegative("--radius", t); }),
-           "explicit range of every procedural light in metres (0: derived from attenuation)", "0");
+           "explicit range of every procedural light, in the scene's units (0: derived from attenuation; with --scene and\n"
+           "no --intensity or --attenuation: fitted to the scene, README \"Defaults\")", "0");
   addTyped(cmd, "--intensity", p.intensity,
            given("--intensity")([](const std::string& t) { return parseNonNegative("--intensity", t); }),
            "intensity of every procedural light (0: chosen from the count)", "0");

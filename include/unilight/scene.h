@@ -123,10 +123,14 @@ Camera defaultCamera(const Scene& scene);
 // Procedural lights near a scene's geometry: points sampled on its triangles with probability
 // proportional to area, each lifted off its surface along the face normal (front side, glTF's
 // counter-clockwise winding) by 3% to 10% of the bounds' diagonal, with the colours, intensity,
-// attenuation, range and motion (scaled to that height) of LightSet::procedural. Deterministic for
-// a seed. In a scene that encloses its centre (as defaultCamera tells), points lifted out of the
-// bounds (off the outside of its walls) are drawn again. Throws Error(InvalidArgument) as
-// LightSet::procedural does.
+// attenuation, range and motion (scaled to that height) of LightSet::procedural. With no radius,
+// no intensity and the default attenuation, the lights are fitted to the scene instead: each has
+// glTF's falloff (inverse square, windowed to zero at its range), a range of sqrt(8 A / (pi N)) (A
+// the scene's area, N the count: about 8 lights reach each surface point in any unit and at any
+// count), an intensity of 0.08 range^2, and a lift of at most 30% to 60% of that range.
+// Deterministic for a seed. In a scene that encloses its centre (as defaultCamera tells), points
+// lifted out of the bounds (off the outside of its walls) are drawn again. Throws
+// Error(InvalidArgument) as LightSet::procedural does.
 LightSet placeLightsOnSurfaces(const ProceduralLightOptions& options, const Scene& scene);
 
 }  // namespace unilight

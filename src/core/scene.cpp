@@ -130,7 +130,19 @@ Camera defaultCamera(const Scene& scene) {
   cam.fovYDegrees = 60.0f;
   // Three-quarter view from above: 45 degrees around, about 30 degrees up.
   const glm::vec3 dir = glm::normalize(glm::vec3(0.7f, 0.57f, 0.7f));
-  const float dist = radius / std::sin(glm::radians(cam.fovYDegrees * 0.5f));
+  // As close as the box's 8 corners allow inside the vertical field of view (and a square one, so
+  // any landscape aspect holds them): a flat panel or a long object fills the frame instead of the
+  // bounding sphere, which left NormalTangentTest at a sixth of the frame's width.
+  const glm::vec3 right = glm::normalize(glm::cross(-dir, glm::vec3(0.0f, 1.0f, 0.0f)));
+  const glm::vec3 up = glm::cross(right, -dir);
+  const float tanHalf = std::tan(glm::radians(cam.fovYDegrees * 0.5f));
+  float dist = 0.0f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 corner((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z);
+    const glm::vec3 q = corner - centre;
+    dist = std::max(dist, glm::dot(q, dir) + std::max(std::fabs(glm::dot(q, right)), std::fabs(glm::dot(q, up))) / tanHalf);
+  }
+  dist = std::max(dist * 1.05f, 1e-3f);  // a margin
   cam.target = centre;
   cam.position = centre + dir * dist;
   cam.nearPlane = std::max(dist - radius, dist * 0.001f) * 0.5f;
@@ -171,8 +183,21 @@ LightSet placeLightsOnSurfaces(const ProceduralLightOptions& o, const Scene& sce
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("scene '{}' has no triangle with an area to place lights on", scene.name));
   core::Random rng(o.seed);
-  const float intensity = o.intensity > 0.0f ? o.intensity : 3.0f / std::sqrt(float(std::max<uint64_t>(o.count, 1)));
   const float diagonal = glm::length(scene.bounds.extent());
+  // With neither a range nor an intensity given, the lights are fitted to the scene: each reaches
+  // sqrt(k A / (pi N)), the range at which a surface point is lit by about kSurfaceLightsPerPoint of
+  // N lights over a total area A, and falls off as glTF's lights do (inverse square with the
+  // specification's window, smooth to zero at the range: a hard cut-off shows as rings once auto
+  // exposure brightens the frame). So the picture is the same in a scene modelled in millimetres
+  // as in metres, and at 64 lights as at 10,000 (in the hotel room, in millimetres, the seed's
+  // inverse-linear lights of intensity 0.375 reached 96 mm and the frame was black).
+  constexpr double kSurfaceLightsPerPoint = 8.0;
+  const bool fitToScene = !(o.radius > 0.0f) && !(o.intensity > 0.0f) &&
+                          o.attenuation == ProceduralLightOptions{}.attenuation;
+  const float fittedRange = float(std::min(
+      std::sqrt(kSurfaceLightsPerPoint * total / (3.14159265358979 * double(std::max<uint64_t>(o.count, 1)))),
+      double(diagonal)));
+  const float intensity = o.intensity > 0.0f ? o.intensity : 3.0f / std::sqrt(float(std::max<uint64_t>(o.count, 1)));
   // In a scene that encloses its centre (a room), lights lifted off the outside of its walls
   // would light nothing the camera sees: those are drawn again (a few times at most).
   const bool enclosed = o.count > 0 && enclosesCentre(scene);
@@ -189,7 +214,9 @@ LightSet placeLightsOnSurfaces(const ProceduralLightOptions& o, const Scene& sce
     // Uniform on the triangle: the square-root warp of two uniforms.
     const float r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
     const glm::vec3 onSurface = a + e1 * (r1 * (1.0f - r2)) + e2 * (r1 * r2);
-    const float height = rng.uniform(0.03f, 0.1f) * diagonal;
+    const float lift = rng.uniform();
+    float height = (0.03f + 0.07f * lift) * diagonal;
+    if (fitToScene) height = std::min(height, (0.3f + 0.3f * lift) * fittedRange);  // inside its own reach
     PointLight l;
     l.position = onSurface + glm::normalize(glm::cross(e1, e2)) * height;
     const bool outside = glm::any(glm::lessThan(l.position, scene.bounds.min)) ||
@@ -202,9 +229,15 @@ LightSet placeLightsOnSurfaces(const ProceduralLightOptions& o, const Scene& sce
                                                              2.0f - std::fabs(hue * 6.0f - 4.0f)),
                                                    0.0f, 1.0f),
                        0.65f);
-    l.intensity = intensity;
     l.attenuation = o.attenuation;
     l.range = o.radius;
+    l.intensity = intensity;
+    if (fitToScene) {
+      l.falloff = LightFalloff::InverseSquareWindow;
+      l.range = fittedRange;
+      // About 1 in linear light where ~8 lights at ~0.6 of their range overlap (exposure 1 shows it).
+      l.intensity = 0.08f * fittedRange * fittedRange;
+    }
     if (o.animate) {
       l.motion.orbitRadius = rng.uniform(0.2f, 0.6f) * height;
       l.motion.orbitSpeed = rng.uniform(0.3f, 1.2f) * (rng.uniform() < 0.5f ? -1.0f : 1.0f);
