@@ -1,10 +1,11 @@
 // unilight's light culler inside a renderer that owns its Vulkan device: this program makes its
 // own instance (validation + synchronization validation on) and device (DeviceRequirements), draws
-// a small room into its own depth and G-buffer with its own shaders, culls 300 lights with
+// a small room into its own depth and G-buffer with its own shaders, culls 300 point lights with
 // unilight::LightCuller using that depth, shades with its own compute shader through
-// unilight/glsl/lights.glsl, and writes own-device.png. It then checks every pixel against a
-// brute-force loop over all lights on the CPU (the same point_light.h) within 2/255, and exits 1
-// on a mismatch or any validation message.
+// unilight/glsl/lights.glsl (a directional light first, from the directional-index buffer, then
+// the pixel's list), and writes own-device.png. It then checks every pixel against a brute-force
+// loop over all lights on the CPU (the same point_light.h) within 2/255, and exits 1 on a
+// mismatch or any validation message.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -246,16 +247,26 @@ int main() try {
     std::memcpy(vertexBuffer.mapped, vertices.data(), vertexBuffer.size);
     const unilight::LightSet lights = unilight::LightSet::procedural(
         {.count = kLights, .seed = 4, .radius = 2.5f}, glm::vec3(-6, 0.1f, -6), glm::vec3(6, 5, 6));
-    std::vector<glm::vec4> positions(kLights);
-    std::vector<unilight::gpu_shared::GpuLightParams> params(kLights);
+    std::vector<glm::vec4> positions(kLights + 1);
+    std::vector<unilight::gpu_shared::GpuLightParams> params(kLights + 1);
     for (uint32_t i = 0; i < kLights; ++i) {
       positions[i] = glm::vec4(lights.positionAt(i, 0.0), unilight::effectiveRange(lights[i]));
       params[i] = {glm::vec4(lights[i].color * lights[i].intensity, 0), glm::vec4(lights[i].attenuation, 0)};
     }
+    // Light kLights: a dim directional light (sun through a window). Its culling sphere is a point
+    // UL_UNCULLED_DISTANCE away that reaches no tile (as GpuLights writes it), so it is in no list:
+    // the shader adds it from the directional-index buffer.
+    const glm::vec3 sunDirection = glm::normalize(glm::vec3(0.3f, -1.0f, 0.45f));
+    positions[kLights] = glm::vec4(float(UL_UNCULLED_DISTANCE), 0.0f, 0.0f, 0.0f);
+    params[kLights] = {glm::vec4(0.12f, 0.11f, 0.09f, 0), glm::vec4(0), glm::vec4(sunDirection, 0), glm::vec4(0),
+                       glm::uvec4(UL_LIGHT_DIRECTIONAL, UL_FALLOFF_ATTENUATION, 0, 0)};
+    const uint32_t directionalIndices[] = {kLights};
     Buffer positionBuffer = makeBuffer(vk, positions.size() * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     Buffer paramBuffer = makeBuffer(vk, params.size() * sizeof(params[0]), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     std::memcpy(positionBuffer.mapped, positions.data(), positionBuffer.size);
     std::memcpy(paramBuffer.mapped, params.data(), paramBuffer.size);
+    Buffer directionalBuffer = makeBuffer(vk, sizeof(directionalIndices), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::memcpy(directionalBuffer.mapped, directionalIndices, sizeof(directionalIndices));
     Buffer shaded = makeBuffer(vk, VkDeviceSize(kW) * kH * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     Buffer gbufferCopy = makeBuffer(vk, VkDeviceSize(kW) * kH * 16 * 3, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
@@ -349,9 +360,10 @@ int main() try {
     VkPipeline rasterPipeline;
     check(vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &gpi, nullptr, &rasterPipeline), "raster pipeline");
 
-    // The shading set: your light buffers and the culler's output (lights.glsl), your G-buffer.
+    // The shading set: your light buffers and the culler's output (lights.glsl), your G-buffer,
+    // the output and (9) the directional lights' indices.
     std::vector<VkDescriptorSetLayoutBinding> sb;
-    for (uint32_t b = 0; b <= 8; ++b)
+    for (uint32_t b = 0; b <= 9; ++b)
       sb.push_back({b, b == 4 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                               : (b >= 5 && b <= 7) ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                     1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
@@ -360,7 +372,7 @@ int main() try {
     sli.pBindings = sb.data();
     VkDescriptorSetLayout shadeSetLayout;
     check(vkCreateDescriptorSetLayout(vk.device, &sli, nullptr, &shadeSetLayout), "set layout");
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 3}};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dpi.maxSets = 1;
@@ -374,7 +386,7 @@ int main() try {
     dsa.pSetLayouts = &shadeSetLayout;
     VkDescriptorSet shadeSet;
     check(vkAllocateDescriptorSets(vk.device, &dsa, &shadeSet), "descriptor set");
-    VkPushConstantRange shadePush{VK_SHADER_STAGE_COMPUTE_BIT, 0, 8};
+    VkPushConstantRange shadePush{VK_SHADER_STAGE_COMPUTE_BIT, 0, 12};  // size, directional light count
     VkPipelineLayoutCreateInfo cli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     cli.setLayoutCount = 1;
     cli.pSetLayouts = &shadeSetLayout;
@@ -390,12 +402,13 @@ int main() try {
     // (Re)points the shading set at the culler's current output (it changes when lists grow).
     auto writeShadeSet = [&] {
       const unilight::CullOutput& out = culler.output();
-      VkDescriptorBufferInfo buffers[6] = {{positionBuffer.buffer, 0, VK_WHOLE_SIZE}, {paramBuffer.buffer, 0, VK_WHOLE_SIZE},
+      VkDescriptorBufferInfo buffers[7] = {{positionBuffer.buffer, 0, VK_WHOLE_SIZE}, {paramBuffer.buffer, 0, VK_WHOLE_SIZE},
                                            {out.lists, 0, VK_WHOLE_SIZE},           {out.counts, 0, VK_WHOLE_SIZE},
-                                           {out.grid, 0, VK_WHOLE_SIZE},            {shaded.buffer, 0, VK_WHOLE_SIZE}};
+                                           {out.grid, 0, VK_WHOLE_SIZE},            {shaded.buffer, 0, VK_WHOLE_SIZE},
+                                           {directionalBuffer.buffer, 0, VK_WHOLE_SIZE}};
       VkDescriptorImageInfo images[3];
       std::vector<VkWriteDescriptorSet> writes;
-      for (uint32_t b = 0; b <= 8; ++b) {
+      for (uint32_t b = 0; b <= 9; ++b) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstSet = shadeSet;
         w.dstBinding = b;
@@ -405,7 +418,7 @@ int main() try {
           images[b - 5] = {VK_NULL_HANDLE, gbuffer[b - 5].view, VK_IMAGE_LAYOUT_GENERAL};
           w.pImageInfo = &images[b - 5];
         } else {
-          w.pBufferInfo = &buffers[b == 8 ? 5 : b];
+          w.pBufferInfo = &buffers[b == 8 ? 5 : b == 9 ? 6 : b];
         }
         writes.push_back(w);
       }
@@ -458,14 +471,14 @@ int main() try {
       vkCmdDraw(cmd, uint32_t(vertices.size()), 1, 0, 0);
       vkCmdEndRendering(cmd);
       // unilight: its leading barrier makes the depth written above visible to its compute reads.
-      culler.record(cmd, {positionBuffer.buffer, kLights}, view);
+      culler.record(cmd, {positionBuffer.buffer, kLights + 1}, view);
       // The culler's trailing barrier covers its lists; the G-buffer needs this one.
       memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shadePipeline);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shadeLayout, 0, 1, &shadeSet, 0, nullptr);
-      const uint32_t size[2] = {kW, kH};
-      vkCmdPushConstants(cmd, shadeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 8, size);
+      const uint32_t constants[3] = {kW, kH, uint32_t(std::size(directionalIndices))};
+      vkCmdPushConstants(cmd, shadeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), constants);
       vkCmdDispatch(cmd, (kW + 7) / 8, (kH + 7) / 8, 1);
       // Results and the G-buffer to the host, for the brute-force check.
       memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -502,6 +515,13 @@ int main() try {
       if (P.w > 0.0f) {
         ++covered;
         glm::vec3 diffuse(0.0f), specular(0.0f);
+        // The sun first, as the shader adds it; its light reaches every point.
+        const cpu::SurfaceBrdf surface = cpu::makeSurfaceBrdf(UL_SHADING_LAMBERT, glm::vec3(N), glm::vec3(N),
+                                                              glm::vec3(1.0f), 0.0f, 1.0f, 1.0f);
+        const unilight::gpu_shared::GpuLightParams& s = params[kLights];
+        const unilight::gpu_shared::GpuPointLight sun{positions[kLights], s.color, s.attenuation, s.direction, s.cone, s.kind};
+        cpu::accumulateLight(sun, glm::vec3(P) - glm::vec3(positions[kLights]), glm::vec3(s.direction), surface, diffuse,
+                             specular);
         for (uint32_t i = 0; i < kLights; ++i)
           cpu::accumulatePointLight(glm::vec3(P) - glm::vec3(positions[i]), glm::vec3(N), glm::vec3(N),
                                     glm::vec3(params[i].color), params[i].attenuation, positions[i].w, false, 1.0f,
@@ -518,7 +538,7 @@ int main() try {
       lit += (e.x + e.y + e.z) > 0.05f ? 1 : 0;
     }
     unilight::writePng(png, "own-device.png");
-    std::printf("own-device: %ux%u, %u lights, %d culling round(s); %zu pixels covered, %zu lit; "
+    std::printf("own-device: %ux%u, %u point lights + 1 directional, %d culling round(s); %zu pixels covered, %zu lit; "
                 "worst difference from brute force %d/255; %zu validation message(s); wrote own-device.png\n",
                 kW, kH, kLights, rounds, covered, lit, worst, gMessages.size());
     if (worst > 2 || covered < size_t(kW) * kH / 2 || lit < covered / 4) exitCode = 1;
@@ -532,7 +552,7 @@ int main() try {
     for (VkShaderModule m : {vert, frag, comp}) vkDestroyShaderModule(vk.device, m, nullptr);
     for (Image& i : gbuffer) destroy(vk, i);
     destroy(vk, depth);
-    for (Buffer* b : {&vertexBuffer, &positionBuffer, &paramBuffer, &shaded, &gbufferCopy}) destroy(vk, *b);
+    for (Buffer* b : {&vertexBuffer, &positionBuffer, &paramBuffer, &directionalBuffer, &shaded, &gbufferCopy}) destroy(vk, *b);
   }  // the culler and the engine go before the device
   vkDestroyCommandPool(vk.device, vk.pool, nullptr);
   vkDestroyDevice(vk.device, nullptr);

@@ -8,10 +8,16 @@
 //   #define UL_LIGHTS_BINDING_LISTS 2      // uint[]                         (CullOutput::lists)
 //   #define UL_LIGHTS_BINDING_COUNTS 3     // uint[]                         (CullOutput::counts)
 //   #define UL_LIGHTS_BINDING_GRID 4       // uniform                        (CullOutput::grid)
+//   #define UL_LIGHTS_BINDING_DIRECTIONAL 5  // optional: uint[], the directional lights' indices
 //   #include "unilight/glsl/lights.glsl"
 //   ...
 //   vec3 diffuse = vec3(0), specular = vec3(0);
+//   ulAccumulateDirectionalLights(directionalCount, P, N, V, false, 1.0, diffuse, specular);
 //   ulAccumulateLights(ulListOf(pixel, viewDepth), P, N, V, false, 1.0, diffuse, specular);
+//
+// Directional lights reach every pixel, so no list holds them (GpuLights gives them a culling
+// sphere that reaches no tile): give their indices in the DIRECTIONAL buffer, as DeferredLighting
+// takes them in DeferredLights::directional, and add them before the list, the brute-force order.
 //
 // The grid uniform is the culler's own (its FrameUniforms): the lists' layout and capacity and the
 // clusters' depth slices of the frame it culled. Read it, never write it.
@@ -39,6 +45,11 @@ layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_COUNTS) readonly
   uint ulLightListCounts[];
 };
 layout(std140, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_GRID) uniform ULCullGrid { FrameUniforms ulCull; };
+#ifdef UL_LIGHTS_BINDING_DIRECTIONAL
+layout(std430, set = UL_LIGHTS_SET, binding = UL_LIGHTS_BINDING_DIRECTIONAL) readonly buffer ULDirectionalLights {
+  uint ulDirectionalLights[];
+};
+#endif
 
 // The list of a pixel: its tile (viewDepth unused), or for clusters its tile and the slice of its
 // positive view depth (metres). The slice expression is culling.glsl's sliceOfDepth.
@@ -52,23 +63,36 @@ uint ulListOf(uvec2 pixel, float viewDepth) {
   return (slice * ulCull.cullGrid.y + tile.y) * ulCull.cullGrid.x + tile.x;
 }
 
+// The seed's surface response: Lambert, with Blinn-Phong when `specular` (brdf.h).
+SurfaceBrdf ulSurface(vec3 N, vec3 V, bool specular, float shininess) {
+  return makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0), 0.0, 1.0, shininess);
+}
+
+// Adds light i at world position P with unilight's light equation (point_light.h), any type.
+void ulAccumulateLight(uint i, vec3 P, SurfaceBrdf surface, inout vec3 diffuse, inout vec3 specularSum) {
+  GpuLightParams p = ulLightParams[i];
+  GpuPointLight l = GpuPointLight(ulLightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
+  accumulateLight(l, P - lightPosition(l), p.direction.xyz, surface, diffuse, specularSum);
+}
+
 // Adds every light of `list` at world position P (normal N, view vector V) to diffuse and
-// specularSum, with unilight's light equation (point_light.h). Point and spot lights only:
-// directional lights reach every pixel and are in no list; add them with accumulateLight(l, vec3(0),
-// l.direction.xyz, ...) from your own array.
+// specularSum. Point and spot lights: directional lights are in no list (ulAccumulateDirectionalLights).
 void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                         inout vec3 diffuse, inout vec3 specularSum) {
   uint base = list * ulCull.cullCapacity.y;
   uint n = ulLightListCounts[list];
-  // The seed's surface response: Lambert, with Blinn-Phong when `specular` (brdf.h).
-  SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0), 0.0,
-                                        1.0, shininess);
-  for (uint k = 0u; k < n; ++k) {
-    uint i = ulLightLists[base + k];
-    GpuLightParams p = ulLightParams[i];
-    GpuPointLight l = GpuPointLight(ulLightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
-    accumulateLight(l, P - lightPosition(l), p.direction.xyz, surface, diffuse, specularSum);
-  }
+  SurfaceBrdf surface = ulSurface(N, V, specular, shininess);
+  for (uint k = 0u; k < n; ++k) ulAccumulateLight(ulLightLists[base + k], P, surface, diffuse, specularSum);
 }
+
+#ifdef UL_LIGHTS_BINDING_DIRECTIONAL
+// Adds the first `count` lights the DIRECTIONAL buffer names (directional lights: every pixel
+// gets them) at P, as ulAccumulateLights adds a list's.
+void ulAccumulateDirectionalLights(uint count, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
+                                   inout vec3 diffuse, inout vec3 specularSum) {
+  SurfaceBrdf surface = ulSurface(N, V, specular, shininess);
+  for (uint k = 0u; k < count; ++k) ulAccumulateLight(ulDirectionalLights[k], P, surface, diffuse, specularSum);
+}
+#endif
 
 #endif
