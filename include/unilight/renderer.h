@@ -112,10 +112,11 @@ class Renderer {
                                  double timeSeconds) = 0;
   // The last frame's pixels (lit image, or heat map with legend in LightCount view).
   virtual Image readback() = 0;
-  // Light-count view only: statistics over the last frame's pixels.
+  // Light-count view only: statistics over the last frame's pixels (each pixel's count holds the
+  // lights of its list and the directional lights, which every pixel evaluates).
   virtual LightCountStats lightCountStats() = 0;
   // The exact count of the last frame: per pixel, the lights whose range contains its surface
-  // point (rebuilt from depth), by brute force over every light on the GPU: pixels x lights tests,
+  // point (rebuilt from depth) and the directional lights (every point), by brute force over every light on the GPU: pixels x lights tests,
   // untimed, slow at large counts (bench's exact ideal). Throws Error (Unsupported) for
   // visibility-compute, whose frame has no depth image.
   virtual LightCountStats countLightsInRange() = 0;

@@ -92,12 +92,12 @@ uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 di
 }
 
 // A pixel of a tile lit by its list: the colour to store (black where nothing covers it); records
-// the lights it evaluated for the light-count view. Every pixel of the workgroup calls it, inside
+// the lights it evaluated for the light-count view (its list's and the directional ones). Every pixel of the workgroup calls it, inside
 // the image or not (the barriers above).
 vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, SurfacePoint s) {
   vec3 diffuse, specularSum;
   uint count = accumulateTileLights(covered, s.P, surfaceBrdf(s), diffuse, specularSum);
-  if (inside) recordLightCount(pixel, covered ? count : 0u);
+  if (inside) recordLightCount(pixel, covered ? count + frame.counts.y : 0u);
   if (!covered) return vec3(0.0);
   return composeShaded(tileShadingModel(), s.albedo, s.metallic, s.occlusion, s.emissive, frame.shading.x, diffuse,
                        specularSum, s.specularStrength);

@@ -2,7 +2,8 @@
 // The exact light count of a frame, for bench's exact ideal: every pixel with a surface counts
 // the lights whose range contains its surface point (rebuilt from the reverse-Z depth with the
 // frame's matrices), by brute force over every light, with the shading's own test (point_light.h:
-// 0 < d < range). One dispatch takes a chunk of lights and adds to the per-pixel counts, so no
+// 0 < d < range), plus the directional lights, which reach every point (as the light-count view
+// counts them). One dispatch takes a chunk of lights and adds to the per-pixel counts, so no
 // submission runs long. Untimed; never part of a frame.
 #include "shared_types.h"
 
@@ -35,6 +36,8 @@ void main() {
       n += (d < batch[k].w && d > 0.0) ? 1u : 0u;
     }
   }
+  // Directional lights (frame.counts.y) reach every surface point: counted once, with the first chunk.
+  if (chunk.x == 0u) n += frame.counts.y;
   // Depth 0 is the far plane's clear value: no surface there.
   if (inside && depth > 0.0) lightsInRange[pixel.y * chunk.z + pixel.x] += n;
 }

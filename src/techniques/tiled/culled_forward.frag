@@ -26,6 +26,6 @@ void main() {
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
   for (uint k = 0u; k < count; ++k) accumulateLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
-  recordLightCount(pixel, count);
+  recordLightCount(pixel, count + frame.counts.y);  // the list and the directional lights every pixel adds
   outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }

@@ -23,7 +23,8 @@ void main() {
     accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
   if (kCountLights != 0u) {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
-    lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
+    // The draw's list and the directional lights every pixel adds.
+    lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount + frame.counts.y;
   }
   outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }
