@@ -28,13 +28,13 @@ struct CullerFixture {
 };
 
 // The view of the courtyard's own camera (reverse-Z, y down), and the lights as the culler reads them.
-CullView courtyardView(const Scene& scene) {
+CullView courtyardView(const Scene& scene, float aspect = float(kW) / float(kH)) {
   const Camera& c = *scene.camera;
   CullView v;
   v.nearPlane = c.nearPlane;
   v.farPlane = 80.0f;
   v.viewFromWorld = glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
-  v.clipFromView = glm::perspectiveRH_ZO(glm::radians(c.fovYDegrees), float(kW) / float(kH), v.farPlane, v.nearPlane);
+  v.clipFromView = glm::perspectiveRH_ZO(glm::radians(c.fovYDegrees), aspect, v.farPlane, v.nearPlane);
   v.clipFromView[1][1] *= -1.0f;
   return v;
 }
@@ -49,13 +49,13 @@ std::vector<glm::vec4> positionsOf(const LightSet& lights) {
 // One frame: the caller's command buffer records the culling, then copies the lists out.
 struct Frame {
   CullResult result;
-  std::vector<uint32_t> lists, counts;
+  std::vector<uint32_t> lists, counts, firstEntries;
 };
 Frame cullOnce(CullerFixture& f, LightCuller& culler, VkBuffer positions, uint32_t count, const CullView& view) {
   const CullOutput& out = culler.output();
   const uint64_t lists = uint64_t(out.tilesX) * out.tilesY * out.slices;
-  auto listCopy = f.caller.hostBuffer(lists * out.listCapacity * 4);
-  auto countCopy = f.caller.hostBuffer(lists * 4);
+  auto listCopy = f.caller.hostBuffer(uint64_t(out.entryCapacity) * 4);
+  auto countCopy = f.caller.hostBuffer(2 * lists * 4);  // lengths, then first entries
   f.caller.submit([&](VkCommandBuffer cmd) {
     culler.record(cmd, {positions, count}, view);
     // The contract covers shader reads after record(); a copy needs the caller's own barrier.
@@ -69,69 +69,107 @@ Frame cullOnce(CullerFixture& f, LightCuller& culler, VkBuffer positions, uint32
   });
   Frame frame;
   frame.result = culler.finishFrame();
-  frame.lists.resize(lists * out.listCapacity);
+  frame.lists.resize(out.entryCapacity);
   frame.counts.resize(lists);
+  frame.firstEntries.resize(lists);
   std::memcpy(frame.lists.data(), listCopy->mapped, listCopy->size);
-  std::memcpy(frame.counts.data(), countCopy->mapped, countCopy->size);
+  std::memcpy(frame.counts.data(), countCopy->mapped, lists * 4);
+  std::memcpy(frame.firstEntries.data(), static_cast<const uint8_t*>(countCopy->mapped) + lists * 4, lists * 4);
   return frame;
 }
 
-TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometryAllows) {
+// The lists of one frame against the reference: packed end to end in list order within the
+// buffer; every entry allowed by the GPU's own bounds; with `complete`, every required light in.
+// Returns the entries.
+uint64_t expectListsWithinReference(const Frame& frame, const CullOutput& out,
+                                    const std::vector<core::ReferenceLightList>& reference, bool complete,
+                                    size_t* nonEmpty = nullptr) {
+  EXPECT_EQ(reference.size(), frame.counts.size());
+  uint64_t entries = 0;
+  for (size_t i = 0; i < reference.size() && i < frame.counts.size(); ++i) {
+    // Packed end to end in list order: each list begins where the one before it ends.
+    EXPECT_EQ(frame.firstEntries[i], entries) << "list " << i << " is not packed after list " << i - 1;
+    if (uint64_t(frame.firstEntries[i]) + frame.counts[i] > frame.lists.size()) {
+      ADD_FAILURE() << "list " << i << " ends past the buffer's " << frame.lists.size() << " entries";
+      return entries;
+    }
+    std::vector<uint32_t> list(frame.lists.begin() + frame.firstEntries[i],
+                               frame.lists.begin() + frame.firstEntries[i] + frame.counts[i]);
+    entries += list.size();
+    if (nonEmpty) *nonEmpty += list.empty() ? 0 : 1;
+    EXPECT_TRUE(std::is_sorted(list.begin(), list.end())) << "list " << i << " is not in light order";
+    if (complete)
+      for (uint32_t r : reference[i].required)
+        if (!std::binary_search(list.begin(), list.end(), r)) {
+          ADD_FAILURE() << "list " << i << " dropped light " << r;
+          return entries;
+        }
+    for (uint32_t l : list)
+      if (!std::binary_search(reference[i].allowed.begin(), reference[i].allowed.end(), l)) {
+        ADD_FAILURE() << "list " << i << " holds light " << l << ", whose grown sphere misses its box";
+        return entries;
+      }
+  }
+  return entries;
+}
+
+// Clusters of a width x height view: the overflow protocol, then the grown lists against the
+// reference. 640 x 360 has 5,760 clusters, six blocks of the offsets' scan (UL_SCAN_BLOCK).
+void expectClustersMatchReference(uint32_t width, uint32_t height) {
+  SCOPED_TRACE(::testing::Message() << width << "x" << height);
   CullerFixture f;
   const Scene scene = makeCourtyardScene({.textureSize = 32});
-  // Large radii: every coarse and fine list wants more than the initial 256 entries.
+  // Large radii: every coarse list wants more than the initial 256 entries, the fine lists more
+  // entries than the buffer's first size.
   const LightSet lights = LightSet::procedural({.count = 700, .seed = 11, .radius = 9.0f}, scene.bounds.min,
                                                scene.bounds.max);
   const std::vector<glm::vec4> positions = positionsOf(lights);
   auto lightBuffer = f.caller.hostBuffer(positions.size() * sizeof(glm::vec4));
   std::memcpy(lightBuffer->mapped, positions.data(), lightBuffer->size);
-  const CullView view = courtyardView(scene);
+  const CullView view = courtyardView(scene, float(width) / float(height));
 
-  LightCuller culler(f.engine, {.width = kW, .height = kH, .depth = CullDepth::None});
+  // The reference, from the same inputs as the culler's uniforms.
+  LightCuller culler(f.engine, {.width = width, .height = height, .depth = CullDepth::None});
+  gs::FrameUniforms u{};
+  u.viewFromWorld = view.viewFromWorld;
+  u.viewFromClip = glm::inverse(view.clipFromView);
+  u.viewport = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
+  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
+  const float logDepth = std::log(view.farPlane / view.nearPlane);
+  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
+  u.cullGrid = glm::uvec4(culler.output().tilesX, culler.output().tilesY, culler.output().slices,
+                          culler.output().tileSize);
+  std::vector<gs::GpuPointLight> gpuLights;
+  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
+  const auto reference = core::referenceLightLists(u, gpuLights, {});
+
+  const uint32_t firstCapacity = culler.output().entryCapacity;
   Frame first = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
   ASSERT_TRUE(first.result.recordAgain) << "700 lights of 9 m must overflow lists of 256";
+  // Cut short, never wrong: what the overflowing frame wrote is packed, in order and allowed.
+  EXPECT_EQ(expectListsWithinReference(first, culler.output(), reference, false), first.result.entries);
+  EXPECT_EQ(first.result.entries, firstCapacity) << "the first frame's lists fill the buffer, then are cut";
   // Coarse lists grow first; the fine lists then see every light and may grow once more.
   Frame frame = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
   for (int round = 0; round < 3 && frame.result.recordAgain; ++round)
     frame = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
   ASSERT_FALSE(frame.result.recordAgain) << "grown lists must hold the frame within a few rounds";
-  EXPECT_GT(culler.output().listCapacity, 256u) << "the fine lists grew too";
+  EXPECT_GT(culler.output().entryCapacity, firstCapacity) << "the fine lists grew too";
   EXPECT_EQ(frame.result.longestList, *std::max_element(frame.counts.begin(), frame.counts.end()));
 
-  // The reference, from the same inputs as the culler's uniforms.
-  const CullOutput& out = culler.output();
-  gs::FrameUniforms u{};
-  u.viewFromWorld = view.viewFromWorld;
-  u.viewFromClip = glm::inverse(view.clipFromView);
-  u.viewport = glm::vec4(float(kW), float(kH), 1.0f / float(kW), 1.0f / float(kH));
-  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
-  const float logDepth = std::log(view.farPlane / view.nearPlane);
-  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
-  u.cullGrid = glm::uvec4(out.tilesX, out.tilesY, out.slices, out.tileSize);
-  std::vector<gs::GpuPointLight> gpuLights;
-  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
-  const auto reference = core::referenceLightLists(u, gpuLights, {});
-  ASSERT_EQ(reference.size(), frame.counts.size());
-  uint64_t entries = 0;
   size_t nonEmpty = 0;
-  for (size_t i = 0; i < reference.size(); ++i) {
-    ASSERT_LE(frame.counts[i], out.listCapacity);
-    std::vector<uint32_t> list(frame.lists.begin() + i * out.listCapacity,
-                               frame.lists.begin() + i * out.listCapacity + frame.counts[i]);
-    entries += list.size();
-    nonEmpty += list.empty() ? 0 : 1;
-    ASSERT_TRUE(std::is_sorted(list.begin(), list.end())) << "list " << i << " is not in light order";
-    for (uint32_t r : reference[i].required)
-      ASSERT_TRUE(std::binary_search(list.begin(), list.end(), r)) << "list " << i << " dropped light " << r;
-    for (uint32_t l : list)
-      ASSERT_TRUE(std::binary_search(reference[i].allowed.begin(), reference[i].allowed.end(), l))
-          << "list " << i << " holds light " << l << ", whose grown sphere misses its box";
-  }
-  EXPECT_EQ(entries, frame.result.entries);
+  EXPECT_EQ(expectListsWithinReference(frame, culler.output(), reference, true, &nonEmpty), frame.result.entries);
   EXPECT_GT(nonEmpty, reference.size() / 4) << "most clusters see lights";
   const std::vector<std::string> messages = f.caller.takeMessages();
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
 }
+
+TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometryAllows) {
+  expectClustersMatchReference(kW, kH);
+}
+
+// Enough clusters for several blocks of the offsets' scan, the most entries a buffer grows to.
+TEST(PublicLightCuller, PackedListsAcrossScanBlocks) { expectClustersMatchReference(640, 360); }
 
 // GpuLights on the caller's device: a whole upload, then a range alone; the caller copies the
 // buffers out to check what the GPU holds (positions animated there, at t = 0).

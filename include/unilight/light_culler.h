@@ -1,7 +1,7 @@
 // GPU light culling as a component on the caller's device: lights are culled per 16x16 screen tile
 // (bounded by the caller's depth image) or per 32x32 tile x 24 exponential depth slices (clusters,
-// no depth needed), into fixed-capacity lists ordered by light index that the caller's shaders
-// bind and loop over (unilight/glsl/lights.glsl). The renderer's culled techniques use this same
+// no depth needed), into lists ordered by light index and packed end to end, that the caller's
+// shaders bind and loop over (unilight/glsl/lights.glsl). The renderer's culled techniques use this same
 // class. Proven equal to brute force in unilight's tests.
 //
 //   unilight::LightCuller culler(engine, {.width = w, .height = h, .depth = unilight::CullDepth::None});
@@ -49,25 +49,26 @@ struct CullLights {
 };
 
 // The culler's output: buffers the caller binds in its own shaders (storage buffers, read-only).
-// List i of tile (x, y) and slice s is i = (s * tilesY + y) * tilesX + x; its lights are
-// lists[i * listCapacity + k] for k < counts[i] (counts never exceed listCapacity).
+// List i of tile (x, y) and slice s is i = (s * tilesY + y) * tilesX + x, of n = tilesX * tilesY *
+// slices lists; its lights are lists[counts[n + i] + k] for k < counts[i]. The lists are packed
+// end to end in list order (counts[n + i] + counts[i] <= entryCapacity).
 struct CullOutput {
   VkBuffer lists = VK_NULL_HANDLE;   // uint per entry
-  VkBuffer counts = VK_NULL_HANDLE;  // uint per list
+  VkBuffer counts = VK_NULL_HANDLE;  // uint per list: its length; then uint per list: its first entry
   VkBuffer grid = VK_NULL_HANDLE;    // uniform: CullGrid (unilight/glsl/lights.glsl), for the shaders
   uint32_t tilesX = 0, tilesY = 0, slices = 1, tileSize = 0;
-  uint32_t listCapacity = 0;
+  uint32_t entryCapacity = 0;        // entries `lists` holds, over all lists
 };
 
 // Read after the frame that recorded the culling completed.
 struct CullResult {
-  // A list wanted more than its capacity: nothing was written past it (lists are cut short, no
-  // entry is wrong), the capacities grew to fit, and output() may name new buffers. Rebind them
-  // and record the frame again; the next record() culls into the grown lists. Repeat until false:
-  // the coarse lists grow first, so the fine lists may need one more round (unilight's renderer
-  // allows 8).
+  // The lists wanted more than the buffers hold: nothing was written past them (lists are cut
+  // short, no entry is wrong), the buffers grew to fit, and output() may name new buffers. Rebind
+  // them and record the frame again; the next record() culls into the grown lists. Repeat until
+  // false: the coarse lists grow first, so the fine lists may need one more round (unilight's
+  // renderer allows 8).
   bool recordAgain = false;
-  uint64_t entries = 0;        // list entries written
+  uint64_t entries = 0;        // list entries written (all lists)
   uint32_t longestList = 0;    // the longest list wanted
 };
 

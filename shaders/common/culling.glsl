@@ -14,6 +14,10 @@ layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_LIGHT_GRID) buffer Gri
 layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_LIST_STATE) buffer StateBlock { ListState listState; };
 layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_COARSE_LISTS) buffer CoarseBlock { uint coarseData[]; };
 layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_VIEW_SPHERES) buffer SphereBlock { vec4 viewSpheres[]; };
+// The packed lists (LightCuller's CullOutput): list i holds lightListCounts[i] lights, from entry
+// lightListCounts[lists + i] of lightLists on, lists = tiles x tiles y x slices (cullGrid).
+uint listCount() { return frame.cullGrid.x * frame.cullGrid.y * frame.cullGrid.z; }
+uint listFirstEntry(uint list) { return lightListCounts[listCount() + list]; }
 // Fine tiles' TileDepth (4 uints each), then coarse minimum, then coarse maximum depth bits.
 layout(std430, set = UL_CULLING_SET, binding = UL_BINDING_TILE_DEPTH) buffer TileDepthBlock { uint tileDepthData[]; };
 

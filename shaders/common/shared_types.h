@@ -32,8 +32,8 @@ using uint = uint32_t;
 // outputs, TechniqueCuller::outputBindings). The light culler's own set (src/culling/) reuses
 // these numbers in its set 0: culling.glsl takes the set from UL_CULLING_SET.
 #define UL_TECHNIQUE_SET 2
-#define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or per tile/cluster at capacity stride)
-#define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list
+#define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or every tile/cluster list packed end to end)
+#define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list, then each list's first entry, then the scan's block sums
 #define UL_BINDING_LIST_STATE 6     // buffer ListState: longest lists and the overflow report
 #define UL_BINDING_DEPTH 7          // sampler2D: depth (pre-pass or G-buffer)
 #define UL_BINDING_GBUFFER_ALBEDO 8 // sampler2D: G-buffer albedo + shininess
@@ -125,6 +125,8 @@ using uint = uint32_t;
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
+#define UL_SCAN_WORKGROUP 256       // invocations of a list-offset scan workgroup (src/culling/cull_scan.comp)
+#define UL_SCAN_BLOCK 1024          // lists whose offsets one first-level scan workgroup computes
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 #define UL_ANIMATE_WORKGROUP 64     // lights per workgroup of GpuLights' animation pass (src/lights/animate_lights.comp)
@@ -238,7 +240,7 @@ struct FrameUniforms {
   uvec4 flags;          // x: UL_FLAG_*, y: shading model (UL_SHADING_*, brdf.h), z, w: unused (the coarse grid is cullCapacity's z, w)
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
-  uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: tile/cluster list capacity, z: coarse tiles x, w: coarse tiles y
+  uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: entries the packed tile/cluster lists hold (all lists together), z: coarse tiles x, w: coarse tiles y
   uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
   // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
   uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
@@ -304,8 +306,8 @@ struct RasterState {
 struct ListState {
   uint maxCoarseLength; // longest coarse-tile list wanted this frame
   uint maxListLength;   // longest tile/cluster list wanted this frame
-  uint entries;         // tile/cluster list entries written
-  uint overflow;        // 1 when any list was cut short
+  uint entries;         // tile/cluster list entries wanted (the sum of the lists' lengths; 0xFFFFFFFF: 2^32 or more)
+  uint overflow;        // 1 when any list was cut short (coarse: a list longer than its capacity; fine: more entries than the buffer holds)
 };
 
 #ifdef __cplusplus

@@ -80,7 +80,7 @@ uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 di
   surface.model = tileShadingModel();
   uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
   uint count = lightListCounts[list];
-  uint base = list * frame.cullCapacity.y;
+  uint base = listFirstEntry(list);
   diffuse = vec3(0.0);
   specularSum = vec3(0.0);
   if (covered) accumulateDirectionalLights(P, surface, diffuse, specularSum);

@@ -81,13 +81,13 @@ struct LightCuller::Impl {
   CullOutput output;
 
  private:
-  void allocate(uint64_t coarseCapacity, uint64_t listCapacity);
+  void allocate(uint64_t coarseCapacity, uint64_t entryCapacity);
   void ensureSphereCapacity(uint32_t lightCount);
   void writeUniforms(const CullLights& lights, const CullView& view);
 
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
   uint32_t coarseX_ = 0, coarseY_ = 0;
-  uint64_t coarseCapacity_ = 0, listCapacity_ = 0;
+  uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
@@ -95,7 +95,9 @@ struct LightCuller::Impl {
   gpu::Image placeholderDepth_;  // VisibilityBuffer: what the unused depth-image binding names
   gpu::Sampler depthSampler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_;
+  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_, scanPipeline_;
+  // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
+  static constexpr uint64_t kInitialEntriesPerList = 16;
 };
 
 }  // namespace unilight

@@ -1,9 +1,12 @@
 // GPU light culling: view-space spheres once per light, tile depth bounds (when a depth source
 // exists), coarse 128 px tiles culled against every light (one workgroup per coarse tile and
-// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists. Lists
-// are fixed-capacity and ordered by light index; a list that would overflow is reported, the
-// capacity grows to fit, and the frame runs again, so no light is ever dropped (growth is bounded
-// by the device's memory and buffer limits).
+// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in
+// three steps: count each list, prefix-sum the counts into offsets, fill each list at its offset.
+// The fine lists are packed end to end (memory follows the frame's entries, not lists x the
+// longest list); coarse lists have a fixed capacity per (coarse tile, segment). Every list is
+// ordered by light index. More entries than a buffer holds is reported, the buffer grows to fit,
+// and the frame runs again, so no light is ever dropped (growth is bounded by the device's memory
+// and buffer limits).
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -99,7 +102,10 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
-  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, listsSpec);
+  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, sizeof(uint32_t), listsSpec);
+  std::vector<gpu::SpecializationValue> scanSpec;
+  if (oneSubgroup) scanSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_SCAN_WORKGROUP)});
+  scanPipeline_ = gpu::Pipeline(device, shaders::cull_scan_comp, sets, sizeof(uint32_t), scanSpec);
 
   uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::MemoryUse::Upload, "culling uniforms");
@@ -123,9 +129,20 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_.writeBuffer(UL_BINDING_TILE_DEPTH, kBuf, tileDepth_.handle());
   set_.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
   if (source != CullDepthSource::None) set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, placeholder_.handle());
+  // Per list: its length, then its first entry; then the scan's block sums (cull_scan.comp).
+  const uint64_t lists = tiles * slices_;
+  listCounts_ = gpu::Buffer(device, (2 * lists + (lists + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK) * 4, kStorage,
+                            gpu::MemoryUse::DeviceLocal, "light list lengths and offsets");
+  set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
+  output.counts = listCounts_.handle();
+  output.tilesX = tilesX_;
+  output.tilesY = tilesY_;
+  output.slices = slices_;
+  output.tileSize = tileSize_;
   ensureSphereCapacity(1024);
-  const uint64_t initial = initialListCapacity ? initialListCapacity : 256;
-  allocate(initial, initial);
+  // The test knob sets both capacities (1: everything overflows at first).
+  allocate(initialListCapacity ? initialListCapacity : 256,
+           initialListCapacity ? initialListCapacity : lists * kInitialEntriesPerList);
   output.grid = uniforms_.handle();
 }
 
@@ -137,36 +154,30 @@ void LightCuller::Impl::setVisibilityBuffer(VkBuffer visibility) {
   set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, visibility);
 }
 
-void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t listCapacity) {
+void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t entryCapacity) {
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
-  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
   const uint64_t coarseLists = coarseTiles * segments_;
   const uint64_t coarseBytes = (coarseLists + coarseLists * coarseCapacity) * 4;
-  const uint64_t listBytes = lists * listCapacity * 4;
+  const uint64_t listBytes = entryCapacity * 4;
   const uint64_t limit = device.limits().maxStorageBufferRange;
-  if (coarseBytes > limit || listBytes > limit || coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
+  // The entries' count and offsets are uints in the shaders: below 2^32 whatever the device allows.
+  if (coarseBytes > limit || listBytes > limit || entryCapacity > 0xFFFFFFFFull ||
+      coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
     throw Error(ErrorKind::OutOfMemory,
-                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} lists x {} "
-                            "lights); the device allows {} MiB per buffer: use fewer lights or smaller radii",
-                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, lists,
-                            listCapacity, limit >> 20));
+                fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} list entries); the "
+                            "device allows {} MiB per buffer: use fewer lights or smaller radii",
+                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, entryCapacity,
+                            limit >> 20));
   gpu::growBuffer(device, coarseData_, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
   coarseCapacity_ = coarseCapacity;
   set_.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
   // The lists the caller binds change only when they grow (finishFrame), not with the light count.
-  if (listCapacity == listCapacity_ && lightLists_) return;
+  if (entryCapacity == entryCapacity_ && lightLists_) return;
   gpu::growBuffer(device, lightLists_, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
-  gpu::growBuffer(device, listCounts_, lists * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list lengths");
-  listCapacity_ = listCapacity;
+  entryCapacity_ = entryCapacity;
   set_.writeBuffer(UL_BINDING_LIGHT_INDICES, kBuf, lightLists_.handle());
-  set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.lists = lightLists_.handle();
-  output.counts = listCounts_.handle();
-  output.tilesX = tilesX_;
-  output.tilesY = tilesY_;
-  output.slices = slices_;
-  output.tileSize = tileSize_;
-  output.listCapacity = uint32_t(listCapacity_);
+  output.entryCapacity = uint32_t(entryCapacity_);
 }
 
 void LightCuller::Impl::ensureSphereCapacity(uint32_t lightCount) {
@@ -185,7 +196,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
   uint32_t segments = std::max<uint32_t>(1, (lightCount + UL_COARSE_SEGMENT - 1) / UL_COARSE_SEGMENT);
   if (segments != segments_) {
     segments_ = segments;
-    allocate(coarseCapacity_, listCapacity_);
+    allocate(coarseCapacity_, entryCapacity_);
     return true;
   }
   return spheresGrew;
@@ -194,7 +205,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
 void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
   f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
   f.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
-  f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(listCapacity_), coarseX_, coarseY_);
+  f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(entryCapacity_), coarseX_, coarseY_);
 }
 
 // The fields of FrameUniforms that culling reads, computed as the renderer computes its own (the
@@ -262,10 +273,22 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
   mark("coarse");
-  dispatchBarrier(cmd);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
+  // The fine lists: count, offsets (two scan levels), fill.
+  const uint32_t count = 0, fill = 1, level0 = 0, level1 = 1;
+  const uint32_t blocks = uint32_t((tiles * slices_ + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK);
+  auto dispatch = [&](const gpu::Pipeline& pipeline, const uint32_t& pass, uint32_t x, uint32_t y, uint32_t z) {
+    dispatchBarrier(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pass), &pass);
+    vkCmdDispatch(cmd, x, y, z);
+  };
+  dispatch(listsPipeline_, count, tilesX_, tilesY_, slices_);
+  mark("list-lengths");
+  dispatch(scanPipeline_, level0, blocks, 1, 1);
+  dispatch(scanPipeline_, level1, 1, 1, 1);
+  mark("list-offsets");
+  dispatch(listsPipeline_, fill, tilesX_, tilesY_, slices_);
   mark("lists");
   gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
   if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading
@@ -280,11 +303,14 @@ CullResult LightCuller::Impl::finishFrame() {
   gs::ListState s;
   std::memcpy(&s, stateReadback_.mapped(), sizeof(s));
   CullResult r;
-  r.entries = s.entries;
+  r.entries = std::min<uint64_t>(s.entries, entryCapacity_);
   r.longestList = s.maxListLength;
   if (!s.overflow) return r;
-  // Grow to what this frame wanted (rounded up) and run it again: no light is dropped.
-  allocate(gpu::capacityToFit(coarseCapacity_, s.maxCoarseLength), gpu::capacityToFit(listCapacity_, s.maxListLength));
+  // Grow to what this frame wanted (rounded up) and run it again: no light is dropped. (A frame
+  // whose coarse lists were cut short wants more fine entries once they grow: a second round.)
+  // 0xFFFFFFFF entries: 2^32 or more, which allocate refuses.
+  const uint64_t wanted = s.entries == 0xFFFFFFFFu ? (1ull << 32) : s.entries;
+  allocate(gpu::capacityToFit(coarseCapacity_, s.maxCoarseLength), gpu::capacityToFit(entryCapacity_, wanted));
   r.recordAgain = true;
   return r;
 }
@@ -306,12 +332,13 @@ techniques::CullingSnapshot LightCuller::Impl::snapshot(gpu::Device& d) const {
   out.slices = slices_;
   out.tileSize = tileSize_;
   const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
-  std::vector<uint32_t> counts = readWords(d, listCounts_, lists);
-  std::vector<uint32_t> entries = readWords(d, lightLists_, lists * listCapacity_);
+  std::vector<uint32_t> counts = readWords(d, listCounts_, 2 * lists);
+  std::vector<uint32_t> entries = readWords(d, lightLists_, entryCapacity_);
   out.lists.resize(lists);
   for (uint64_t i = 0; i < lists; ++i) {
-    const uint32_t n = uint32_t(std::min<uint64_t>(counts[i], listCapacity_));
-    out.lists[i].assign(entries.begin() + i * listCapacity_, entries.begin() + i * listCapacity_ + n);
+    const uint64_t first = std::min<uint64_t>(counts[lists + i], entryCapacity_);
+    const uint64_t n = std::min<uint64_t>(counts[i], entryCapacity_ - first);
+    out.lists[i].assign(entries.begin() + first, entries.begin() + first + n);
   }
   if (mode == CullMode::TilesWithDepth) {
     std::vector<uint32_t> depth = readWords(d, tileDepth_, uint64_t(tilesX_) * tilesY_ * 4);
@@ -327,7 +354,8 @@ std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() c
   return {{fmt::format("coarse light lists ({} per coarse tile x segment, {} segments)", coarseCapacity_, segments_),
            coarseData_.size()},
           {"view-space light spheres", viewSpheres_.size()},
-          {fmt::format("light lists ({} per {})", listCapacity_, mode == CullMode::Clusters ? "cluster" : "tile"),
+          {fmt::format("light lists ({} entries over every {}, packed)", entryCapacity_,
+                       mode == CullMode::Clusters ? "cluster" : "tile"),
            lightLists_.size() + listCounts_.size()},
           {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
 }

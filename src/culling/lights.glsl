@@ -58,7 +58,8 @@ uint ulListOf(uvec2 pixel, float viewDepth) {
 // l.direction.xyz, ...) from your own array.
 void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                         inout vec3 diffuse, inout vec3 specularSum) {
-  uint base = list * ulCull.cullCapacity.y;
+  // Packed lists (CullOutput): the lengths of every list, then their first entries.
+  uint base = ulLightListCounts[ulCull.cullGrid.x * ulCull.cullGrid.y * ulCull.cullGrid.z + list];
   uint n = ulLightListCounts[list];
   // The seed's surface response: Lambert, with Blinn-Phong when `specular` (brdf.h).
   SurfaceBrdf surface = makeSurfaceBrdf(specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT, N, V, vec3(1.0), 0.0,

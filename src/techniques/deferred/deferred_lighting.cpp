@@ -121,7 +121,7 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   const uint32_t model = f.shading.pbr ? UL_SHADING_PBR : f.shading.specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
   u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, g.surface ? 1u : 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
-  u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
+  u.cullCapacity = glm::uvec4(0u, f.lists.entryCapacity, 0u, 0u);
   u.counts = glm::uvec4(0u, uint32_t(f.lights.directional.size()), 0u, 0u);
   for (size_t k = 0; k < f.lights.directional.size(); ++k) u.directionalLights[k / 4][k % 4] = f.lights.directional[k];
   std::memcpy(uniforms_.mapped(), &u, sizeof(u));

@@ -20,7 +20,7 @@ void main() {
   float viewDepth = -(frame.viewFromWorld * vec4(s.P, 1.0)).z;
   uint list = listIndexOf(pixel, viewDepth, kCullMode == 1u);
   uint count = lightListCounts[list];
-  uint base = list * frame.cullCapacity.y;
+  uint base = listFirstEntry(list);
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
