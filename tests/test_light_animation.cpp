@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "caller_device.h"
+#include "core/culling_reference.h"
 #include "core/gpu_light.h"
 #include "gpu_test_util.h"
 #include "shared_types.h"
@@ -180,18 +181,12 @@ TEST_F(GpuTest, EditsUploadOnlyTheChangedRange) {
 }
 
 // bench's exact count (countLightsInRange) against a double-precision count on the host from the
-// same depth, matrices and GPU positions; it can never exceed what the culled lists make the
-// shading walk (the light-count view), since those lists hold every light in range.
-TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
-  const Scene scene = smallCourtyard();
-  const LightSet lights = movingLights(scene, 1500);
-  const RendererOptions options{.technique = tech("deferred"), .width = 72, .height = 40};
-  auto renderer = engine().createRenderer(scene, options);
-  renderer->renderFrame(*scene.camera, lights, 0.5);
-  const LightCountStats exact = renderer->countLightsInRange();
-  auto* internal = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
-  ASSERT_NE(internal, nullptr);
-  const auto capture = internal->captureCulling();
+// same depth, matrices and GPU lights (core::exactReachMargin: point within range, spot within
+// range and cone, directional everywhere). Returns the host's count; only pairs within rounding of
+// a range's or cone's border may differ.
+uint64_t expectExactCountMatchesHost(techniques::TechniqueRenderer& renderer, const RendererOptions& options,
+                                     const LightCountStats& exact) {
+  const auto capture = renderer.captureCulling();
   const glm::dmat4 worldFromClip = glm::dmat4(capture.frame.worldFromView) * glm::dmat4(capture.frame.viewFromClip);
   uint64_t host = 0, nearBorder = 0;
   for (uint32_t y = 0; y < options.height; ++y)
@@ -202,14 +197,88 @@ TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
       const glm::dvec4 w = worldFromClip * glm::dvec4(ndc, depth, 1.0);
       const glm::dvec3 P = glm::dvec3(w) / w.w;
       for (const auto& l : capture.lights) {
-        const double d = glm::length(P - glm::dvec3(l.positionRange));
-        host += d < l.positionRange.w && d > 0.0;
-        nearBorder += std::fabs(d - l.positionRange.w) < 1e-4 * l.positionRange.w;
+        const double margin = core::exactReachMargin(l, P);
+        host += margin > 0.0;
+        nearBorder += std::fabs(margin) < 1e-4;
       }
     }
-  EXPECT_GT(host, 1000u) << "the frame has lights in range to count";
   EXPECT_LE(double(std::max(host, exact.total) - std::min(host, exact.total)), double(nearBorder))
-      << "GPU " << exact.total << " vs host " << host << ": only pairs at a range's border may differ";
+      << "GPU " << exact.total << " vs host " << host << ": only pairs at a range's or cone's border may differ";
+  return host;
+}
+
+// Spots counted by their cone (not their culling sphere) and every directional light at every
+// surface point: 40 spots pointing down, 2 directional lights, 200 point lights.
+TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
+  const Scene scene = smallCourtyard();
+  std::vector<PointLight> v;
+  const LightSet points = movingLights(scene, 200);
+  for (size_t i = 0; i < points.size(); ++i) {
+    v.push_back(points[i]);
+    if (i % 5 != 0) continue;
+    PointLight spot;
+    spot.type = LightType::Spot;
+    spot.position = glm::mix(scene.bounds.min, scene.bounds.max, glm::vec3(float(i % 7) / 7.0f, 0.7f, float(i % 11) / 11.0f));
+    spot.direction = glm::vec3(0.3f * float(i % 3) - 0.3f, -1.0f, 0.1f);
+    spot.outerConeAngle = 0.2f + 0.1f * float(i % 6);
+    spot.innerConeAngle = 0.5f * spot.outerConeAngle;
+    spot.range = 12.0f;
+    v.push_back(spot);
+  }
+  for (int k = 0; k < 2; ++k) {
+    PointLight sun;
+    sun.type = LightType::Directional;
+    sun.direction = {0.3f * float(k) - 0.1f, -1.0f, 0.2f};
+    sun.color = glm::vec3(0.1f);
+    v.insert(v.begin() + 50 * k, sun);
+  }
+  const LightSet lights(v);
+  const RendererOptions options{.technique = tech("deferred"), .width = 72, .height = 40};
+  auto renderer = engine().createRenderer(scene, options);
+  renderer->renderFrame(*scene.camera, lights, 0.5);
+  const LightCountStats exact = renderer->countLightsInRange();
+  auto* internal = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
+  ASSERT_NE(internal, nullptr);
+  const uint64_t host = expectExactCountMatchesHost(*internal, options, exact);
+  // Against what the spots' spheres and no directionals would count, the two differences apart.
+  const auto capture = internal->captureCulling();
+  uint64_t surfaces = 0;
+  for (float d : capture.depth) surfaces += d > 0.0f;
+  EXPECT_GE(exact.total, 2 * surfaces) << "both directional lights at every surface point";
+  uint64_t spotPairs = 0, spotSpherePairs = 0;
+  const glm::dmat4 worldFromClip = glm::dmat4(capture.frame.worldFromView) * glm::dmat4(capture.frame.viewFromClip);
+  for (uint32_t y = 0; y < options.height; ++y)
+    for (uint32_t x = 0; x < options.width; ++x) {
+      const double depth = capture.depth[size_t(y) * options.width + x];
+      if (!(depth > 0.0)) continue;
+      const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(options.width, options.height) * 2.0 - 1.0;
+      const glm::dvec4 w = worldFromClip * glm::dvec4(ndc, depth, 1.0);
+      const glm::dvec3 P = glm::dvec3(w) / w.w;
+      for (const auto& l : capture.lights)
+        if (l.kind.x == UL_LIGHT_SPOT) {
+          spotPairs += core::exactReachMargin(l, P) > 0.0;
+          spotSpherePairs += glm::length(P - glm::dvec3(l.positionRange)) < l.positionRange.w;
+        }
+    }
+  EXPECT_GT(spotPairs, 100u) << "the spots light the floor";
+  EXPECT_LT(spotPairs, spotSpherePairs) << "the cone is tighter than the sphere, or the test shows nothing";
+  EXPECT_GT(host, spotPairs + 2 * surfaces);
+}
+
+// The count of moving lights (points, spots, a few directionals: movingLights), and that it bounds
+// what the culled lists make the shading walk (the light-count view), since those lists hold
+// every light in range but the directional ones.
+TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
+  const Scene scene = smallCourtyard();
+  const LightSet lights = movingLights(scene, 1500);
+  const RendererOptions options{.technique = tech("deferred"), .width = 72, .height = 40};
+  auto renderer = engine().createRenderer(scene, options);
+  renderer->renderFrame(*scene.camera, lights, 0.5);
+  const LightCountStats exact = renderer->countLightsInRange();
+  auto* internal = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
+  ASSERT_NE(internal, nullptr);
+  const uint64_t host = expectExactCountMatchesHost(*internal, options, exact);
+  EXPECT_GT(host, 1000u) << "the frame has lights in range to count";
   const double pixels = double(options.width) * options.height;
   EXPECT_DOUBLE_EQ(exact.mean, double(exact.total) / pixels);
 
@@ -218,8 +287,14 @@ TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
   auto counter = engine().createRenderer(scene, countView);
   counter->renderFrame(*scene.camera, lights, 0.5);
   const LightCountStats walked = counter->lightCountStats();
-  EXPECT_LE(exact.total, walked.total) << "lists missing lights in range?";
-  EXPECT_LE(exact.max, walked.max);
+  // The view counts list entries; the directional lights, in no list, are added outside them.
+  const auto capture = internal->captureCulling();
+  uint64_t surfaces = 0, directional = 0;
+  for (float d : capture.depth) surfaces += d > 0.0f;
+  for (const auto& l : capture.lights) directional += l.kind.x == UL_LIGHT_DIRECTIONAL;
+  ASSERT_GT(directional, 0u);
+  EXPECT_LE(exact.total - directional * surfaces, walked.total) << "lists missing lights in range?";
+  EXPECT_LE(exact.max - directional, walked.max);
 
   auto compute = engine().createRenderer(scene, {.technique = tech("visibility-compute"), .width = 72, .height = 40});
   compute->renderFrame(*scene.camera, lights, 0.5);

@@ -114,8 +114,9 @@ class Renderer {
   virtual Image readback() = 0;
   // Light-count view only: statistics over the last frame's pixels.
   virtual LightCountStats lightCountStats() = 0;
-  // The exact count of the last frame: per pixel, the lights whose range contains its surface
-  // point (rebuilt from depth), by brute force over every light on the GPU: pixels x lights tests,
+  // The exact count of the last frame: per pixel, the lights that reach its surface point (rebuilt
+  // from depth): point lights within range, spots within range and their outer cone, directional
+  // lights everywhere; by brute force over every light on the GPU: pixels x lights tests,
   // untimed, slow at large counts (bench's exact ideal). Throws Error (Unsupported) for
   // visibility-compute, whose frame has no depth image.
   virtual LightCountStats countLightsInRange() = 0;

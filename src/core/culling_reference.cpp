@@ -70,6 +70,23 @@ bool lightReachesPoint(const gs::GpuPointLight& l, glm::dvec3 P, double shrink) 
   return d > 0.0 && glm::dot(axis, toP) / d > cosOuter + shrink;
 }
 
+double exactReachMargin(const gs::GpuPointLight& l, glm::dvec3 P) {
+  if (l.kind.x == UL_LIGHT_DIRECTIONAL) return std::numeric_limits<double>::infinity();
+  const bool spot = l.kind.x == UL_LIGHT_SPOT;
+  const glm::dvec3 axis(l.direction);
+  // point_light.h's lightPosition and lightRange.
+  const glm::dvec3 position = spot ? glm::dvec3(l.positionRange) - axis * double(l.cone.w) : glm::dvec3(l.positionRange);
+  const double range = spot ? double(l.cone.z) : double(l.positionRange.w);
+  const glm::dvec3 toP = P - position;
+  const double d = glm::length(toP);
+  if (!(d > 0.0) || !(range > 0.0)) return -1.0;
+  const double inRange = (range - d) / range;
+  if (!spot) return inRange;
+  // The cone factor clamp(cos * scale + offset, 0, 1) is above 0 where cos > -offset / scale.
+  const double cosOuter = -double(l.cone.y) / double(l.cone.x);
+  return std::min(inRange, glm::dot(axis, toP) / d - cosOuter);
+}
+
 glm::dvec3 viewPositionFromDepth(const gs::FrameUniforms& frame, glm::dvec2 pixelCentre, double depth) {
   const glm::dvec2 ndc = pixelCentre * glm::dvec2(frame.viewport.z, frame.viewport.w) * 2.0 - 1.0;
   const glm::dvec4 v = glm::dmat4(frame.viewFromClip) * glm::dvec4(ndc, depth, 1.0);

@@ -40,6 +40,13 @@ ViewSphere viewSphereOf(const gpu_shared::FrameUniforms& frame, const gpu_shared
 // directional: false, as no list holds it (every pixel adds it outside the lists).
 bool lightReachesPoint(const gpu_shared::GpuPointLight& light, glm::dvec3 P, double shrink);
 
+// How far inside the light's reach world point P lies, as bench's exact count asks it
+// (src/lights/exact_light_count.comp, point_light.h's sampleLight): > 0 where the light adds to P,
+// < 0 where it cannot. Point: (range - d) / range; spot: the smaller of that and cos(angle to its
+// axis) - cos(outer angle); directional: +infinity (it reaches every point). A light at P itself
+// (d = 0) gives -1. |margin| below about 1e-4 is within float rounding of the GPU's answer.
+double exactReachMargin(const gpu_shared::GpuPointLight& light, glm::dvec3 P);
+
 // The view-space position of a pixel centre with reverse-Z depth value `depth` (culling.glsl's
 // viewPositionFromDepth); its positive view depth is -z.
 glm::dvec3 viewPositionFromDepth(const gpu_shared::FrameUniforms& frame, glm::dvec2 pixelCentre, double depth);

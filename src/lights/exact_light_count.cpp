@@ -16,6 +16,7 @@ LightCountStats countLightsInRange(gpu::Device& device, const ExactCountInputs& 
   const gpu::DescriptorBinding bindings[] = {
       {UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kCompute},
       {UL_BINDING_LIGHTS, kBuf, 1, kCompute},
+      {UL_BINDING_LIGHT_PARAMS, kBuf, 1, kCompute},
       {UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kCompute},
       {UL_BINDING_LIGHT_COUNT, kBuf, 1, kCompute},
   };
@@ -28,6 +29,7 @@ LightCountStats countLightsInRange(gpu::Device& device, const ExactCountInputs& 
                      gpu::MemoryUse::DeviceLocal, "exact light counts");
   set.writeBuffer(UL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, in.frameUniforms->handle());
   set.writeBuffer(UL_BINDING_LIGHTS, kBuf, in.positions->handle());
+  set.writeBuffer(UL_BINDING_LIGHT_PARAMS, kBuf, in.params->handle());
   set.writeImage(UL_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, in.depth->view(), in.sampler,
                  VK_IMAGE_LAYOUT_GENERAL);
   set.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, counts.handle());

@@ -1,5 +1,6 @@
-// The exact light count of a rendered frame (bench's "exact ideal"): per pixel, the lights whose
-// range contains its surface point, counted by brute force on the GPU (every light against every
+// The exact light count of a rendered frame (bench's "exact ideal"): per pixel, the lights that
+// reach its surface point (point: within range; spot: within range and its outer cone;
+// directional: always), counted by brute force on the GPU (every light against every
 // pixel, in chunks of lights a submission). Slow by design; a diagnostic, never part of a frame.
 #pragma once
 
@@ -14,6 +15,7 @@ namespace unilight {
 struct ExactCountInputs {
   const gpu::Buffer* frameUniforms = nullptr;  // the frame's FrameUniforms (its matrices and viewport)
   const gpu::Buffer* positions = nullptr;      // vec4 a light: the frame's positions + ranges
+  const gpu::Buffer* params = nullptr;         // GpuLightParams a light: type, direction, cone
   uint32_t lightCount = 0;
   const gpu::Image* depth = nullptr;  // the frame's reverse-Z depth (D32), in GENERAL
   VkSampler sampler = VK_NULL_HANDLE; // nearest

@@ -355,8 +355,9 @@ LightCountStats TechniqueRenderer::countLightsInRange() {
                 fmt::format("'{}' keeps its depth in its visibility buffer, not a depth image: count the lights "
                             "in range with another technique (the surfaces are the same)",
                             techniqueName(options_.technique)));
-  return unilight::countLightsInRange(device_, {&frameUniforms_, &lights_->positions, ctx_.lightCount, &depth_,
-                                                pointSampler_.handle(), options_.width, options_.height});
+  return unilight::countLightsInRange(device_, {&frameUniforms_, &lights_->positions, &lights_->params,
+                                                ctx_.lightCount, &depth_, pointSampler_.handle(), options_.width,
+                                                options_.height});
 }
 
 std::vector<glm::vec4> TechniqueRenderer::readLightPositions() {
