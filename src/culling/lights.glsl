@@ -79,7 +79,8 @@ void ulAccumulateLight(uint i, vec3 P, SurfaceBrdf surface, inout vec3 diffuse, 
 // specularSum. Point and spot lights: directional lights are in no list (ulAccumulateDirectionalLights).
 void ulAccumulateLights(uint list, vec3 P, vec3 N, vec3 V, bool specular, float shininess,
                         inout vec3 diffuse, inout vec3 specularSum) {
-  uint base = list * ulCull.cullCapacity.y;
+  // Packed lists (CullOutput): the lengths of every list, then their first entries.
+  uint base = ulLightListCounts[ulCull.cullGrid.x * ulCull.cullGrid.y * ulCull.cullGrid.z + list];
   uint n = ulLightListCounts[list];
   SurfaceBrdf surface = ulSurface(N, V, specular, shininess);
   for (uint k = 0u; k < n; ++k) ulAccumulateLight(ulLightLists[base + k], P, surface, diffuse, specularSum);
