@@ -279,7 +279,7 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
       const glm::vec3 V = glm::normalize(texels.eye - P);
       expected = reference::shadePoint(P, N, V, glm::vec3(texels.albedo[p]), lights.set, 0.0, kDefaultLightThreshold,
                                        shading.ambient, true, texels.albedo[p].a, texels.normal[p].w);
-      countMismatches += counts[p] != tileCount ? 1 : 0;
+      countMismatches += counts[p] != tileCount + lights.directional.size() ? 1 : 0;  // its list and every directional light
     } else {
       countMismatches += counts[p] != 0u ? 1 : 0;
     }
@@ -298,7 +298,7 @@ TEST(PublicDeferredLighting, LightsTheCallersGBufferAsBruteForceDoes) {
   EXPECT_GT(covered, size_t(kW) * kH / 2) << "floor, wall and sphere cover most of the view";
   EXPECT_LT(covered, size_t(kW) * kH) << "some sky is left";
   EXPECT_GT(brightPixels, covered / 4) << "the lights light the scene";
-  EXPECT_EQ(countMismatches, 0u) << "light counts are the tiles' list lengths (0 in the sky)";
+  EXPECT_EQ(countMismatches, 0u) << "light counts are the tiles' list lengths plus the directional lights (0 in the sky)";
   EXPECT_GT(*std::max_element(tileCounts.begin(), tileCounts.end()), 256u) << "lists grew past 256";
   const std::vector<std::string> messages = caller.takeMessages();
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();

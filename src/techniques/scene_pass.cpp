@@ -18,19 +18,6 @@ bool sceneHasAlphaMask(const Scene& scene) {
                      [](const Material& m) { return m.alphaMode == AlphaMode::Mask; });
 }
 
-bool sceneHasAlphaBlend(const Scene& scene) {
-  return std::any_of(scene.draws.begin(), scene.draws.end(), [&](const DrawChunk& d) {
-    return scene.materials[d.material].alphaMode == AlphaMode::Blend;
-  });
-}
-
-void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
-  VkBuffer vb = ctx.vertices->handle();
-  VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  vkCmdBindIndexBuffer(cmd, ctx.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
-}
-
 namespace {
 
 bool isBlended(const Scene& scene, const DrawChunk& d) {
@@ -46,6 +33,17 @@ uint32_t firstBlendedDraw(const Scene& scene) {
 }
 
 }  // namespace
+
+bool sceneHasAlphaBlend(const Scene& scene) {
+  return std::any_of(scene.draws.begin(), scene.draws.end(), [&](const DrawChunk& d) { return isBlended(scene, d); });
+}
+
+void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx) {
+  VkBuffer vb = ctx.vertices->handle();
+  VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  vkCmdBindIndexBuffer(cmd, ctx.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+}
 
 std::vector<uint32_t> blendedDrawsBackToFront(const RenderContext& ctx) {
   const Scene& scene = *ctx.scene;
