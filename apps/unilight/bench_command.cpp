@@ -435,7 +435,12 @@ int runBench(BenchOptions o) {
   Engine engine = openEngine(o.scene);
   const DeviceInfo& dev = engine.device();
   std::cerr << fmt::format("device: {} ({}, {}, Vulkan {})\n", dev.name, dev.type, dev.driver, dev.apiVersion);
-  const float fixedRadius = radiusForCoverage(coverage, referenceLights, loaded.scene.bounds);
+  // 'fixed' keeps --radius where it is given (a user's own light size), else the coverage's radius.
+  const bool radiusGiven = std::find(o.scene.proceduralOptionsGiven.begin(), o.scene.proceduralOptionsGiven.end(),
+                                     "--radius") != o.scene.proceduralOptionsGiven.end();
+  const float fixedRadius = radiusGiven && o.scene.procedural.radius > 0.0f
+                                ? o.scene.procedural.radius
+                                : radiusForCoverage(coverage, referenceLights, loaded.scene.bounds);
 
   // The device's brute-force evaluation rate in compute: deferred with every light reaching
   // every pixel (unbounded range), so each tile list holds all lights.
