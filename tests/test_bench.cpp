@@ -54,5 +54,17 @@ TEST(Bench, SingleProcessKeepsEveryTechniqueInOne) {
   EXPECT_EQ(j.at("points").size(), 4u);
 }
 
+// 'fixed' keeps a given --radius (a user's light size); without it, the coverage's radius.
+TEST(Bench, FixedModeKeepsAGivenRadius) {
+  ScratchDir dir;
+  std::vector<std::string> args = benchArgs(dir.path());
+  for (const char* a : {"--single-process", "--radius", "4"}) args.push_back(a);
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(readFile(dir / "bench.json"));
+  ASSERT_EQ(j.at("points").size(), 4u);
+  for (const auto& p : j.at("points")) EXPECT_FLOAT_EQ(p.at("radius").get<float>(), 4.0f) << p.dump();
+}
+
 }  // namespace
 }  // namespace unilight::test
