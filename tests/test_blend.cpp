@@ -1,8 +1,7 @@
-// glTF alphaMode BLEND (docs/gltf-loader.md): the forward techniques draw BLEND surfaces after the
-// opaque ones, back to front, blended with Porter-Duff "over" (glTF 2.0, 3.9.4): a pixel shows
-// a * (the pane's lit colour) + (1 - a) * (what lies behind). Deferred, visibility and
-// visibility-compute draw BLEND surfaces opaque (documented as an approximation): the pixel shows
-// the nearest pane's lit colour.
+// glTF alphaMode BLEND (docs/gltf-loader.md): every technique draws BLEND surfaces after the
+// opaque ones (deferred and the visibility techniques after their lighting pass, forward), back to
+// front, blended with Porter-Duff "over" (glTF 2.0, 3.9.4): a pixel shows
+// a * (the pane's lit colour) + (1 - a) * (what lies behind).
 //
 // Scene: tests/data/generated/blend-panes.gltf, a grey floor and two overlapping BLEND panes above
 // it, the near one (y = 1) first in the file, so drawing in file order blends the far pane over it.
@@ -83,15 +82,10 @@ LightSet lightsFor(const std::string& technique) {
   return LightSet({sun, lamp, paneLamp});
 }
 
-bool drawsBlendOpaque(const std::string& technique) {
-  return technique == "visibility-compute";
-}
-
 class BlendTest : public GpuTest, public ::testing::WithParamInterface<std::string> {};
 
 // Where the near pane covers the floor, where the far one does, and where both do, each pixel is
-// the "over" of the lit colours (forward) or the nearest pane's lit colour (deferred, visibility),
-// within 2/255; the same with the scene's draws in the reverse order, so back to front is the
+// the "over" of the lit colours, within 2/255; the same with the scene's draws in the reverse order, so back to front is the
 // renderer's doing, not the file's.
 TEST_P(BlendTest, PixelsAreOverOfTheLitColoursBackToFront) {
   const std::string& t = GetParam();
@@ -128,14 +122,8 @@ TEST_P(BlendTest, PixelsAreOverOfTheLitColoursBackToFront) {
         const Where inNear = where(kNear, *nearP, 0.08), inFar = where(kFar, *farP, 0.08);
         if (inNear == Where::Edge || inFar == Where::Edge) continue;
         glm::vec3 expected = litAt(*floorP, kFloorAlbedo);
-        if (drawsBlendOpaque(t)) {
-          if (inFar == Where::Inside) expected = litAt(*farP, kFar.albedo);
-          if (inNear == Where::Inside) expected = litAt(*nearP, kNear.albedo);
-        } else {
-          if (inFar == Where::Inside) expected = kFar.alpha * litAt(*farP, kFar.albedo) + (1.0f - kFar.alpha) * expected;
-          if (inNear == Where::Inside)
-            expected = kNear.alpha * litAt(*nearP, kNear.albedo) + (1.0f - kNear.alpha) * expected;
-        }
+        if (inFar == Where::Inside) expected = kFar.alpha * litAt(*farP, kFar.albedo) + (1.0f - kFar.alpha) * expected;
+        if (inNear == Where::Inside) expected = kNear.alpha * litAt(*nearP, kNear.albedo) + (1.0f - kNear.alpha) * expected;
         ++(inNear == Where::Inside ? (inFar == Where::Inside ? both : nearOnly)
                                    : (inFar == Where::Inside ? farOnly : floorOnly));
         const glm::u8vec3 want = reference::toDisplay8(expected, 1.0f), got(pixelAt(image, x, y));

@@ -6,9 +6,9 @@
 // fragment stage almost nothing to do. visibility-compute goes further: the same technique with
 // the raster itself in compute (visibility_compute/compute_rasterizer.h), so no pass of the frame
 // runs on the graphics units at all (its own file: visibility_compute/visibility_compute.cpp).
-// alphaMode BLEND: visibility leaves BLEND draws out of its raster and draws them after the
-// shading, forward, back to front with the brute-force loop (unified's fragment shader);
-// visibility-compute rasterizes them as opaque surfaces (docs/gltf-loader.md).
+// alphaMode BLEND: both leave BLEND draws out of their raster and draw them after the shading,
+// forward, back to front with the brute-force loop (unified's fragment shader); visibility-compute
+// first writes its compute raster's depth into the depth buffer for them to test against.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -71,7 +71,11 @@ class VisibilityTechnique final : public LightingTechnique {
     // raster) the rasterizer's visibility buffer.
     std::vector<gpu::DescriptorBinding> own = TechniqueCuller::outputBindings(VK_SHADER_STAGE_COMPUTE_BIT);
     own.push_back({UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT});
-    if (computeRaster_) own.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT});
+    // With BLEND draws, visibility-compute's depth resolve (a fragment shader) reads the buffer too.
+    const bool blended = sceneHasAlphaBlend(scene);
+    if (computeRaster_)
+      own.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1,
+                     VK_SHADER_STAGE_COMPUTE_BIT | (blended ? VK_SHADER_STAGE_FRAGMENT_BIT : 0u)});
     set_ = gpu::DescriptorSet(device, own);
     set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
                     VK_IMAGE_LAYOUT_GENERAL);
@@ -80,6 +84,18 @@ class VisibilityTechnique final : public LightingTechnique {
     if (computeRaster_) {
       rasterizer_.create(ctx);
       set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, rasterizer_.visibility().handle());
+      if (blended) {
+        // The compute raster's depth into the depth buffer, for the forward pass of BLEND draws.
+        gpu::GraphicsPipelineDesc resolve;
+        resolve.vertexShader = shaders::raster_depth_vert;
+        resolve.fragmentShader = shaders::raster_depth_frag;
+        resolve.depthFormat = ctx.depthFormat;
+        resolve.depthCompare = VK_COMPARE_OP_ALWAYS;
+        resolve.vertexInput = false;
+        const auto sets = ctx.rasterSetLayouts();
+        depthResolve_ = gpu::Pipeline(device, resolve, sets, sizeof(gs::DrawConstants));
+        blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+      }
     } else {
       // With alphaMode MASK materials the raster needs the texture coordinates for the alpha test.
       const bool masked = sceneHasAlphaMask(*ctx.scene);
@@ -109,9 +125,17 @@ class VisibilityTechnique final : public LightingTechnique {
     gpu::dispatchCompute(cmd, shade_,
                          {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_VIS_SET, shadeSet_.set()}, {UL_TECHNIQUE_SET, set_.set()}},
                          ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
-    // Transparents (visibility's raster): forward, back to front over the lit image.
-    if (!computeRaster_ && sceneHasAlphaBlend(*ctx.scene))
-      drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
+    if (!sceneHasAlphaBlend(*ctx.scene)) return;
+    if (computeRaster_) {  // the compute raster's depth, for the blended draws to test against
+      VkCommandBuffer resolve = recorder.beginPass("transparent depth");
+      beginRendering(resolve, ctx, {}, false, false);
+      vkCmdBindPipeline(resolve, VK_PIPELINE_BIND_POINT_GRAPHICS, depthResolve_.handle());
+      ctx.bindFrameSets(resolve, VK_PIPELINE_BIND_POINT_GRAPHICS, depthResolve_.layout());
+      vkCmdDraw(resolve, 3, 1, 0, 0);
+      vkCmdEndRendering(resolve);
+    }
+    // Transparents: forward, back to front over the lit image.
+    drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
@@ -138,7 +162,8 @@ class VisibilityTechnique final : public LightingTechnique {
   gpu::Sampler pointSampler_;
   gpu::DescriptorSet shadeSet_, set_;
   gpu::Pipeline raster_, shade_;
-  gpu::Pipeline blended_;  // visibility's forward pass of BLEND draws
+  gpu::Pipeline blended_;       // the forward pass of BLEND draws
+  gpu::Pipeline depthResolve_;  // visibility-compute with BLEND draws: its depth for that pass
 };
 
 }  // namespace

@@ -73,7 +73,10 @@ void main() {
   uint group = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
   uint tri = group * uint(UL_SWR_SETUP_WORKGROUP) + gl_LocalInvocationIndex;
   if (tri >= pc.triangleCount) return;
-  if (triangleMaterials[tri] == UL_SWR_UNDRAWN_TRIANGLE) return;  // the raster passes draw only the scene's draws
+  uint material = triangleMaterials[tri];
+  if (material == UL_SWR_UNDRAWN_TRIANGLE) return;  // the raster passes draw only the scene's draws
+  // alphaMode BLEND is drawn after the shading, forward (visibility.cpp): it hides nothing here.
+  if (materials[material].modes.x == UL_ALPHA_BLEND) return;
   vec4 c[3];
   for (int k = 0; k < 3; ++k) {
     c[k] = clipPosition(frame.clipFromWorld, vertexPosition(sceneIndices[tri * 3u + uint(k)]));
