@@ -225,6 +225,25 @@ TEST_F(MixedTypesTest, EveryCulledTechniqueEqualsBruteForce) {
   }
 }
 
+// The lighting pipelines are specialized to the kinds the set holds (UL_SPEC_LIGHT_KINDS): a
+// renderer that first met point lights of one falloff must take the spots, the other falloff and
+// the suns added later to the same set.
+TEST_F(MixedTypesTest, ARendererFollowsTheKindsAddedToItsSet) {
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  const LightSet mixed = mixedLights(scene);
+  LightSet grown;
+  for (const PointLight& l : mixed.lights())
+    if (l.type == LightType::Point) grown.add(l);
+  RendererOptions o{.technique = Technique::Deferred, .width = 128, .height = 80, .specular = true, .ambient = 0.02f};
+  auto renderer = engine().createRenderer(scene, o);
+  renderer->renderFrame(*scene.camera, grown, 0.0);
+  for (const PointLight& l : mixed.lights())
+    if (l.type != LightType::Point) grown.add(l);
+  renderer->renderFrame(*scene.camera, grown, 0.0);
+  o.technique = Technique::Unified;
+  EXPECT_TRUE(matchesUnified("deferred", render(scene, o, *scene.camera, grown), renderer->readback()));
+}
+
 TEST_F(MixedTypesTest, MoreDirectionalLightsThanTheFrameCarriesAreRefused) {
   const Scene scene = core::makeFlatQuadScene(2.0f, 1);
   std::vector<PointLight> v(kMaxDirectionalLights + 1);

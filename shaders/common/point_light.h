@@ -36,42 +36,63 @@ struct LightSample {
   vec3 radiance;
 };
 
+// The kinds of light the functions below can meet (UL_LIGHT_KINDS_* bits, a superset of the
+// lights they are given): the internal shaders make it their UL_SPEC_LIGHT_KINDS constant
+// (lighting.glsl), so a kind no light has compiles away; everyone else gets all kinds.
+#ifndef UL_LIGHT_KINDS
+#define UL_LIGHT_KINDS UL_LIGHT_KINDS_ALL
+#endif
+UL_FN bool mayBeSpot(uint kinds, GpuPointLight l) {
+  return (kinds & UL_LIGHT_KINDS_SPOT) != 0u && l.kind.x == UL_LIGHT_SPOT;
+}
+
 // A light's own position and range (its positionRange is the culling sphere: for a spot, the
 // bounding sphere of its cone, centred cone.w along its direction).
-UL_FN vec3 lightPosition(GpuPointLight l) {
-  return l.kind.x == UL_LIGHT_SPOT ? vec3(l.positionRange) - vec3(l.direction) * l.cone.w : vec3(l.positionRange);
+UL_FN vec3 lightPositionOfKinds(GpuPointLight l, uint kinds) {
+  return mayBeSpot(kinds, l) ? vec3(l.positionRange) - vec3(l.direction) * l.cone.w : vec3(l.positionRange);
 }
-UL_FN float lightRange(GpuPointLight l) { return l.kind.x == UL_LIGHT_SPOT ? l.cone.z : l.positionRange.w; }
+UL_FN float lightRangeOfKinds(GpuPointLight l, uint kinds) {
+  return mayBeSpot(kinds, l) ? l.cone.z : l.positionRange.w;
+}
+UL_FN vec3 lightPosition(GpuPointLight l) { return lightPositionOfKinds(l, UL_LIGHT_KINDS); }
+UL_FN float lightRange(GpuPointLight l) { return lightRangeOfKinds(l, UL_LIGHT_KINDS); }
 
 // toP: P - lightPosition(l); axis: the light's direction; both in one orthonormal frame (world
-// space, or tangent space for normalmap). Directional lights read only axis.
-UL_FN LightSample sampleLight(GpuPointLight l, vec3 toP, vec3 axis) {
+// space, or tangent space for normalmap). Directional lights read only axis. kinds: what l may
+// be (UL_LIGHT_KINDS_*); the branches of the others fold away.
+UL_FN LightSample sampleLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint kinds) {
   LightSample s;
   s.toLight = vec3(0.0f);
   s.radiance = vec3(0.0f);
-  if (l.kind.x == UL_LIGHT_DIRECTIONAL) {
+  if ((kinds & UL_LIGHT_KINDS_DIRECTIONAL) != 0u && l.kind.x == UL_LIGHT_DIRECTIONAL) {
     s.toLight = -axis;
     s.radiance = vec3(l.color);
     return s;
   }
+  if ((kinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) == 0u) return s;  // directional only
   float d = length(toP);
-  float range = lightRange(l);
+  float range = lightRangeOfKinds(l, kinds);
   if (!(d < range) || d <= 0.0f) return s;
   s.toLight = -toP / d;
   float att;
-  if (l.kind.y == UL_FALLOFF_WINDOW) {
+  bool window = (kinds & UL_LIGHT_KINDS_WINDOW) != 0u &&
+                      ((kinds & UL_LIGHT_KINDS_ATTENUATION) == 0u || l.kind.y == UL_FALLOFF_WINDOW);
+  if (window) {
     float x = d / range;
-    float window = clamp(1.0f - x * x * x * x, 0.0f, 1.0f);
-    att = window * window / (d * d);
+    float w = clamp(1.0f - x * x * x * x, 0.0f, 1.0f);
+    att = w * w / (d * d);
   } else {
     att = 1.0f / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);
   }
-  if (l.kind.x == UL_LIGHT_SPOT) {
+  if (mayBeSpot(kinds, l)) {
     float cone = clamp(dot(axis, -s.toLight) * l.cone.x + l.cone.y, 0.0f, 1.0f);
     att *= cone * cone;
   }
   s.radiance = vec3(l.color) * att;
   return s;
+}
+UL_FN LightSample sampleLight(GpuPointLight l, vec3 toP, vec3 axis) {
+  return sampleLightOfKinds(l, toP, axis, UL_LIGHT_KINDS);
 }
 
 // The surface's response to a light sample (brdf.h: Lambert, Blinn-Phong or glTF PBR).
@@ -81,9 +102,13 @@ UL_FN void accumulateLightSample(LightSample s, SurfaceBrdf surface, UL_INOUT(ve
 }
 
 // A light's terms at a surface point, added to diffuse and specularSum (toP and axis as sampleLight's).
+UL_FN void accumulateLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint kinds, SurfaceBrdf surface,
+                                  UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
+  accumulateLightSample(sampleLightOfKinds(l, toP, axis, kinds), surface, diffuse, specularSum);
+}
 UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,
                            UL_INOUT(vec3) specularSum) {
-  accumulateLightSample(sampleLight(l, toP, axis), surface, diffuse, specularSum);
+  accumulateLightOfKinds(l, toP, axis, UL_LIGHT_KINDS, surface, diffuse, specularSum);
 }
 
 // The seed's point light with the article's attenuation and surface response (Lambert, with

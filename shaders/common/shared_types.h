@@ -144,6 +144,15 @@ using uint = uint32_t;
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*
 #define UL_SPEC_AUTO_EXPOSURE 8     // resolve: 1 multiplies the exposure by ExposureState.exposure
 #define UL_SPEC_HEATMAP 9           // resolve: 1 draws the light-count heat map instead of the lit image
+// Which kinds of light a lighting pipeline can meet (a superset of the frame's): llvmpipe runs both
+// sides of every branch, so the spot cone, the other falloff and the directional loop cost every
+// evaluation unless compiled out. Default (a pipeline that does not set it): UL_LIGHT_KINDS_ALL.
+#define UL_SPEC_LIGHT_KINDS 10      // lighting: UL_LIGHT_KINDS_* bits
+#define UL_LIGHT_KINDS_SPOT 1u          // a spot light
+#define UL_LIGHT_KINDS_DIRECTIONAL 2u   // a directional light
+#define UL_LIGHT_KINDS_ATTENUATION 4u   // a point or spot light with UL_FALLOFF_ATTENUATION
+#define UL_LIGHT_KINDS_WINDOW 8u        // a point or spot light with UL_FALLOFF_WINDOW
+#define UL_LIGHT_KINDS_ALL 15u
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

@@ -41,7 +41,7 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        accumulateLightAt(sLights[j], P, surface, diffuse, specularSum);
+        accumulateListLightAt(sLights[j], P, surface, diffuse, specularSum);
       }
     }
     barrier();
@@ -55,7 +55,7 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
     GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j), \
                                     subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j), \
                                     subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));  \
-    accumulateLightAt(l, P, surface, diffuse, specularSum);                                            \
+    accumulateListLightAt(l, P, surface, diffuse, specularSum);                                        \
   }
 
 void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surface, inout vec3 diffuse,

@@ -77,6 +77,7 @@ struct RenderContext {
   gs::FrameUniforms frame{};
   glm::mat4 clipFromView{1.0f};  // host only: the culler's projection (no shader reads it)
   uint32_t lightCount = 0;
+  uint32_t lightKinds = UL_LIGHT_KINDS_ALL;  // UL_LIGHT_KINDS_* of this frame's lights (UL_SPEC_LIGHT_KINDS)
   gs::LightAnimationConstants lightAnimation{};  // the frame's time and light count, for the culler
   // The frame's light positions + ranges computed on the host with the GPU's formula, for a
   // technique that culls on the CPU (computed on the first call of a frame).

@@ -65,6 +65,20 @@ uint32_t shadingModelOf(Shading shading) {
   }
 }
 
+// The UL_LIGHT_KINDS_* bits of a set's lights: what its lighting pipelines must handle.
+uint32_t lightKindsOf(const LightSet& lights) {
+  uint32_t kinds = 0;
+  for (const PointLight& l : lights.lights()) {
+    if (l.type == LightType::Directional) {
+      kinds |= UL_LIGHT_KINDS_DIRECTIONAL;
+      continue;
+    }
+    if (l.type == LightType::Spot) kinds |= UL_LIGHT_KINDS_SPOT;
+    kinds |= l.falloff == LightFalloff::InverseSquareWindow ? UL_LIGHT_KINDS_WINDOW : UL_LIGHT_KINDS_ATTENUATION;
+  }
+  return kinds;
+}
+
 }  // namespace
 
 TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
@@ -206,6 +220,10 @@ void TechniqueRenderer::packLights(const LightSet& lights, double t) {
   lights_->stage(lights, options_.lightThreshold);
   lights_->setTime(t);
   ctx_.lightCount = uint32_t(lights.size());
+  if (lights.revision() != lightKindsRevision_) {  // a walk of the set only when it changed
+    ctx_.lightKinds = lightKindsOf(lights);
+    lightKindsRevision_ = lights.revision();
+  }
   ctx_.lightAnimation = lights_->animationConstants();
 }
 

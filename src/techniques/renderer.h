@@ -72,6 +72,7 @@ class TechniqueRenderer : public Renderer {
   gpu::Image hdr_, depth_;
   gpu::Buffer lightCount_;
   uint32_t directionalLights_ = 0;  // frame.counts.y: how many of ctx_.frame.directionalLights are set
+  uint64_t lightKindsRevision_ = 0;  // the LightSet revision ctx_.lightKinds was computed from
   gpu::DescriptorSet frameSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
   std::unique_ptr<DisplayPass> display_;  // auto exposure and the resolve; owns the display image

@@ -53,7 +53,7 @@ class DeferredTechnique final : public LightingTechnique {
     frame.shading = {glm::vec3(ctx.frame.cameraPosition), ctx.frame.shading.x,
                      (ctx.frame.flags.x & UL_FLAG_SPECULAR) != 0u, ctx.frame.flags.y == UL_SHADING_PBR};
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();
-    lighting_->record(recorder.beginPass("lighting"), frame, false);  // the pass carries the barriers
+    lighting_->record(recorder.beginPass("lighting"), frame, false, ctx.lightKinds);  // the pass carries the barriers
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

@@ -62,11 +62,20 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, c
     set_.writeBuffer(UL_BINDING_LIGHT_COUNT, kBuf, unusedCounts_.handle());
   }
   sampler_ = gpu::Sampler(device, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
-  VkDescriptorSetLayout layouts[] = {set_.layout()};
-  static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
-  std::vector<gpu::SpecializationValue> spec = shading.specialization(device);
-  spec.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
-  pipeline_ = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
+  specialization_ = shading.specialization(device);
+  specialization_.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
+}
+
+const gpu::Pipeline& DeferredLighting::Impl::pipelineFor(uint32_t lightKinds) {
+  gpu::Pipeline& p = pipelines_[lightKinds & UL_LIGHT_KINDS_ALL];
+  if (!p.handle()) {
+    VkDescriptorSetLayout layouts[] = {set_.layout()};
+    static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
+    std::vector<gpu::SpecializationValue> spec = specialization_;
+    spec.push_back({UL_SPEC_LIGHT_KINDS, lightKinds & UL_LIGHT_KINDS_ALL});
+    p = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
+  }
+  return p;
 }
 
 void DeferredLighting::Impl::check(const DeferredFrame& f) const {
@@ -92,8 +101,12 @@ void DeferredLighting::Impl::check(const DeferredFrame& f) const {
   if (!options.countLights && f.lightCounts) invalid("lightCounts given but countLights is off");
 }
 
-void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f, bool ownBarriers) {
+void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f, bool ownBarriers,
+                                    uint32_t lightKinds) {
   check(f);
+  if (f.lights.directional.empty()) lightKinds &= ~UL_LIGHT_KINDS_DIRECTIONAL;
+  else lightKinds |= UL_LIGHT_KINDS_DIRECTIONAL;
+  const gpu::Pipeline& pipeline = pipelineFor(lightKinds);
   // Written every frame: the lists move when they grow, and a replaced buffer may come back with
   // the same handle value. (The previous frame has completed, so the set is not in use.)
   const DeferredGBuffer& g = f.gbuffer;
@@ -129,7 +142,7 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   if (ownBarriers)  // the G-buffer's writes, the culling, the light upload and last frame's reads first
     gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_MEMORY_READ_BIT,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
-  gpu::dispatchCompute(cmd, pipeline_, {{UL_DEFERRED_SET, set_.set()}}, tilesX_, tilesY_, 1);  // a workgroup a tile
+  gpu::dispatchCompute(cmd, pipeline, {{UL_DEFERRED_SET, set_.set()}}, tilesX_, tilesY_, 1);  // a workgroup a tile
   if (ownBarriers)  // the target (and light counts) readable by the caller's shaders
     gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -5,6 +5,9 @@
 // pipeline; the shader is deferred_lighting.comp beside it.
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include "gpu/device.h"
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
@@ -20,20 +23,26 @@ struct DeferredLighting::Impl {
 
   // Checks frame (Error naming what is wrong), points the set at it, writes the uniforms and
   // records the dispatch. ownBarriers: the public contract's leading and trailing barriers.
-  void record(VkCommandBuffer cmd, const DeferredFrame& frame, bool ownBarriers);
+  // lightKinds: UL_LIGHT_KINDS_* bits the frame's lights may have (the renderer knows its set;
+  // the public class does not); the directional bit follows frame.lights.directional.
+  void record(VkCommandBuffer cmd, const DeferredFrame& frame, bool ownBarriers,
+              uint32_t lightKinds = UL_LIGHT_KINDS_ALL);
 
   gpu::Device& device;
   DeferredLightingOptions options;
 
  private:
   void check(const DeferredFrame& frame) const;
+  // The pipeline for these light kinds, compiled on first use (a set's kinds change rarely).
+  const gpu::Pipeline& pipelineFor(uint32_t lightKinds);
 
   uint32_t tilesX_ = 0, tilesY_ = 0;
   gpu::Buffer uniforms_;
   gpu::Buffer unusedCounts_;  // without countLights: what the (compiled-out) count binding names
   gpu::Sampler sampler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline pipeline_;
+  std::vector<gpu::SpecializationValue> specialization_;  // all but UL_SPEC_LIGHT_KINDS
+  std::array<gpu::Pipeline, UL_LIGHT_KINDS_ALL + 1> pipelines_;  // by UL_LIGHT_KINDS_* bits
 };
 
 }  // namespace unilight

@@ -24,7 +24,7 @@ void main() {
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
-  for (uint k = 0u; k < count; ++k) accumulateLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
+  for (uint k = 0u; k < count; ++k) accumulateListLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
   recordLightCount(pixel, count);
   outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
 }

@@ -19,7 +19,7 @@ void main() {
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
   for (uint k = 0u; k < draw.lightCount; ++k)
-    accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
+    accumulateListLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
   if (kCountLights != 0u) {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
     lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
