@@ -92,7 +92,7 @@ using uint = uint32_t;
 #define UL_SWR_BINDING_BACK_FACE_CULL 6 // buffer uint[]: bit t set if triangle t is single-sided (glTF: its back face is not drawn)
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
-#define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
+#define UL_RESOLVE_BINDING_HDR 0    // rgba16f storage image: the frame's lighting result
 #define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
 #define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups

@@ -10,6 +10,8 @@
 //    register) a load inside a loop is one scalar load per lane and component, so staging cost a
 //    light's components x 8 loads per light and subgroup; lanes cost its components, and a
 //    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
+//  The lights' kinds are the pipeline's UL_SPEC_LIGHT_KINDS (lighting.glsl): a list never holds a
+//  directional light, and the kinds a set lacks compile away.
 // The shading model is a specialization constant where the technique knows it (kSpecular: 0
 // Lambert, 1 Blinn-Phong, 3 PBR; 2 the frame's flags.y): llvmpipe runs both sides of every branch,
 // so a specular term switched off by a uniform still cost its pow per evaluation.
@@ -48,30 +50,25 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
   }
 }
 
-// One statement per lane: a broadcast's lane must be a constant. Those with j >= kShadeLanes fold
-// away when the pipeline is compiled.
-#define UL_SHADE_LANE(j)                                                                               \
-  if (j < kShadeLanes && j < batch) {                                                                  \
-    GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j), \
-                                    subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j), \
-                                    subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));  \
-    accumulateListLightAt(l, P, surface, diffuse, specularSum);                                        \
-  }
-
+// The broadcast's lane is dynamically uniform (SPIR-V 1.5): a loop of `batch` steps. On llvmpipe a
+// loop stops once every lane is done, where an unrolled statement per lane ran all of them, masked:
+// at one light a tile the lighting pass took 112 CPU ms unrolled, 63 as a loop (no change at 10k;
+// docs/benchmarks.md, lavapipe 2026-12-15, branch cpu3).
 void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surface, inout vec3 diffuse,
                                inout vec3 specularSum) {
   uint lanes = min(kShadeLanes, gl_SubgroupSize);
   for (uint first = 0u; first < count; first += lanes) {
-    // Lanes past the list's end load its last light, which no statement below reads.
+    // Lanes past the list's end load its last light, which no step below reads.
     GpuPointLight mine = loadLight(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)]);
     uint batch = min(lanes, count - first);
-    UL_SHADE_LANE(0u) UL_SHADE_LANE(1u) UL_SHADE_LANE(2u) UL_SHADE_LANE(3u)
-    UL_SHADE_LANE(4u) UL_SHADE_LANE(5u) UL_SHADE_LANE(6u) UL_SHADE_LANE(7u)
-    UL_SHADE_LANE(8u) UL_SHADE_LANE(9u) UL_SHADE_LANE(10u) UL_SHADE_LANE(11u)
-    UL_SHADE_LANE(12u) UL_SHADE_LANE(13u) UL_SHADE_LANE(14u) UL_SHADE_LANE(15u)
+    for (uint j = 0u; j < batch; ++j) {
+      GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j),
+                                      subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j),
+                                      subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));
+      accumulateListLightAt(l, P, surface, diffuse, specularSum);
+    }
   }
 }
-#undef UL_SHADE_LANE
 
 // Sums the tile's lights at P into diffuse and specularSum; returns the list's length, the lights
 // each covered pixel evaluated. With lanes, uncovered pixels evaluate them too (a broadcast needs

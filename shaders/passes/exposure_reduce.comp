@@ -6,7 +6,7 @@
 #include "tonemap.h"
 
 layout(local_size_x = UL_EXPOSURE_TILE_X) in;
-layout(set = 0, binding = UL_RESOLVE_BINDING_HDR) uniform sampler2D hdrImage;
+layout(set = 0, binding = UL_RESOLVE_BINDING_HDR, rgba16f) uniform readonly image2D hdrImage;
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_PARTIALS) writeonly buffer PartialBlock { vec2 partials[]; };
 layout(push_constant) uniform Push { ResolveConstants pc; };
 
@@ -19,7 +19,7 @@ void main() {
   if (x < pc.sizeModeScale.x) {
     uint y1 = min(y0 + UL_EXPOSURE_TILE_Y, pc.sizeModeScale.y);
     for (uint y = y0; y < y1; ++y) {
-      float L = luminance709(texelFetch(hdrImage, ivec2(x, y), 0).rgb);
+      float L = luminance709(imageLoad(hdrImage, ivec2(x, y)).rgb);
       if (L > UL_EXPOSURE_MIN_LUMINANCE) sum += vec2(log(L), 1.0);
     }
   }

@@ -9,7 +9,7 @@
 #include "tonemap.h"
 
 layout(local_size_x = UL_RESOLVE_WORKGROUP, local_size_y = UL_RESOLVE_WORKGROUP) in;
-layout(set = 0, binding = UL_RESOLVE_BINDING_HDR) uniform sampler2D hdrImage;
+layout(set = 0, binding = UL_RESOLVE_BINDING_HDR, rgba16f) uniform readonly image2D hdrImage;
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_COUNT) readonly buffer CountBlock { uint lightCounts[]; };
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_EXPOSURE) readonly buffer ExposureBlock { ExposureState autoExposure; };
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_WORDS) writeonly buffer DisplayBlock { uint displayWords[]; };
@@ -28,7 +28,7 @@ void main() {
   } else {
     float exposure = pc.exposure.x;
     if (kAutoExposure == 1u) exposure *= autoExposure.exposure;
-    vec3 hdr = texelFetch(hdrImage, ivec2(p), 0).rgb;
+    vec3 hdr = imageLoad(hdrImage, ivec2(p)).rgb;
     // UL_TONEMAP_NONE is encodeDisplay itself (exposure, clamp, sRGB): the seed's pixels exactly.
     if (kToneMap == UL_TONEMAP_NONE) c = encodeDisplay(hdr, exposure);
     else c = encodeDisplay(applyToneMap(hdr * exposure, kToneMap), 1.0);

@@ -66,19 +66,20 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   VkCommandBuffer cmd = device_.beginOneShot();
   vkCmdFillBuffer(cmd, exposureState_.handle(), 0, VK_WHOLE_SIZE, 0);
   device_.submitOneShot(cmd);
-  hdrSampler_ = gpu::Sampler(device_, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, false);
 
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  // The HDR image as a storage image: on lavapipe an imageLoad costs about half a texelFetch (the
+  // exposure reduce went from 8.5 to 5.0 CPU ms at 1280x720; docs/benchmarks.md, branch cpu3).
+  constexpr VkDescriptorType kImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   const gpu::DescriptorBinding bindings[] = {
-      {UL_RESOLVE_BINDING_HDR, kTex, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_HDR, kImage, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_COUNT, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_EXPOSURE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_PARTIALS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
   };
   set_ = gpu::DescriptorSet(device_, bindings);
-  set_.writeImage(UL_RESOLVE_BINDING_HDR, kTex, hdr.view(), hdrSampler_.handle(), VK_IMAGE_LAYOUT_GENERAL);
+  set_.writeImage(UL_RESOLVE_BINDING_HDR, kImage, hdr.view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   set_.writeBuffer(UL_RESOLVE_BINDING_COUNT, kBuf, lightCount.handle());
   set_.writeBuffer(UL_RESOLVE_BINDING_EXPOSURE, kBuf, exposureState_.handle());
   set_.writeBuffer(UL_RESOLVE_BINDING_PARTIALS, kBuf, partials_.handle());

@@ -43,7 +43,6 @@ class DisplayPass {
   uint32_t reduceGroupsX_ = 0, reduceGroupsY_ = 0;
   gpu::Image display_;
   gpu::Buffer displayWords_, partials_, exposureState_;
-  gpu::Sampler hdrSampler_;
   gpu::DescriptorSet set_;
   gpu::Pipeline resolvePipeline_, reducePipeline_, finalPipeline_;
 };
