@@ -53,6 +53,7 @@ unilight_add_test(test_default_view test_default_view.cpp CLI)
 target_link_libraries(test_default_view PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 target_compile_definitions(test_default_view PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 unilight_add_test(test_deferred_lighting test_deferred_lighting.cpp)
+unilight_add_test(test_lighting_variants test_lighting_variants.cpp)
 unilight_add_test(test_scenes test_scenes.cpp)
 target_compile_definitions(test_scenes PRIVATE UNILIGHT_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Golden images (tests/golden/README.md): UNILIGHT_UPDATE_GOLDENS=1 rewrites them (make update-goldens).

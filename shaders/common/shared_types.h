@@ -153,6 +153,7 @@ using uint = uint32_t;
 #define UL_LIGHT_KINDS_ATTENUATION 4u   // a point or spot light with UL_FALLOFF_ATTENUATION
 #define UL_LIGHT_KINDS_WINDOW 8u        // a point or spot light with UL_FALLOFF_WINDOW
 #define UL_LIGHT_KINDS_ALL 15u
+#define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

@@ -1,10 +1,13 @@
 // deferred — raster writes a G-buffer (albedo + shininess, world normal + specular strength,
-// world position, metallic + roughness + occlusion, emissive, depth); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled
+// world position, depth; with PBR shading or emission also metallic + roughness + occlusion, emissive); compute bounds each 16x16 tile's depth and culls lights per tile (as tiled
 // does); then unilight::DeferredLighting, the public component (deferred_lighting.cpp), does all
 // the per-pixel lighting, one workgroup per tile with the tile's lights staged in shared memory.
 // On GPUs whose fragment units are a small slice of the chip (the H100's are on 2 of 66 TPCs) this
 // keeps the light loop on every SM.
+#include <algorithm>
 #include <array>
+#include <span>
+#include <vector>
 
 #include "embedded_shaders.h"
 #include "techniques/deferred/deferred_lighting_internal.h"
@@ -13,6 +16,12 @@
 
 namespace unilight::techniques {
 namespace {
+
+// Whether any material emits light (emission is texture x factor, so a zero factor emits nothing).
+bool sceneEmits(const Scene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& m) { return m.emissiveFactor != glm::vec3(0.0f); });
+}
 
 class DeferredTechnique final : public LightingTechnique {
  public:
@@ -25,12 +34,20 @@ class DeferredTechnique final : public LightingTechnique {
     gpu::ImageDesc positionDesc = desc;
     positionDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
     position_ = gpu::createImageInLayout(device, positionDesc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer position");
-    surface_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer surface");
-    emissive_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer emissive");
+    // The PBR channels only where a pixel's colour reads them: PBR shading, or emission.
+    withSurface_ = ctx.options.shading == Shading::Pbr || sceneEmits(*ctx.scene);
+    std::vector<VkFormat> formats = {desc.format, desc.format, positionDesc.format};
+    if (withSurface_) {
+      surface_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer surface");
+      emissive_ = gpu::createImageInLayout(device, desc, VK_IMAGE_LAYOUT_GENERAL, "G-buffer emissive");
+      formats.insert(formats.end(), {desc.format, desc.format});
+    }
     // No set of its own: the culler owns its set, and the lighting its own (DeferredLighting).
     culler_.create(ctx, CullMode::TilesWithDepth);
-    gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::gbuffer_frag, {},
-                                 {desc.format, desc.format, positionDesc.format, desc.format, desc.format}, true, VK_COMPARE_OP_GREATER);
+    gbuffer_ = makeScenePipeline(ctx, shaders::surface_vert,
+                                 withSurface_ ? std::span<const uint32_t>(shaders::gbuffer_frag)
+                                              : std::span<const uint32_t>(shaders::gbuffer_basic_frag),
+                                 {}, formats, true, VK_COMPARE_OP_GREATER);
     lighting_ = std::make_unique<DeferredLighting::Impl>(
         device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0},
         TechniqueCuller::tileShading(ctx));
@@ -40,11 +57,16 @@ class DeferredTechnique final : public LightingTechnique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     VkImageView targets[] = {albedo_.view(), normal_.view(), position_.view(), surface_.view(), emissive_.view()};
-    drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true, targets);  // G-buffer
+    drawScenePass(recorder.beginPass("raster"), ctx, gbuffer_, true, true, true,
+                  std::span<const VkImageView>(targets, withSurface_ ? 5 : 3));  // G-buffer
     culler_.record(recorder.beginPass("cull"), ctx);
     DeferredFrame frame;
     frame.gbuffer = {.depth = ctx.depth->view(), .position = position_.view(), .normal = normal_.view(),
-                     .albedo = albedo_.view(), .surface = surface_.view(), .emissive = emissive_.view()};
+                     .albedo = albedo_.view()};
+    if (withSurface_) {
+      frame.gbuffer.surface = surface_.view();
+      frame.gbuffer.emissive = emissive_.view();
+    }
     frame.target = ctx.hdr->view();
     frame.lists = culler_.output();
     for (uint32_t k = 0; k < ctx.frame.counts.y; ++k) directional_[k] = ctx.frame.directionalLights[k / 4][k % 4];
@@ -66,7 +88,8 @@ class DeferredTechnique final : public LightingTechnique {
 
  private:
   TechniqueCuller culler_;
-  gpu::Image albedo_, normal_, position_, surface_, emissive_;
+  gpu::Image albedo_, normal_, position_, surface_, emissive_;  // surface_, emissive_: withSurface_ only
+  bool withSurface_ = true;
   gpu::Pipeline gbuffer_;
   std::unique_ptr<DeferredLighting::Impl> lighting_;
   std::array<uint32_t, UL_MAX_DIRECTIONAL_LIGHTS> directional_{};  // this frame's, from the frame uniforms

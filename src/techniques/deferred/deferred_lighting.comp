@@ -14,7 +14,9 @@ layout(set = UL_DEFERRED_SET, binding = UL_BINDING_DEPTH) uniform sampler2D dept
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_POSITION) uniform sampler2D gbufferPosition;
-// The PBR channels, read where the G-buffer has them (frame.flags.z; DeferredGBuffer::surface).
+// The PBR channels, read where the G-buffer has them (DeferredGBuffer::surface): a specialization
+// constant, since llvmpipe would fetch them even behind a uniform branch.
+layout(constant_id = UL_SPEC_GBUFFER_SURFACE) const uint kGBufferSurface = 1u;
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_SURFACE) uniform sampler2D gbufferSurface;
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
@@ -35,7 +37,7 @@ void main() {
     s.shininess = a.a;
     s.N = normalize(n.xyz);
     s.specularStrength = n.w;
-    if (frame.flags.z != 0u) {
+    if (kGBufferSurface != 0u) {
       vec4 m = texelFetch(gbufferSurface, p, 0);
       s.metallic = m.x;
       s.roughness = m.y;

@@ -66,13 +66,14 @@ DeferredLighting::Impl::Impl(gpu::Device& d, const DeferredLightingOptions& o, c
   specialization_.push_back({UL_SPEC_COUNT_LIGHTS, o.countLights ? 1u : 0u});
 }
 
-const gpu::Pipeline& DeferredLighting::Impl::pipelineFor(uint32_t lightKinds) {
-  gpu::Pipeline& p = pipelines_[lightKinds & UL_LIGHT_KINDS_ALL];
+const gpu::Pipeline& DeferredLighting::Impl::pipelineFor(uint32_t lightKinds, bool surface) {
+  gpu::Pipeline& p = pipelines_[surface ? 1 : 0][lightKinds & UL_LIGHT_KINDS_ALL];
   if (!p.handle()) {
     VkDescriptorSetLayout layouts[] = {set_.layout()};
     static_assert(UL_DEFERRED_SET == 0, "the component's pipeline has its one set at UL_DEFERRED_SET");
     std::vector<gpu::SpecializationValue> spec = specialization_;
     spec.push_back({UL_SPEC_LIGHT_KINDS, lightKinds & UL_LIGHT_KINDS_ALL});
+    spec.push_back({UL_SPEC_GBUFFER_SURFACE, surface ? 1u : 0u});
     p = gpu::Pipeline(device, shaders::deferred_lighting_comp, layouts, 0, spec);
   }
   return p;
@@ -106,7 +107,7 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   check(f);
   if (f.lights.directional.empty()) lightKinds &= ~UL_LIGHT_KINDS_DIRECTIONAL;
   else lightKinds |= UL_LIGHT_KINDS_DIRECTIONAL;
-  const gpu::Pipeline& pipeline = pipelineFor(lightKinds);
+  const gpu::Pipeline& pipeline = pipelineFor(lightKinds, f.gbuffer.surface != VK_NULL_HANDLE);
   // Written every frame: the lists move when they grow, and a replaced buffer may come back with
   // the same handle value. (The previous frame has completed, so the set is not in use.)
   const DeferredGBuffer& g = f.gbuffer;
@@ -119,7 +120,7 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
   set_.writeImage(UL_BINDING_GBUFFER_POSITION, kTex, g.position, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_NORMAL, kTex, g.normal, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_ALBEDO, kTex, g.albedo, sampler_.handle(), g.layout);
-  // Without PBR channels the shader does not read them (flags.z): albedo stands in for the binding.
+  // Without PBR channels the pipeline does not read them (UL_SPEC_GBUFFER_SURFACE 0): albedo stands in for the binding.
   set_.writeImage(UL_BINDING_GBUFFER_SURFACE, kTex, g.surface ? g.surface : g.albedo, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_GBUFFER_EMISSIVE, kTex, g.emissive ? g.emissive : g.albedo, sampler_.handle(), g.layout);
   set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, f.target, VK_NULL_HANDLE,
@@ -132,7 +133,7 @@ void DeferredLighting::Impl::record(VkCommandBuffer cmd, const DeferredFrame& f,
                          1.0f / float(options.height));
   u.shading = glm::vec4(f.shading.ambient, 0.0f, 0.0f, 0.0f);
   const uint32_t model = f.shading.pbr ? UL_SHADING_PBR : f.shading.specular ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
-  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, g.surface ? 1u : 0u, 0u);
+  u.flags = glm::uvec4(f.shading.specular ? UL_FLAG_SPECULAR : 0u, model, 0u, 0u);
   u.cullGrid = glm::uvec4(f.lists.tilesX, f.lists.tilesY, f.lists.slices, f.lists.tileSize);
   u.cullCapacity = glm::uvec4(0u, f.lists.listCapacity, 0u, 0u);
   u.counts = glm::uvec4(0u, uint32_t(f.lights.directional.size()), 0u, 0u);

@@ -33,8 +33,9 @@ struct DeferredLighting::Impl {
 
  private:
   void check(const DeferredFrame& frame) const;
-  // The pipeline for these light kinds, compiled on first use (a set's kinds change rarely).
-  const gpu::Pipeline& pipelineFor(uint32_t lightKinds);
+  // The pipeline for these light kinds and G-buffer channels, compiled on first use (a set's
+  // kinds change rarely).
+  const gpu::Pipeline& pipelineFor(uint32_t lightKinds, bool surface);
 
   uint32_t tilesX_ = 0, tilesY_ = 0;
   gpu::Buffer uniforms_;
@@ -42,7 +43,8 @@ struct DeferredLighting::Impl {
   gpu::Sampler sampler_;
   gpu::DescriptorSet set_;
   std::vector<gpu::SpecializationValue> specialization_;  // all but UL_SPEC_LIGHT_KINDS
-  std::array<gpu::Pipeline, UL_LIGHT_KINDS_ALL + 1> pipelines_;  // by UL_LIGHT_KINDS_* bits
+  // By the G-buffer's PBR channels (0 none, 1 surface and emissive), then UL_LIGHT_KINDS_* bits.
+  std::array<std::array<gpu::Pipeline, UL_LIGHT_KINDS_ALL + 1>, 2> pipelines_;
 };
 
 }  // namespace unilight
