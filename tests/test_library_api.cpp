@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/mesh_builder.h"
+
 #include "caller_device.h"
 #include "gpu_test_util.h"
 
@@ -40,10 +42,20 @@ class LibraryApiTest : public GpuTest {};
 TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   const Scene scene = makeCourtyardScene({.textureSize = 32});
   const bool cpu = engine().device().type == "CPU";
-  // docs/library.md's table: on CPU devices tiled below 6,000 lights, deferred from there.
+  // docs/library.md's table: on CPU devices unified for 1 to 8 lights on a scene of at most 16
+  // draws, tiled below 4,096 lights, deferred from there.
+  EXPECT_EQ(engine().resolveAuto(8, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);  // 143 draws
   EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(5999, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(6000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(4095, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(4096, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
+  const Scene floor = core::makeFlatQuadScene(2.0f, 1);
+  ASSERT_LE(floor.draws.size(), 16u);
+  EXPECT_EQ(engine().resolveAuto(1, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(8, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(9, &floor), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(0, &floor), cpu ? Technique::Tiled : Technique::VisibilityCompute);  // unknown
+  EXPECT_EQ(engine().resolveAuto(8, nullptr), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(8, &floor, ViewMode::LightCount), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().unsupportedReason(Technique::Auto, &scene), std::nullopt);
   EXPECT_EQ(engine().unsupportedReason(Technique::Deferred, &scene), std::nullopt);
   // Over the visibility shading pass's 24 textures: both visibility techniques refuse, auto falls back.

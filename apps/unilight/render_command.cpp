@@ -122,7 +122,7 @@ int runRender(const RenderOptions& o) {
     if (technique == Technique::Auto) {
       // The library's policy (Engine::resolveAuto, docs/library.md): measured fastest on this kind
       // of device, or deferred where the device or scene cannot take that.
-      technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene);
+      technique = engine.resolveAuto(loaded.lights.size(), &loaded.scene, ro.view);
       std::cout << fmt::format("--technique auto: {}\n", techniqueName(technique));
     }
     const std::string name(techniqueName(technique));

@@ -57,8 +57,9 @@ class Engine {
   // needs shaderInt64 and shaderBufferInt64Atomics, which this device lacks". Auto is always runnable.
   std::optional<std::string> unsupportedReason(Technique t, const Scene* scene = nullptr) const;
   // The technique `auto` means on this device for lightCount lights (and scene, when given): the
-  // fastest measured on this kind of device among those it can run (docs/library.md, "auto").
-  Technique resolveAuto(uint64_t lightCount, const Scene* scene = nullptr) const;
+  // fastest measured on this kind of device among those it can run (docs/library.md, "auto"); a
+  // culled one for the light-count view.
+  Technique resolveAuto(uint64_t lightCount, const Scene* scene = nullptr, ViewMode view = ViewMode::Lit) const;
 
   // Throws Error: InvalidArgument for bad options or scene, Unsupported when the device cannot run
   // the technique (unsupportedReason). options.technique Auto resolves with resolveAuto(options.maxLights).

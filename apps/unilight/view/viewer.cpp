@@ -488,7 +488,7 @@ void Viewer::handleInput(const InputEvent& e) {
 // Auto is the library's pick for the light count: it may change as the count does.
 Technique Viewer::resolvedTechnique() const {
   const Technique t = rendererSettings_.technique;
-  return t == Technique::Auto ? engine_->resolveAuto(lightSettings_.count, &scene_) : t;
+  return t == Technique::Auto ? engine_->resolveAuto(lightSettings_.count, &scene_, rendererSettings_.view) : t;
 }
 
 void Viewer::applyChanges() {
@@ -852,7 +852,7 @@ void Viewer::uiTechnique() {
       ImGui::BeginDisabled(reason.has_value());
       std::string name = label(t);
       if (t == Technique::Auto)
-        name += fmt::format(" ({} for {} lights)", techniqueName(engine_->resolveAuto(lightSettings_.count, &scene_)),
+        name += fmt::format(" ({} for {} lights)", techniqueName(engine_->resolveAuto(lightSettings_.count, &scene_, rendererSettings_.view)),
                             lightSettings_.count);
       if (ImGui::Selectable(name.c_str(), t == current)) rendererSettings_.technique = t;
       ImGui::EndDisabled();
