@@ -76,7 +76,7 @@ UL_FN LightSample sampleLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint 
   s.toLight = -toP / d;
   float att;
   bool window = (kinds & UL_LIGHT_KINDS_WINDOW) != 0u &&
-                      ((kinds & UL_LIGHT_KINDS_ATTENUATION) == 0u || l.kind.y == UL_FALLOFF_WINDOW);
+                ((kinds & UL_LIGHT_KINDS_ATTENUATION) == 0u || l.kind.y == UL_FALLOFF_WINDOW);
   if (window) {
     float x = d / range;
     float w = clamp(1.0f - x * x * x * x, 0.0f, 1.0f);
