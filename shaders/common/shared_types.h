@@ -46,6 +46,8 @@ using uint = uint32_t;
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
 #define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
 #define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
+#define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries from its count run
+#define UL_BINDING_LONG_LISTS 20    // buffer uint[]: the culler's own: the indirect dispatch (x, y, z, unused) over the lists longer than the scratch, then their indices
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -241,7 +243,7 @@ struct FrameUniforms {
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: entries the packed tile/cluster lists hold (all lists together), z: coarse tiles x, w: coarse tiles y
-  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment)
+  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: entries a list keeps from its count run (longer lists are culled again to fill)
   // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
   uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };

@@ -1,11 +1,15 @@
 #version 460
 // Fine culling: one workgroup per tile (tiled, deferred: 16 px, bounded by the tile's depth and
 // its 2.5D depth mask) or per cluster (clustered: 32 px x exponential depth slice). It tests only
-// its coarse tile's list against the tile's view-space box. Run twice a frame with the same test:
-//  - count (fillLists 0): each list's length, no entry written;
-//  - fill (fillLists 1), after cull_scan.comp turned the lengths into offsets: the passing lights,
-//    in light order, from the list's offset on. The lists are packed end to end, so memory is the
-//    frame's entries, not lists x the longest list.
+// its coarse tile's list against the tile's view-space box. Runs twice a frame:
+//  - count (fillLists 0), a workgroup per list: each list's length, and its first K =
+//    cullSegments.z lights, in light order, into the culler's scratch (K per list);
+//  - fill (fillLists 1), after cull_scan.comp turned the lengths into offsets and copied the lists
+//    the scratch holds whole: an indirect dispatch of a workgroup per longer list, culling it
+//    again (the same test, in light order) into its place.
+// The lists are packed end to end, so memory is the frame's entries, not lists x the longest
+// list. The scratch and the indirect fill spare short lists a second workgroup (on lavapipe a
+// second workgroup per list cost tiled's cull half again, most of it the workgroups' own cost).
 // The pass is a push constant, not a specialization, so both runs execute the same compiled test.
 #include "lighting.glsl"
 #include "culling.glsl"
@@ -16,23 +20,26 @@
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 layout(push_constant) uniform ListPassBlock { uint fillLists; };
-
-shared uint sFirstEntry, sRoom;
-
-// Fill: the list's first entry, its offset within its scan block plus the block's (cull_scan.comp).
-uint firstEntryOf(uint cluster, uint lists) {
-  return lightListCounts[lists + cluster] + lightListCounts[2u * lists + cluster / uint(UL_SCAN_BLOCK)];
-}
+layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) buffer ScratchBlock { uint listScratch[]; };
+layout(std430, set = 0, binding = UL_BINDING_LONG_LISTS) readonly buffer LongListBlock { uint longLists[]; };
 
 void main() {
   uvec3 id = gl_WorkGroupID;  // x, y: tile, z: depth slice
-  uint cluster = (id.z * frame.cullGrid.y + id.y) * frame.cullGrid.x + id.x;
   uint lists = listCount();
-  // Fill: an empty list has nothing to write but its (unread) first entry; clusters are mostly empty.
-  if (fillLists != 0u && lightListCounts[cluster] == 0u) {
-    if (gl_LocalInvocationIndex == 0u) lightListCounts[lists + cluster] = min(firstEntryOf(cluster, lists), frame.cullCapacity.y);
-    return;
+  uint kept = frame.cullSegments.z;
+  uint firstEntry = 0u, room = 0u;
+  if (fillLists != 0u) {  // this workgroup's list: the scan's level 0 named it
+    uint list = longLists[4u + gl_WorkGroupID.x];
+    uint tiles = frame.cullGrid.x * frame.cullGrid.y;
+    id = uvec3(list % frame.cullGrid.x, (list % tiles) / frame.cullGrid.x, list / tiles);
+    // The list's first entry: its offset within its scan block plus the block's (cull_scan.comp).
+    uint capacity = frame.cullCapacity.y;
+    firstEntry = min(lightListCounts[lists + list] + lightListCounts[2u * lists + list / uint(UL_SCAN_BLOCK)], capacity);
+    // More entries than the buffer holds: the list is cut at the buffer's end (finishFrame grows
+    // it), and lists past the end are empty there.
+    room = min(lightListCounts[list], capacity - firstEntry);
   }
+  uint cluster = (id.z * frame.cullGrid.y + id.y) * frame.cullGrid.x + id.x;
   uint tileSize = frame.cullGrid.w;
   vec2 p0 = vec2(id.xy * tileSize);
   vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
@@ -54,20 +61,8 @@ void main() {
   uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
   TileBox box = tileBox(p0, p1, z0, z1);
 
-  if (gl_LocalInvocationIndex == 0u) {
-    sListLength = 0u;
-    if (fillLists != 0u) {
-      uint first = firstEntryOf(cluster, lists);
-      uint capacity = frame.cullCapacity.y;
-      // More entries than the buffer holds: the list is cut at the buffer's end (finishFrame grows it).
-      uint room = capacity - min(first, capacity);
-      sFirstEntry = first;
-      sRoom = min(lightListCounts[cluster], room);
-    }
-  }
+  if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
-  uint firstEntry = sFirstEntry, room = sRoom;
-  uint passing = 0u;  // count: this invocation's passing lights
   bool empty = z0 > z1;
   // The coarse tile's segments in order: the list stays sorted by light index.
   for (uint segment = 0u; segment < segments && !empty; ++segment) {
@@ -84,27 +79,23 @@ void main() {
         if (passes && kCullMode == 0u)
           passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, z0, z1) & tileMask) != 0u;
       }
+      uint slot = orderedAppend(passes ? 1u : 0u);
       if (fillLists == 0u) {
-        passing += passes ? 1u : 0u;
+        if (passes && slot < kept) listScratch[cluster * kept + slot] = i;
       } else {
-        uint slot = orderedAppend(passes ? 1u : 0u);
         if (passes && slot < room) lightLists[firstEntry + slot] = i;
       }
     }
   }
-  if (fillLists == 0u) {
-    uint length;
-    workgroupExclusiveAdd(passing, length);
-    if (gl_LocalInvocationIndex == 0u) {
-      lightListCounts[cluster] = length;
-      atomicMax(listState.maxListLength, length);
-    }
-  } else {
-    barrier();
-    if (gl_LocalInvocationIndex == 0u) {
+  barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    if (fillLists == 0u) {
+      lightListCounts[cluster] = sListLength;
+      atomicMax(listState.maxListLength, sListLength);
+    } else {
       // What the shading reads: the list's first entry and its length as written, both within
-      // the buffer (lists past its end are empty there: packed up to the end, then cut).
-      lightListCounts[lists + cluster] = min(firstEntry, frame.cullCapacity.y);
+      // the buffer.
+      lightListCounts[lists + cluster] = firstEntry;
       lightListCounts[cluster] = min(sListLength, room);
     }
   }

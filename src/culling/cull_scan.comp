@@ -1,18 +1,23 @@
 #version 460
 // The packed lists' offsets: an exclusive prefix sum, in list order, of the lengths the count run
-// of cull_lists.comp wrote. Two levels, one dispatch each:
+// of cull_lists.comp wrote; then the short lists put in place. One dispatch a level:
 //  - level 0: one workgroup per block of UL_SCAN_BLOCK lists writes each list's offset within its
-//    block (lightListCounts[lists + i]) and the block's total (lightListCounts[2 lists + block]);
+//    block (lightListCounts[lists + i]) and the block's total (lightListCounts[2 lists + block]),
+//    and names the lists longer than the count run's scratch for the indirect fill (longLists);
 //  - level 1: one workgroup turns the block totals into the blocks' offsets, in place, and writes
-//    the frame's entries and the overflow report (more entries than the buffer holds).
-// The fill run adds the two offsets. Each invocation scans a run of consecutive items, so one
-// subgroup-wide prefix sum per workgroup orders them all (ordered_append.glsl).
+//    the frame's entries and the overflow report (more entries than the buffer holds);
+//  - level 2: one invocation per list that the scratch holds whole copies it to its offset (the
+//    two offsets added), so short lists cost no second culling workgroup each.
+// Each invocation scans a run of consecutive items, so one subgroup-wide prefix sum per workgroup
+// orders them all (ordered_append.glsl).
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
 
 layout(local_size_x = UL_SCAN_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(push_constant) uniform ScanLevelBlock { uint scanLevel; };
+layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) readonly buffer ScratchBlock { uint listScratch[]; };
+layout(std430, set = 0, binding = UL_BINDING_LONG_LISTS) buffer LongListBlock { uint longLists[]; };
 
 shared float sSubgroupTotal[UL_COARSE_WORKGROUP];
 
@@ -26,8 +31,27 @@ float workgroupAddFloat(float x) {
   return total;
 }
 
+// Level 2: list i at its offset, from the scratch, where the scratch holds it whole.
+void copyShortList(uint i, uint lists) {
+  uint listLength = lightListCounts[i];
+  uint kept = frame.cullSegments.z;
+  if (listLength > kept) return;  // culled again by the fill run
+  uint capacity = frame.cullCapacity.y;
+  uint firstEntry = min(lightListCounts[lists + i] + lightListCounts[2u * lists + i / uint(UL_SCAN_BLOCK)], capacity);
+  // More entries than the buffer holds: cut at its end (finishFrame grows it); past it, empty.
+  uint room = min(listLength, capacity - firstEntry);
+  for (uint k = 0u; k < room; ++k) lightLists[firstEntry + k] = listScratch[i * kept + k];
+  lightListCounts[lists + i] = firstEntry;
+  lightListCounts[i] = room;
+}
+
 void main() {
   uint lists = listCount();
+  if (scanLevel == 2u) {
+    uint i = gl_GlobalInvocationID.x;
+    if (i < lists) copyShortList(i, lists);
+    return;
+  }
   uint blocks = (lists + uint(UL_SCAN_BLOCK) - 1u) / uint(UL_SCAN_BLOCK);
   // Level 0: lengths at 0, offsets at `lists`; level 1: block totals (and offsets) at 2 lists.
   uint begin = scanLevel == 0u ? gl_WorkGroupID.x * uint(UL_SCAN_BLOCK) : 0u;
@@ -51,6 +75,8 @@ void main() {
     uint n = lightListCounts[source + i];  // read before it is overwritten (level 1 scans in place)
     lightListCounts[target + i] = offset;
     offset += n;
+    // Level 0: a list longer than the scratch is filled by the indirect run, in any order.
+    if (scanLevel == 0u && n > frame.cullSegments.z) longLists[4u + atomicAdd(longLists[0], 1u)] = i;
   }
   if (scanLevel == 0u) {
     if (gl_LocalInvocationIndex == 0u) lightListCounts[2u * lists + gl_WorkGroupID.x] = total;

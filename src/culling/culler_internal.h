@@ -88,16 +88,18 @@ struct LightCuller::Impl {
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
-  uint32_t segments_ = 1, sphereCapacity_ = 0;
+  uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1, scanGroup_ = UL_SCAN_WORKGROUP;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
-      placeholder_;
+      placeholder_, listScratch_, longLists_;
   gpu::Image placeholderDepth_;  // VisibilityBuffer: what the unused depth-image binding names
   gpu::Sampler depthSampler_;
   gpu::DescriptorSet set_;
   gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_, scanPipeline_;
   // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
   static constexpr uint64_t kInitialEntriesPerList = 16;
+  // The count run's scratch: lists this long or shorter are copied, not culled twice.
+  static constexpr uint64_t kScratchEntriesPerList = 32, kScratchBytes = 64ull << 20;
 };
 
 }  // namespace unilight

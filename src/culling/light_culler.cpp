@@ -71,6 +71,8 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
       {UL_BINDING_COARSE_LISTS, kBuf, 1, kCompute},
       {UL_BINDING_VIEW_SPHERES, kBuf, 1, kCompute},
       {UL_BINDING_TILE_DEPTH, kBuf, 1, kCompute},
+      {UL_BINDING_LIST_SCRATCH, kBuf, 1, kCompute},
+      {UL_BINDING_LONG_LISTS, kBuf, 1, kCompute},
   };
   // The depth sources only where tile depth runs: every binding of a set must hold a descriptor
   // when it is bound (lavapipe reads them all at bind time).
@@ -104,7 +106,8 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
   listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, sizeof(uint32_t), listsSpec);
   std::vector<gpu::SpecializationValue> scanSpec;
-  if (oneSubgroup) scanSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_SCAN_WORKGROUP)});
+  scanGroup_ = oneSubgroup ? std::min<uint32_t>(group, UL_SCAN_WORKGROUP) : UL_SCAN_WORKGROUP;
+  if (oneSubgroup) scanSpec.push_back({UL_SPEC_CULL_GROUP, scanGroup_});
   scanPipeline_ = gpu::Pipeline(device, shaders::cull_scan_comp, sets, sizeof(uint32_t), scanSpec);
 
   uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -135,6 +138,15 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
                             gpu::MemoryUse::DeviceLocal, "light list lengths and offsets");
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.counts = listCounts_.handle();
+  // The count run keeps each list's first entries, so the fill copies short lists instead of
+  // culling them again: up to kScratchEntriesPerList a list, within kScratchBytes.
+  scratchEntriesPerList_ = uint32_t(std::clamp<uint64_t>(kScratchBytes / (lists * 4), 1, kScratchEntriesPerList));
+  listScratch_ = gpu::Buffer(device, lists * scratchEntriesPerList_ * 4, kStorage, gpu::MemoryUse::DeviceLocal,
+                             "light list scratch");
+  set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
+  longLists_ = gpu::Buffer(device, (4 + lists) * 4, kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                           gpu::MemoryUse::DeviceLocal, "long light lists (indirect fill)");
+  set_.writeBuffer(UL_BINDING_LONG_LISTS, kBuf, longLists_.handle());
   output.tilesX = tilesX_;
   output.tilesY = tilesY_;
   output.slices = slices_;
@@ -203,7 +215,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
 }
 
 void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
-  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
+  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, scratchEntriesPerList_, 0);
   f.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
   f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(entryCapacity_), coarseX_, coarseY_);
 }
@@ -253,6 +265,8 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
+  const uint32_t noLongLists[4] = {0, 1, 1, 0};  // the indirect fill's dispatch: 0 x 1 x 1 workgroups
+  vkCmdUpdateBuffer(cmd, longLists_.handle(), 0, sizeof(noLongLists), noLongLists);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdPushConstants(cmd, preparePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(animate), &animate);
@@ -273,9 +287,11 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
   mark("coarse");
-  // The fine lists: count, offsets (two scan levels), fill.
-  const uint32_t count = 0, fill = 1, level0 = 0, level1 = 1;
-  const uint32_t blocks = uint32_t((tiles * slices_ + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK);
+  // The fine lists: count, offsets (two scan levels), short lists copied from the count's
+  // scratch, then the longer ones filled by an indirect dispatch over them.
+  const uint32_t count = 0, fill = 1, level0 = 0, level1 = 1, copyShort = 2;
+  const uint64_t lists = tiles * slices_;
+  const uint32_t blocks = uint32_t((lists + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK);
   auto dispatch = [&](const gpu::Pipeline& pipeline, const uint32_t& pass, uint32_t x, uint32_t y, uint32_t z) {
     dispatchBarrier(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
@@ -288,7 +304,15 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   dispatch(scanPipeline_, level0, blocks, 1, 1);
   dispatch(scanPipeline_, level1, 1, 1, 1);
   mark("list-offsets");
-  dispatch(listsPipeline_, fill, tilesX_, tilesY_, slices_);
+  dispatch(scanPipeline_, copyShort, uint32_t((lists + scanGroup_ - 1) / scanGroup_), 1, 1);
+  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                     VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
+                         VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
+  vkCmdPushConstants(cmd, listsPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(fill), &fill);
+  vkCmdDispatchIndirect(cmd, longLists_.handle(), 0);
   mark("lists");
   gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
   if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading
@@ -357,6 +381,9 @@ std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() c
           {fmt::format("light lists ({} entries over every {}, packed)", entryCapacity_,
                        mode == CullMode::Clusters ? "cluster" : "tile"),
            lightLists_.size() + listCounts_.size()},
+          {fmt::format("light list scratch ({} per {})", scratchEntriesPerList_,
+                       mode == CullMode::Clusters ? "cluster" : "tile"),
+           listScratch_.size() + longLists_.size()},
           {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
 }
 
