@@ -47,7 +47,7 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
 #define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
 #define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries from its count run
-#define UL_BINDING_LONG_LISTS 20    // buffer uint[]: the culler's own: the indirect dispatch (x, y, z, unused) over the lists longer than the scratch, then their indices
+#define UL_BINDING_LONG_LISTS 20    // buffer uint[]: the culler's own: the indirect dispatch (x, y, z, how many) over the lists longer than the scratch, then their indices
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -129,6 +129,7 @@ using uint = uint32_t;
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
 #define UL_SCAN_WORKGROUP 256       // invocations of a list-offset scan workgroup (src/culling/cull_scan.comp)
 #define UL_SCAN_BLOCK 1024          // lists whose offsets one first-level scan workgroup computes
+#define UL_LONG_LIST_DISPATCH_WIDTH 32768 // workgroups per row of the indirect fill (rows: within maxComputeWorkGroupCount)
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 #define UL_ANIMATE_WORKGROUP 64     // lights per workgroup of GpuLights' animation pass (src/lights/animate_lights.comp)

@@ -29,7 +29,9 @@ void main() {
   uint kept = frame.cullSegments.z;
   uint firstEntry = 0u, room = 0u;
   if (fillLists != 0u) {  // this workgroup's list: the scan's level 0 named it
-    uint list = longLists[4u + gl_WorkGroupID.x];
+    uint longList = gl_WorkGroupID.y * uint(UL_LONG_LIST_DISPATCH_WIDTH) + gl_WorkGroupID.x;
+    if (longList >= longLists[3]) return;  // the last row's rest
+    uint list = longLists[4u + longList];
     uint tiles = frame.cullGrid.x * frame.cullGrid.y;
     id = uvec3(list % frame.cullGrid.x, (list % tiles) / frame.cullGrid.x, list / tiles);
     // The list's first entry: its offset within its scan block plus the block's (cull_scan.comp).

@@ -76,7 +76,7 @@ void main() {
     lightListCounts[target + i] = offset;
     offset += n;
     // Level 0: a list longer than the scratch is filled by the indirect run, in any order.
-    if (scanLevel == 0u && n > frame.cullSegments.z) longLists[4u + atomicAdd(longLists[0], 1u)] = i;
+    if (scanLevel == 0u && n > frame.cullSegments.z) longLists[4u + atomicAdd(longLists[3], 1u)] = i;
   }
   if (scanLevel == 0u) {
     if (gl_LocalInvocationIndex == 0u) lightListCounts[2u * lists + gl_WorkGroupID.x] = total;
@@ -85,6 +85,11 @@ void main() {
   // A block holds at most UL_SCAN_BLOCK x kMaxLights (2^30) entries: only this level can wrap.
   bool wrapped = workgroupAddFloat(mineFloat) >= 4294967296.0 * 0.99;
   if (gl_LocalInvocationIndex == 0u) {
+    // The indirect fill's workgroups: a workgroup a long list, in rows of at most
+    // UL_LONG_LIST_DISPATCH_WIDTH (maxComputeWorkGroupCount is 65535 on many devices).
+    uint longCount = longLists[3];
+    longLists[0] = min(longCount, uint(UL_LONG_LIST_DISPATCH_WIDTH));
+    longLists[1] = (longCount + uint(UL_LONG_LIST_DISPATCH_WIDTH) - 1u) / uint(UL_LONG_LIST_DISPATCH_WIDTH);
     listState.entries = wrapped ? 0xFFFFFFFFu : total;
     if (wrapped || total > frame.cullCapacity.y) atomicMax(listState.overflow, 1u);
   }

@@ -265,7 +265,7 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
-  const uint32_t noLongLists[4] = {0, 1, 1, 0};  // the indirect fill's dispatch: 0 x 1 x 1 workgroups
+  const uint32_t noLongLists[4] = {0, 0, 1, 0};  // the indirect fill's dispatch (set by the scan) and count
   vkCmdUpdateBuffer(cmd, longLists_.handle(), 0, sizeof(noLongLists), noLongLists);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
