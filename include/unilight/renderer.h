@@ -112,7 +112,8 @@ class Renderer {
                                  double timeSeconds) = 0;
   // The last frame's pixels (lit image, or heat map with legend in LightCount view).
   virtual Image readback() = 0;
-  // Light-count view only: statistics over the last frame's pixels.
+  // Light-count view only: statistics over the last frame's pixels (each pixel's count holds the
+  // lights of its list and the directional lights, which every pixel evaluates).
   virtual LightCountStats lightCountStats() = 0;
   // The exact count of the last frame: per pixel, the lights that reach its surface point (rebuilt
   // from depth): point lights within range, spots within range and their outer cone, directional

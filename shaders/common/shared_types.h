@@ -92,9 +92,12 @@ using uint = uint32_t;
 #define UL_SWR_BINDING_STATE 4      // buffer RasterState
 #define UL_SWR_BINDING_VISIBILITY 5 // buffer uint64_t[] per pixel: the visibility buffer it writes (depth << 32 | triangle + 1)
 #define UL_SWR_BINDING_BACK_FACE_CULL 6 // buffer uint[]: bit t set if triangle t is single-sided (glTF: its back face is not drawn)
+#define UL_SWR_BINDING_TRIANGLE_MATERIALS 7 // buffer uint[]: material of each triangle (alphaMode MASK's alpha test), or:
+#define UL_SWR_UNDRAWN_TRIANGLE 0xFFFFFFFFu  // a triangle of the index buffer that no draw holds (not rasterized)
+#define UL_SWR_BINDING_TEXTURES 8    // sampler2D[UL_VIS_MAX_TEXTURES]: every scene texture (MASK's base-colour alpha)
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
-#define UL_RESOLVE_BINDING_HDR 0    // sampler2D: the frame's lighting result
+#define UL_RESOLVE_BINDING_HDR 0    // rgba16f storage image: the frame's lighting result
 #define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
 #define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
@@ -149,6 +152,16 @@ using uint = uint32_t;
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*
 #define UL_SPEC_AUTO_EXPOSURE 8     // resolve: 1 multiplies the exposure by ExposureState.exposure
 #define UL_SPEC_HEATMAP 9           // resolve: 1 draws the light-count heat map instead of the lit image
+// Which kinds of light a lighting pipeline can meet (a superset of the frame's): llvmpipe runs both
+// sides of every branch, so the spot cone, the other falloff and the directional loop cost every
+// evaluation unless compiled out. Default (a pipeline that does not set it): UL_LIGHT_KINDS_ALL.
+#define UL_SPEC_LIGHT_KINDS 10      // lighting: UL_LIGHT_KINDS_* bits
+#define UL_LIGHT_KINDS_SPOT 1u          // a spot light
+#define UL_LIGHT_KINDS_DIRECTIONAL 2u   // a directional light
+#define UL_LIGHT_KINDS_ATTENUATION 4u   // a point or spot light with UL_FALLOFF_ATTENUATION
+#define UL_LIGHT_KINDS_WINDOW 8u        // a point or spot light with UL_FALLOFF_WINDOW
+#define UL_LIGHT_KINDS_ALL 15u
+#define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

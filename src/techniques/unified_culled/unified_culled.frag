@@ -14,15 +14,17 @@ layout(early_fragment_tests) in;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  SurfacePoint s = surfacePoint();
+  float coverage;
+  SurfacePoint s = surfacePoint(coverage);
   SurfaceBrdf brdf = surfaceBrdf(s);
   vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
   accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
   for (uint k = 0u; k < draw.lightCount; ++k)
-    accumulateLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
+    accumulateListLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
   if (kCountLights != 0u) {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
-    lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount;
+    // The draw's list and the directional lights every pixel adds.
+    lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount + frame.counts.y;
   }
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), 1.0);
+  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
 }
