@@ -267,7 +267,7 @@ TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
 
 // The count of moving lights (points, spots, a few directionals: movingLights), and that it bounds
 // what the culled lists make the shading walk (the light-count view), since those lists hold
-// every light in range but the directional ones.
+// every light in range (the directional ones are added beside them).
 TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
   const Scene scene = smallCourtyard();
   const LightSet lights = movingLights(scene, 1500);
@@ -287,14 +287,9 @@ TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
   auto counter = engine().createRenderer(scene, countView);
   counter->renderFrame(*scene.camera, lights, 0.5);
   const LightCountStats walked = counter->lightCountStats();
-  // The view counts list entries; the directional lights, in no list, are added outside them.
-  const auto capture = internal->captureCulling();
-  uint64_t surfaces = 0, directional = 0;
-  for (float d : capture.depth) surfaces += d > 0.0f;
-  for (const auto& l : capture.lights) directional += l.kind.x == UL_LIGHT_DIRECTIONAL;
-  ASSERT_GT(directional, 0u);
-  EXPECT_LE(exact.total - directional * surfaces, walked.total) << "lists missing lights in range?";
-  EXPECT_LE(exact.max - directional, walked.max);
+  // Both count the directional lights at every surface point (the view: its list and them).
+  EXPECT_LE(exact.total, walked.total) << "lists missing lights in range?";
+  EXPECT_LE(exact.max, walked.max);
 
   auto compute = engine().createRenderer(scene, {.technique = tech("visibility-compute"), .width = 72, .height = 40});
   compute->renderFrame(*scene.camera, lights, 0.5);
