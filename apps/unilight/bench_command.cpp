@@ -3,8 +3,9 @@
 // more overlap); 'coverage' shrinks the radius as the count grows so coverage stays about C (does
 // cost follow total lights?). Per point: medians over F frames after W warm-up frames, per pass;
 // mean/max lights evaluated per pixel; two ideal lighting times at the device's measured
-// brute-force evaluation rate: from the list entries the shading walks, and exact (the lights whose
-// range contains each pixel's surface point, counted once, untimed, by brute force on the GPU);
+// brute-force evaluation rate: from the list entries the shading walks, and exact (the lights that
+// reach each pixel's surface point as the shading decides it: within range, inside a spot's cone,
+// every directional light; counted once, untimed, by brute force on the GPU);
 // the list efficiency (exact / walked). Writes JSON, CSV and one SVG chart per mode and resolution.
 // By default each technique runs in a bench process of its own (this binary, run again) and the
 // parent merges their bench.json files; --single-process keeps them in one.
