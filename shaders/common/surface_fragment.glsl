@@ -37,4 +37,27 @@ SurfacePoint surfacePoint() {
   return surfacePoint(coverage);
 }
 
+// A forward fragment's lighting: its surface point, its surface response's inputs, its coverage,
+// and the light sums its loop adds to (beginFragmentLighting); litColor is its output.
+struct FragmentLighting {
+  SurfacePoint s;
+  SurfaceBrdf brdf;
+  float coverage;
+  vec3 diffuse;
+  vec3 specularSum;
+};
+
+FragmentLighting beginFragmentLighting() {
+  FragmentLighting f;
+  f.s = surfacePoint(f.coverage);
+  f.brdf = surfaceBrdf(f.s);
+  f.diffuse = vec3(0.0);
+  f.specularSum = vec3(0.0);
+  return f;
+}
+
+vec4 litColor(FragmentLighting f) {
+  return vec4(shadeSurface(f.s, frame.shading.x, f.diffuse, f.specularSum), f.coverage);
+}
+
 #endif

@@ -15,17 +15,15 @@ layout(early_fragment_tests) in;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  float coverage;
-  SurfacePoint s = surfacePoint(coverage);
+  FragmentLighting f = beginFragmentLighting();
   uvec2 pixel = uvec2(gl_FragCoord.xy);
-  float viewDepth = -(frame.viewFromWorld * vec4(s.P, 1.0)).z;
+  float viewDepth = -(frame.viewFromWorld * vec4(f.s.P, 1.0)).z;
   uint list = listIndexOf(pixel, viewDepth, kCullMode == 1u);
   uint count = lightListCounts[list];
   uint base = listFirstEntry(list);
-  SurfaceBrdf brdf = surfaceBrdf(s);
-  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
-  accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
-  for (uint k = 0u; k < count; ++k) accumulateListLightWorld(lightLists[base + k], s.P, brdf, diffuse, specularSum);
+  accumulateDirectionalLights(f.s.P, f.brdf, f.diffuse, f.specularSum);
+  for (uint k = 0u; k < count; ++k)
+    accumulateListLightWorld(lightLists[base + k], f.s.P, f.brdf, f.diffuse, f.specularSum);
   recordLightCount(pixel, count + frame.counts.y);  // the list and the directional lights every pixel adds
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
+  outColor = litColor(f);
 }

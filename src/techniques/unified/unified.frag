@@ -9,11 +9,8 @@
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  float coverage;
-  SurfacePoint s = surfacePoint(coverage);
-  SurfaceBrdf brdf = surfaceBrdf(s);
-  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
+  FragmentLighting f = beginFragmentLighting();
   uint count = frame.counts.x;
-  for (uint i = 0u; i < count; ++i) accumulateLightWorld(i, s.P, brdf, diffuse, specularSum);
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
+  for (uint i = 0u; i < count; ++i) accumulateLightWorld(i, f.s.P, f.brdf, f.diffuse, f.specularSum);
+  outColor = litColor(f);
 }

@@ -14,17 +14,14 @@ layout(early_fragment_tests) in;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  float coverage;
-  SurfacePoint s = surfacePoint(coverage);
-  SurfaceBrdf brdf = surfaceBrdf(s);
-  vec3 diffuse = vec3(0.0), specularSum = vec3(0.0);
-  accumulateDirectionalLights(s.P, brdf, diffuse, specularSum);
+  FragmentLighting f = beginFragmentLighting();
+  accumulateDirectionalLights(f.s.P, f.brdf, f.diffuse, f.specularSum);
   for (uint k = 0u; k < draw.lightCount; ++k)
-    accumulateListLightWorld(chunkLightLists[draw.firstLight + k], s.P, brdf, diffuse, specularSum);
+    accumulateListLightWorld(chunkLightLists[draw.firstLight + k], f.s.P, f.brdf, f.diffuse, f.specularSum);
   if (kCountLights != 0u) {
     uvec2 pixel = uvec2(gl_FragCoord.xy);
     // The draw's list and the directional lights every pixel adds.
     lightCounts[pixel.y * uint(frame.viewport.x) + pixel.x] = draw.lightCount + frame.counts.y;
   }
-  outColor = vec4(shadeSurface(s, frame.shading.x, diffuse, specularSum), coverage);
+  outColor = litColor(f);
 }
