@@ -180,6 +180,20 @@ TEST_F(GpuTest, EditsUploadOnlyTheChangedRange) {
   EXPECT_EQ(renderer->renderFrame(*scene.camera, other, t).lightUploadBytes, 801 * kMotionBytes + kTimeBytes);
 }
 
+// Each covered pixel's surface point, in double precision, from the captured depth and matrices.
+template <class Fn>
+void forEachSurfacePoint(const techniques::TechniqueRenderer::CullingCapture& capture, const RendererOptions& options, Fn fn) {
+  const glm::dmat4 worldFromClip = glm::dmat4(capture.frame.worldFromView) * glm::dmat4(capture.frame.viewFromClip);
+  for (uint32_t y = 0; y < options.height; ++y)
+    for (uint32_t x = 0; x < options.width; ++x) {
+      const double depth = capture.depth[size_t(y) * options.width + x];
+      if (!(depth > 0.0)) continue;
+      const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(options.width, options.height) * 2.0 - 1.0;
+      const glm::dvec4 w = worldFromClip * glm::dvec4(ndc, depth, 1.0);
+      fn(glm::dvec3(w) / w.w);
+    }
+}
+
 // bench's exact count (countLightsInRange) against a double-precision count on the host from the
 // same depth, matrices and GPU lights (core::exactReachMargin: point within range, spot within
 // range and cone, directional everywhere). Returns the host's count; only pairs within rounding of
@@ -187,21 +201,14 @@ TEST_F(GpuTest, EditsUploadOnlyTheChangedRange) {
 uint64_t expectExactCountMatchesHost(techniques::TechniqueRenderer& renderer, const RendererOptions& options,
                                      const LightCountStats& exact) {
   const auto capture = renderer.captureCulling();
-  const glm::dmat4 worldFromClip = glm::dmat4(capture.frame.worldFromView) * glm::dmat4(capture.frame.viewFromClip);
   uint64_t host = 0, nearBorder = 0;
-  for (uint32_t y = 0; y < options.height; ++y)
-    for (uint32_t x = 0; x < options.width; ++x) {
-      const double depth = capture.depth[size_t(y) * options.width + x];
-      if (!(depth > 0.0)) continue;
-      const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(options.width, options.height) * 2.0 - 1.0;
-      const glm::dvec4 w = worldFromClip * glm::dvec4(ndc, depth, 1.0);
-      const glm::dvec3 P = glm::dvec3(w) / w.w;
-      for (const auto& l : capture.lights) {
-        const double margin = core::exactReachMargin(l, P);
-        host += margin > 0.0;
-        nearBorder += std::fabs(margin) < 1e-4;
-      }
+  forEachSurfacePoint(capture, options, [&](const glm::dvec3& P) {
+    for (const auto& l : capture.lights) {
+      const double margin = core::exactReachMargin(l, P);
+      host += margin > 0.0;
+      nearBorder += std::fabs(margin) < 1e-4;
     }
+  });
   EXPECT_LE(double(std::max(host, exact.total) - std::min(host, exact.total)), double(nearBorder))
       << "GPU " << exact.total << " vs host " << host << ": only pairs at a range's or cone's border may differ";
   return host;
@@ -246,20 +253,13 @@ TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
   for (float d : capture.depth) surfaces += d > 0.0f;
   EXPECT_GE(exact.total, 2 * surfaces) << "both directional lights at every surface point";
   uint64_t spotPairs = 0, spotSpherePairs = 0;
-  const glm::dmat4 worldFromClip = glm::dmat4(capture.frame.worldFromView) * glm::dmat4(capture.frame.viewFromClip);
-  for (uint32_t y = 0; y < options.height; ++y)
-    for (uint32_t x = 0; x < options.width; ++x) {
-      const double depth = capture.depth[size_t(y) * options.width + x];
-      if (!(depth > 0.0)) continue;
-      const glm::dvec2 ndc = (glm::dvec2(x, y) + 0.5) / glm::dvec2(options.width, options.height) * 2.0 - 1.0;
-      const glm::dvec4 w = worldFromClip * glm::dvec4(ndc, depth, 1.0);
-      const glm::dvec3 P = glm::dvec3(w) / w.w;
-      for (const auto& l : capture.lights)
-        if (l.kind.x == UL_LIGHT_SPOT) {
-          spotPairs += core::exactReachMargin(l, P) > 0.0;
-          spotSpherePairs += glm::length(P - glm::dvec3(l.positionRange)) < l.positionRange.w;
-        }
-    }
+  forEachSurfacePoint(capture, options, [&](const glm::dvec3& P) {
+    for (const auto& l : capture.lights)
+      if (l.kind.x == UL_LIGHT_SPOT) {
+        spotPairs += core::exactReachMargin(l, P) > 0.0;
+        spotSpherePairs += glm::length(P - glm::dvec3(l.positionRange)) < l.positionRange.w;
+      }
+  });
   EXPECT_GT(spotPairs, 100u) << "the spots light the floor";
   EXPECT_LT(spotPairs, spotSpherePairs) << "the cone is tighter than the sphere, or the test shows nothing";
   EXPECT_GT(host, spotPairs + 2 * surfaces);
