@@ -510,6 +510,31 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
   }
 }
 
+// Lists longer than the fine pass's scratch (K entries a list; the budget gives thousands, so on
+// this small view only the test knob makes them): the first K lights are copied from the scratch,
+// the rest culled a second time straight into place. K = 1: every list that holds a light takes
+// both paths; 6: short lists the copy alone. Lists reach several times K, across culling steps.
+TEST_P(CullingListsTest, ListsLongerThanTheScratchAreCulledTwice) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const LightSet lights = LightSet::procedural({.count = 1200, .seed = 7, .radius = 2.5f}, scene.bounds.min,
+                                               scene.bounds.max);
+  for (uint32_t scratch : {1u, 6u}) {
+    SCOPED_TRACE(::testing::Message() << "scratch of " << scratch << " entries a list");
+    const Capture c = renderAndCapture(scene, *scene.camera, lights, {.cullScratchEntries = scratch});
+    expectListsMatchReference(c);
+    size_t longer = 0, shorter = 0;
+    for (const auto& list : c.culling.lists) {
+      longer += list.size() > scratch;
+      shorter += !list.empty() && list.size() <= scratch;
+    }
+    EXPECT_GT(longer, c.culling.lists.size() / 8) << "lists longer than the scratch";
+    if (scratch > 1) {
+      EXPECT_GT(shorter, 0u) << "lists the scratch holds whole";
+    }
+    EXPECT_GT(c.culling.state.maxListLength, 4 * scratch);
+  }
+}
+
 // Every technique that culls on the GPU (tiled, clustered, deferred, visibility, ...): the culled
 // ones but unified-culled, whose per-draw lists come from the CPU (test_culled.cpp).
 std::vector<std::string> gpuCulledTechniques() {

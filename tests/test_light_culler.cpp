@@ -13,6 +13,8 @@
 #include "caller_device.h"
 #include "expect_invalid.h"
 #include "core/culling_reference.h"
+#include "culling/culler_internal.h"
+#include "engine_access.h"
 #include "gpu_test_util.h"
 #include "shared_types.h"
 
@@ -78,17 +80,16 @@ Frame cullOnce(CullerFixture& f, LightCuller& culler, VkBuffer positions, uint32
   return frame;
 }
 
-// The lists of one frame against the reference: packed end to end in list order within the
-// buffer; every entry allowed by the GPU's own bounds; with `complete`, every required light in.
-// Returns the entries.
-uint64_t expectListsWithinReference(const Frame& frame, const CullOutput& out,
-                                    const std::vector<core::ReferenceLightList>& reference, bool complete,
-                                    size_t* nonEmpty = nullptr) {
+// The lists of one frame against the reference: packed end to end within the buffer (each list
+// contiguous, no two overlapping, no gap from entry 0 to the last; the order of the lists in the
+// buffer is the order they took their places in, which varies); every entry allowed by the GPU's
+// own bounds; with `complete`, every required light in. Returns the entries.
+uint64_t expectListsWithinReference(const Frame& frame, const std::vector<core::ReferenceLightList>& reference,
+                                    bool complete, size_t* nonEmpty = nullptr) {
   EXPECT_EQ(reference.size(), frame.counts.size());
+  std::vector<std::pair<uint64_t, uint64_t>> ranges;  // (first entry, length) of the non-empty lists
   uint64_t entries = 0;
   for (size_t i = 0; i < reference.size() && i < frame.counts.size(); ++i) {
-    // Packed end to end in list order: each list begins where the one before it ends.
-    EXPECT_EQ(frame.firstEntries[i], entries) << "list " << i << " is not packed after list " << i - 1;
     if (uint64_t(frame.firstEntries[i]) + frame.counts[i] > frame.lists.size()) {
       ADD_FAILURE() << "list " << i << " ends past the buffer's " << frame.lists.size() << " entries";
       return entries;
@@ -96,6 +97,7 @@ uint64_t expectListsWithinReference(const Frame& frame, const CullOutput& out,
     std::vector<uint32_t> list(frame.lists.begin() + frame.firstEntries[i],
                                frame.lists.begin() + frame.firstEntries[i] + frame.counts[i]);
     entries += list.size();
+    if (!list.empty()) ranges.emplace_back(frame.firstEntries[i], list.size());
     if (nonEmpty) *nonEmpty += list.empty() ? 0 : 1;
     EXPECT_TRUE(std::is_sorted(list.begin(), list.end())) << "list " << i << " is not in light order";
     if (complete)
@@ -110,13 +112,24 @@ uint64_t expectListsWithinReference(const Frame& frame, const CullOutput& out,
         return entries;
       }
   }
+  // Packed: in the buffer's order, each list begins where the one before it ends.
+  std::sort(ranges.begin(), ranges.end());
+  uint64_t end = 0;
+  for (const auto& [first, length] : ranges) {
+    EXPECT_EQ(first, end) << "a list of " << length << " lights at entry " << first
+                          << (first < end ? " overlaps the one before it" : " leaves a gap after the one before it");
+    end = first + length;
+  }
+  EXPECT_EQ(end, entries) << "the lists do not fill entries 0 .. " << entries << " end to end";
   return entries;
 }
 
 // Clusters of a width x height view: the overflow protocol, then the grown lists against the
-// reference. 640 x 360 has 5,760 clusters, six blocks of the offsets' scan (UL_SCAN_BLOCK).
-void expectClustersMatchReference(uint32_t width, uint32_t height) {
-  SCOPED_TRACE(::testing::Message() << width << "x" << height);
+// reference. 640 x 360 has 5,760 clusters, so thousands of workgroups take their places at once.
+// scratchEntries: the entries a list keeps in the fine pass's scratch (a library-internal knob; 0:
+// what the budget allows, which holds every list here): lists longer are culled a second time.
+void expectClustersMatchReference(uint32_t width, uint32_t height, uint32_t scratchEntries = 0) {
+  SCOPED_TRACE(::testing::Message() << width << "x" << height << ", scratch " << scratchEntries);
   CullerFixture f;
   const Scene scene = makeCourtyardScene({.textureSize = 32});
   // Large radii: every coarse list wants more than the initial 256 entries, the fine lists more
@@ -129,7 +142,12 @@ void expectClustersMatchReference(uint32_t width, uint32_t height) {
   const CullView view = courtyardView(scene, float(width) / float(height));
 
   // The reference, from the same inputs as the culler's uniforms.
-  LightCuller culler(f.engine, {.width = width, .height = height, .depth = CullDepth::None});
+  const CullerOptions options{.width = width, .height = height, .depth = CullDepth::None};
+  LightCuller culler = scratchEntries == 0
+                           ? LightCuller(f.engine, options)
+                           : LightCuller(std::make_unique<LightCuller::Impl>(
+                                 detail::EngineAccess::device(f.engine), options,
+                                 techniques::CullDepthSource::None, 0, -1, scratchEntries));
   gs::FrameUniforms u{};
   u.viewFromWorld = view.viewFromWorld;
   u.viewFromClip = glm::inverse(view.clipFromView);
@@ -147,7 +165,7 @@ void expectClustersMatchReference(uint32_t width, uint32_t height) {
   Frame first = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
   ASSERT_TRUE(first.result.recordAgain) << "700 lights of 9 m must overflow lists of 256";
   // Cut short, never wrong: what the overflowing frame wrote is packed, in order and allowed.
-  EXPECT_EQ(expectListsWithinReference(first, culler.output(), reference, false), first.result.entries);
+  EXPECT_EQ(expectListsWithinReference(first, reference, false), first.result.entries);
   EXPECT_EQ(first.result.entries, firstCapacity) << "the first frame's lists fill the buffer, then are cut";
   // Coarse lists grow first; the fine lists then see every light and may grow once more.
   Frame frame = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
@@ -158,8 +176,11 @@ void expectClustersMatchReference(uint32_t width, uint32_t height) {
   EXPECT_EQ(frame.result.longestList, *std::max_element(frame.counts.begin(), frame.counts.end()));
 
   size_t nonEmpty = 0;
-  EXPECT_EQ(expectListsWithinReference(frame, culler.output(), reference, true, &nonEmpty), frame.result.entries);
+  EXPECT_EQ(expectListsWithinReference(frame, reference, true, &nonEmpty), frame.result.entries);
   EXPECT_GT(nonEmpty, reference.size() / 4) << "most clusters see lights";
+  if (scratchEntries > 0) {
+    EXPECT_GT(frame.result.longestList, 4 * scratchEntries) << "lists must outgrow the scratch by several steps";
+  }
   const std::vector<std::string> messages = f.caller.takeMessages();
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
 }
@@ -168,8 +189,15 @@ TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometr
   expectClustersMatchReference(kW, kH);
 }
 
-// Enough clusters for several blocks of the offsets' scan, the most entries a buffer grows to.
-TEST(PublicLightCuller, PackedListsAcrossScanBlocks) { expectClustersMatchReference(640, 360); }
+// Enough clusters for thousands of lists to take their places at once, the most entries a buffer grows to.
+TEST(PublicLightCuller, PackedListsOfThousandsOfClusters) { expectClustersMatchReference(640, 360); }
+
+// Lists longer than the scratch: the first K lights copied from it, the rest culled again straight
+// into place, in the frame that overflows (cut lists) and in the grown one (whole lists). K = 1:
+// every list that holds a light is culled twice; 5: short lists once, long ones twice.
+TEST(PublicLightCuller, ListsLongerThanTheScratchAreCulledTwice) {
+  for (uint32_t scratchEntries : {1u, 5u}) expectClustersMatchReference(kW, kH, scratchEntries);
+}
 
 // GpuLights on the caller's device: a whole upload, then a range alone; the caller copies the
 // buffers out to check what the GPU holds (positions animated there, at t = 0).

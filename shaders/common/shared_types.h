@@ -33,7 +33,7 @@ using uint = uint32_t;
 // these numbers in its set 0: culling.glsl takes the set from UL_CULLING_SET.
 #define UL_TECHNIQUE_SET 2
 #define UL_BINDING_LIGHT_INDICES 4  // buffer uint[]: light lists (per chunk, or every tile/cluster list packed end to end)
-#define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list, then each list's first entry, then the scan's block sums
+#define UL_BINDING_LIGHT_GRID 5     // buffer uint[]: lights in each tile/cluster list, then each list's first entry
 #define UL_BINDING_LIST_STATE 6     // buffer ListState: longest lists and the overflow report
 #define UL_BINDING_DEPTH 7          // sampler2D: depth (pre-pass or G-buffer)
 #define UL_BINDING_GBUFFER_ALBEDO 8 // sampler2D: G-buffer albedo + shininess
@@ -46,8 +46,7 @@ using uint = uint32_t;
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
 #define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
 #define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
-#define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries from its count run
-#define UL_BINDING_LONG_LISTS 20    // buffer uint[]: the culler's own: the indirect dispatch (x, y, z, how many) over the lists longer than the scratch, then their indices
+#define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries, before its place is known
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -130,9 +129,6 @@ using uint = uint32_t;
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
-#define UL_SCAN_WORKGROUP 256       // invocations of a list-offset scan workgroup (src/culling/cull_scan.comp)
-#define UL_SCAN_BLOCK 1024          // lists whose offsets one first-level scan workgroup computes
-#define UL_LONG_LIST_DISPATCH_WIDTH 32768 // workgroups per row of the indirect fill (rows: within maxComputeWorkGroupCount)
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 #define UL_ANIMATE_WORKGROUP 64     // lights per workgroup of GpuLights' animation pass (src/lights/animate_lights.comp)
@@ -257,7 +253,7 @@ struct FrameUniforms {
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: entries the packed tile/cluster lists hold (all lists together), z: coarse tiles x, w: coarse tiles y
-  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: entries a list keeps from its count run (longer lists are culled again to fill)
+  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: entries a list keeps in the scratch (longer lists are culled again for the rest)
   // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
   uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };
@@ -322,9 +318,11 @@ struct RasterState {
 struct ListState {
   uint maxCoarseLength; // longest coarse-tile list wanted this frame
   uint maxListLength;   // longest tile/cluster list wanted this frame
-  uint entries;         // tile/cluster list entries wanted (the sum of the lists' lengths; 0xFFFFFFFF: 2^32 or more)
-  uint overflow;        // 1 when any list was cut short (coarse: a list longer than its capacity; fine: more entries than the buffer holds)
+  uint entries;         // tile/cluster list entries wanted: the frame's counter the lists take their places from (the sum of their lengths, mod 2^32)
+  uint overflow;        // UL_LIST_OVERFLOW_* bits; 0 when every list was written whole
 };
+#define UL_LIST_OVERFLOW_CUT 1u     // a list was cut short (coarse: longer than its capacity; fine: more entries than the buffer holds)
+#define UL_LIST_OVERFLOW_WRAPPED 2u // the fine lists want 2^32 entries or more (entries wrapped)
 
 #ifdef __cplusplus
 }  // namespace unilight::gpu_shared

@@ -49,6 +49,6 @@ void main() {
   if (gl_LocalInvocationIndex == 0u) {
     coarseData[list] = min(sListLength, capacity);
     atomicMax(listState.maxCoarseLength, sListLength);
-    if (sListLength > capacity) atomicMax(listState.overflow, 1u);
+    if (sListLength > capacity) atomicOr(listState.overflow, UL_LIST_OVERFLOW_CUT);
   }
 }

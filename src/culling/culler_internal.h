@@ -42,10 +42,11 @@ struct LightCuller::Impl {
   using CullMode = techniques::CullMode;
   using CullDepthSource = techniques::CullDepthSource;
 
-  // initialListCapacity, workgroupSize: tests (techniques/testing.h); 0 and -1 = automatic
-  // (workgroupSize 0: the wide GPU workgroups, n: n invocations).
+  // initialListCapacity, workgroupSize, scratchEntriesPerList: tests (techniques/testing.h); 0, -1
+  // and 0 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
+  // scratchEntriesPerList n: lists longer than n are culled twice).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
-       int32_t workgroupSize = -1);
+       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0);
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);
@@ -88,18 +89,20 @@ struct LightCuller::Impl {
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
-  uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1, scanGroup_ = UL_SCAN_WORKGROUP;
+  uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
-      placeholder_, listScratch_, longLists_;
+      placeholder_, listScratch_;
   gpu::Image placeholderDepth_;  // VisibilityBuffer: what the unused depth-image binding names
   gpu::Sampler depthSampler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_, scanPipeline_;
+  gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_;
   // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
   static constexpr uint64_t kInitialEntriesPerList = 16;
-  // The count run's scratch: lists this long or shorter are copied, not culled twice.
-  static constexpr uint64_t kScratchEntriesPerList = 32, kScratchBytes = 64ull << 20;
+  // The fine pass's scratch (K entries a list, cull_lists.comp): lists of up to K lights are culled
+  // once, longer ones twice. K is what kScratchBytes holds, at most kMaxScratchEntriesPerList (a
+  // 1080p tile grid at 1M lights of 1.16 m: about 1,000 a list, K 2,056).
+  static constexpr uint64_t kMaxScratchEntriesPerList = 4096, kScratchBytes = 64ull << 20;
 };
 
 }  // namespace unilight

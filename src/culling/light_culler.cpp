@@ -1,10 +1,10 @@
 // GPU light culling: view-space spheres once per light, tile depth bounds (when a depth source
 // exists), coarse 128 px tiles culled against every light (one workgroup per coarse tile and
-// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in
-// three steps: count each list, prefix-sum the counts into offsets, fill each list at its offset.
-// The fine lists are packed end to end (memory follows the frame's entries, not lists x the
-// longest list); coarse lists have a fixed capacity per (coarse tile, segment). Every list is
-// ordered by light index. More entries than a buffer holds is reported, the buffer grows to fit,
+// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in one
+// dispatch that also packs them: each workgroup culls its list into a scratch, takes its place
+// with an atomic on a frame counter and copies it there (cull_lists.comp). The fine lists are
+// packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
+// lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index. More entries than a buffer holds is reported, the buffer grows to fit,
 // and the frame runs again, so no light is ever dropped (growth is bounded by the device's memory
 // and buffer limits).
 #include <algorithm>
@@ -45,7 +45,7 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 }  // namespace
 
 LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
-                        int32_t workgroupSize)
+                        int32_t workgroupSize, uint32_t scratchEntriesPerList)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -72,7 +72,6 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
       {UL_BINDING_VIEW_SPHERES, kBuf, 1, kCompute},
       {UL_BINDING_TILE_DEPTH, kBuf, 1, kCompute},
       {UL_BINDING_LIST_SCRATCH, kBuf, 1, kCompute},
-      {UL_BINDING_LONG_LISTS, kBuf, 1, kCompute},
   };
   // The depth sources only where tile depth runs: every binding of a set must hold a descriptor
   // when it is bound (lavapipe reads them all at bind time).
@@ -104,11 +103,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
-  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, sizeof(uint32_t), listsSpec);
-  std::vector<gpu::SpecializationValue> scanSpec;
-  scanGroup_ = oneSubgroup ? std::min<uint32_t>(group, UL_SCAN_WORKGROUP) : UL_SCAN_WORKGROUP;
-  if (oneSubgroup) scanSpec.push_back({UL_SPEC_CULL_GROUP, scanGroup_});
-  scanPipeline_ = gpu::Pipeline(device, shaders::cull_scan_comp, sets, sizeof(uint32_t), scanSpec);
+  listsPipeline_ = gpu::Pipeline(device, shaders::cull_lists_comp, sets, 0, listsSpec);
 
   uniforms_ = gpu::Buffer(device, sizeof(gs::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::MemoryUse::Upload, "culling uniforms");
@@ -132,21 +127,21 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_.writeBuffer(UL_BINDING_TILE_DEPTH, kBuf, tileDepth_.handle());
   set_.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
   if (source != CullDepthSource::None) set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, placeholder_.handle());
-  // Per list: its length, then its first entry; then the scan's block sums (cull_scan.comp).
+  // Per list: its length, then its first entry.
   const uint64_t lists = tiles * slices_;
-  listCounts_ = gpu::Buffer(device, (2 * lists + (lists + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK) * 4, kStorage,
-                            gpu::MemoryUse::DeviceLocal, "light list lengths and offsets");
+  listCounts_ = gpu::Buffer(device, 2 * lists * 4, kStorage, gpu::MemoryUse::DeviceLocal,
+                            "light list lengths and offsets");
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.counts = listCounts_.handle();
-  // The count run keeps each list's first entries, so the fill copies short lists instead of
-  // culling them again: up to kScratchEntriesPerList a list, within kScratchBytes.
-  scratchEntriesPerList_ = uint32_t(std::clamp<uint64_t>(kScratchBytes / (lists * 4), 1, kScratchEntriesPerList));
+  // The fine pass keeps each list's first K lights while it counts the list, then copies them
+  // into place: only lists longer than K are culled twice. K: within kScratchBytes.
+  scratchEntriesPerList_ =
+      scratchEntriesPerList
+          ? scratchEntriesPerList
+          : uint32_t(std::clamp<uint64_t>(kScratchBytes / (lists * 4), 1, kMaxScratchEntriesPerList));
   listScratch_ = gpu::Buffer(device, lists * scratchEntriesPerList_ * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                              "light list scratch");
   set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
-  longLists_ = gpu::Buffer(device, (4 + lists) * 4, kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
-                           gpu::MemoryUse::DeviceLocal, "long light lists (indirect fill)");
-  set_.writeBuffer(UL_BINDING_LONG_LISTS, kBuf, longLists_.handle());
   output.tilesX = tilesX_;
   output.tilesY = tilesY_;
   output.slices = slices_;
@@ -264,9 +259,7 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   VkDescriptorSet set = set_.set();
   const uint64_t tiles = uint64_t(tilesX_) * tilesY_;
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
-  vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);
-  const uint32_t noLongLists[4] = {0, 0, 1, 0};  // the indirect fill's dispatch (set by the scan) and count
-  vkCmdUpdateBuffer(cmd, longLists_.handle(), 0, sizeof(noLongLists), noLongLists);
+  vkCmdFillBuffer(cmd, state_.handle(), 0, VK_WHOLE_SIZE, 0);  // the fine lists' entry counter at 0
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, preparePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdPushConstants(cmd, preparePipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(animate), &animate);
@@ -287,32 +280,11 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, coarsePipeline_.layout(), 0, 1, &set, 0, nullptr);
   vkCmdDispatch(cmd, coarseX_, coarseY_, segments_);
   mark("coarse");
-  // The fine lists: count, offsets (two scan levels), short lists copied from the count's
-  // scratch, then the longer ones filled by an indirect dispatch over them.
-  const uint32_t count = 0, fill = 1, level0 = 0, level1 = 1, copyShort = 2;
-  const uint64_t lists = tiles * slices_;
-  const uint32_t blocks = uint32_t((lists + UL_SCAN_BLOCK - 1) / UL_SCAN_BLOCK);
-  auto dispatch = [&](const gpu::Pipeline& pipeline, const uint32_t& pass, uint32_t x, uint32_t y, uint32_t z) {
-    dispatchBarrier(cmd);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pass), &pass);
-    vkCmdDispatch(cmd, x, y, z);
-  };
-  dispatch(listsPipeline_, count, tilesX_, tilesY_, slices_);
-  mark("list-lengths");
-  dispatch(scanPipeline_, level0, blocks, 1, 1);
-  dispatch(scanPipeline_, level1, 1, 1, 1);
-  mark("list-offsets");
-  dispatch(scanPipeline_, copyShort, uint32_t((lists + scanGroup_ - 1) / scanGroup_), 1, 1);
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
-                     VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
-                         VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+  // The fine lists, culled and packed in one dispatch (cull_lists.comp).
+  dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, listsPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(fill), &fill);
-  vkCmdDispatchIndirect(cmd, longLists_.handle(), 0);
+  vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
   mark("lists");
   gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
   if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading
@@ -327,13 +299,13 @@ CullResult LightCuller::Impl::finishFrame() {
   gs::ListState s;
   std::memcpy(&s, stateReadback_.mapped(), sizeof(s));
   CullResult r;
-  r.entries = std::min<uint64_t>(s.entries, entryCapacity_);
+  // A wrapped counter: 2^32 entries or more (allocate refuses them).
+  const uint64_t wanted = (s.overflow & UL_LIST_OVERFLOW_WRAPPED) ? (1ull << 32) : s.entries;
+  r.entries = std::min<uint64_t>(wanted, entryCapacity_);
   r.longestList = s.maxListLength;
   if (!s.overflow) return r;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped. (A frame
   // whose coarse lists were cut short wants more fine entries once they grow: a second round.)
-  // 0xFFFFFFFF entries: 2^32 or more, which allocate refuses.
-  const uint64_t wanted = s.entries == 0xFFFFFFFFu ? (1ull << 32) : s.entries;
   allocate(gpu::capacityToFit(coarseCapacity_, s.maxCoarseLength), gpu::capacityToFit(entryCapacity_, wanted));
   r.recordAgain = true;
   return r;
@@ -383,7 +355,7 @@ std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() c
            lightLists_.size() + listCounts_.size()},
           {fmt::format("light list scratch ({} per {})", scratchEntriesPerList_,
                        mode == CullMode::Clusters ? "cluster" : "tile"),
-           listScratch_.size() + longLists_.size()},
+           listScratch_.size()},
           {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
 }
 

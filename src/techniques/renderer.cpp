@@ -125,6 +125,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.shadeLanes = testing.shadeLanes;
   ctx_.cullGroup = testing.cullGroup;
+  ctx_.cullScratchEntries = testing.cullScratchEntries;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;

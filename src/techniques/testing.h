@@ -18,6 +18,9 @@ struct RendererTestingOptions {
   // GPU culling's workgroups (coarse, fine, tile depth): 0 the wide ones of GPUs, n: n invocations
   // (CPU devices: one subgroup), so a test can check both on one device; -1 = the device's pick.
   int32_t cullGroup = -1;
+  // GPU culling: the entries a list keeps in the fine pass's scratch (lists longer than this are
+  // culled twice), so a test can make long lists on a small view; 0 = what the budget allows.
+  uint32_t cullScratchEntries = 0;
 };
 
 // Engine::createRenderer with the knobs above.
