@@ -51,7 +51,8 @@ struct CullLights {
 // The culler's output: buffers the caller binds in its own shaders (storage buffers, read-only).
 // List i of tile (x, y) and slice s is i = (s * tilesY + y) * tilesX + x, of n = tilesX * tilesY *
 // slices lists; its lights are lists[counts[n + i] + k] for k < counts[i]. The lists are packed
-// end to end in list order (counts[n + i] + counts[i] <= entryCapacity).
+// end to end (counts[n + i] + counts[i] <= entryCapacity), each one contiguous and in light
+// order, but not in list order: where a list lies in the buffer varies from frame to frame.
 struct CullOutput {
   VkBuffer lists = VK_NULL_HANDLE;   // uint per entry
   VkBuffer counts = VK_NULL_HANDLE;  // uint per list: its length; then uint per list: its first entry
