@@ -4,9 +4,9 @@
 // dispatch that also packs them: each workgroup culls its list into a scratch, takes its place
 // with an atomic on a frame counter and copies it there (cull_lists.comp). The fine lists are
 // packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
-// lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index. More entries than a buffer holds is reported, the buffer grows to fit,
-// and the frame runs again, so no light is ever dropped (growth is bounded by the device's memory
-// and buffer limits).
+// lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index.
+// More entries than a buffer holds is reported, the buffer grows to fit, and the frame runs
+// again, so no light is ever dropped (growth is bounded by the device's memory and buffer limits).
 #include <algorithm>
 #include <bit>
 #include <cstring>
