@@ -31,7 +31,7 @@ add_library(unilight_gpu STATIC
   gpu/frame_timer.cpp
   gpu/shared_layout_check.cpp
   gpu/device_requirements.cpp)
-target_link_libraries(unilight_gpu PUBLIC unilight_core Vulkan::Vulkan)
+target_link_libraries(unilight_gpu PUBLIC unilight_core Vulkan::Vulkan PRIVATE unilight_shaders)  # shaders::nameOf
 
 file(GLOB UNILIGHT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/techniques/*.cpp"

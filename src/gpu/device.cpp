@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -28,6 +29,14 @@ const char* vkResultName(VkResult r) {
 }
 
 namespace {
+
+bool hasDeviceExtension(VkPhysicalDevice physical, const char* name) {
+  uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> all(n);
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, all.data());
+  return std::any_of(all.begin(), all.end(), [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
     VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
@@ -210,10 +219,23 @@ Device::Device(const DeviceOptions& options) : owned_(true) {
     qci.queueCount = 1;
     qci.pQueuePriorities = &priority;
     VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, requirements.chain()};
+    std::vector<const char*> extensions = requirements.extensions;
+    // A developer's tool, off unless asked for: what the driver compiled (registers, spills).
+    VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR executables{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+    const char* wantStatistics = std::getenv("UNILIGHT_PIPELINE_STATISTICS");
+    if (wantStatistics && std::string(wantStatistics) == "1" &&
+        hasDeviceExtension(physical_, VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME)) {
+      executables.pipelineExecutableInfo = VK_TRUE;
+      executables.pNext = const_cast<void*>(requirements.chain());
+      dci.pNext = &executables;
+      extensions.push_back(VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME);
+      pipelineStatistics_ = true;
+    }
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
-    dci.enabledExtensionCount = uint32_t(requirements.extensions.size());
-    dci.ppEnabledExtensionNames = requirements.extensions.data();
+    dci.enabledExtensionCount = uint32_t(extensions.size());
+    dci.ppEnabledExtensionNames = extensions.data();
     vkCheck(vkCreateDevice(physical_, &dci, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     createCommandPool();

@@ -46,6 +46,10 @@ class Device {
   bool int64Atomics() const { return int64Atomics_; }
   // geometryShader (enabled when present): gl_PrimitiveID in fragment shaders (visibility).
   bool geometryShader() const { return geometryShader_; }
+  // VK_KHR_pipeline_executable_properties, enabled on a device unilight creates when the
+  // environment sets UNILIGHT_PIPELINE_STATISTICS=1: every pipeline then prints what the driver
+  // reports of its compiled shaders (registers, shared memory, spills) to stderr as it is made.
+  bool pipelineStatistics() const { return pipelineStatistics_; }
   // True when this Device created the instance and device (and collects validation messages).
   bool ownsDevice() const { return owned_; }
 
@@ -78,6 +82,7 @@ class Device {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDriverId driverId_{};
+  bool pipelineStatistics_ = false;
   uint32_t subgroupSize_ = 32;
   bool int64Atomics_ = false;
   bool geometryShader_ = false;

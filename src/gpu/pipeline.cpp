@@ -1,11 +1,16 @@
 #include "gpu/pipeline.h"
 
 #include <cstddef>
+#include <cstdio>
 #include <map>
 #include <optional>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "gpu/device.h"
 #include "gpu/vk_check.h"
+#include "embedded_shaders.h"
 #include "unilight/scene.h"
 
 namespace unilight::gpu {
@@ -42,6 +47,52 @@ struct Specialization {
   std::vector<uint32_t> data;
   VkSpecializationInfo info{};
 };
+
+// What the driver reports of a pipeline's compiled shaders (Device::pipelineStatistics), one line
+// an executable: e.g. NVIDIA's register count, shared memory and spills of each stage.
+void printStatistics(VkDevice device, VkPipeline pipeline, std::span<const std::span<const uint32_t>> shaders,
+                     const std::vector<SpecializationValue>& specialization) {
+  auto properties = reinterpret_cast<PFN_vkGetPipelineExecutablePropertiesKHR>(
+      vkGetDeviceProcAddr(device, "vkGetPipelineExecutablePropertiesKHR"));
+  auto statistics = reinterpret_cast<PFN_vkGetPipelineExecutableStatisticsKHR>(
+      vkGetDeviceProcAddr(device, "vkGetPipelineExecutableStatisticsKHR"));
+  if (!properties || !statistics) return;
+  std::string name;
+  for (std::span<const uint32_t> code : shaders) {
+    const char* n = shaders::nameOf(code);
+    name += (name.empty() ? "" : "+") + std::string(n ? n : "?");
+  }
+  std::string spec;
+  for (const SpecializationValue& v : specialization) spec += fmt::format(" {}={}", v.id, v.value);
+  VkPipelineInfoKHR info{VK_STRUCTURE_TYPE_PIPELINE_INFO_KHR};
+  info.pipeline = pipeline;
+  uint32_t n = 0;
+  properties(device, &info, &n, nullptr);
+  std::vector<VkPipelineExecutablePropertiesKHR> execs(n, {VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_PROPERTIES_KHR});
+  properties(device, &info, &n, execs.data());
+  for (uint32_t e = 0; e < n; ++e) {
+    VkPipelineExecutableInfoKHR ei{VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_INFO_KHR};
+    ei.pipeline = pipeline;
+    ei.executableIndex = e;
+    uint32_t m = 0;
+    statistics(device, &ei, &m, nullptr);
+    std::vector<VkPipelineExecutableStatisticKHR> stats(m, {VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_STATISTIC_KHR});
+    statistics(device, &ei, &m, stats.data());
+    std::string line = fmt::format("pipeline statistics: {} [spec{}] {} (subgroup {}):", name, spec, execs[e].name,
+                                   execs[e].subgroupSize);
+    for (const VkPipelineExecutableStatisticKHR& st : stats) {
+      line += fmt::format(" {}=", st.name);
+      switch (st.format) {
+        case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_BOOL32_KHR: line += st.value.b32 ? "true" : "false"; break;
+        case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_INT64_KHR: line += std::to_string(st.value.i64); break;
+        case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_UINT64_KHR: line += std::to_string(st.value.u64); break;
+        default: line += fmt::format("{:g}", st.value.f64); break;
+      }
+      line += ";";
+    }
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
 
 }  // namespace
 
@@ -221,8 +272,13 @@ Pipeline::Pipeline(Device& device, const GraphicsPipelineDesc& desc,
   ci.pColorBlendState = &cb;
   ci.pDynamicState = &dy;
   ci.layout = layout_;
+  if (device.pipelineStatistics()) ci.flags |= VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR;
   vkCheck(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_),
           "vkCreateGraphicsPipelines");
+  if (device.pipelineStatistics()) {
+    const std::span<const uint32_t> shaders[] = {desc.vertexShader, desc.fragmentShader};
+    printStatistics(device_, pipeline_, std::span(shaders, desc.fragmentShader.empty() ? 1 : 2), desc.specialization);
+  }
 }
 
 Pipeline::Pipeline(Device& device, std::span<const uint32_t> computeShader,
@@ -236,8 +292,10 @@ Pipeline::Pipeline(Device& device, std::span<const uint32_t> computeShader,
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
               VK_SHADER_STAGE_COMPUTE_BIT, cs.handle(), "main", &spec.info};
   ci.layout = layout_;
+  if (device.pipelineStatistics()) ci.flags |= VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR;
   vkCheck(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_),
           "vkCreateComputePipelines");
+  if (device.pipelineStatistics()) printStatistics(device_, pipeline_, std::span(&computeShader, 1), specialization);
 }
 
 Pipeline& Pipeline::operator=(Pipeline&& o) noexcept {
