@@ -225,23 +225,28 @@ TEST_F(MixedTypesTest, EveryCulledTechniqueEqualsBruteForce) {
   }
 }
 
-// The lighting pipelines are specialized to the kinds the set holds (UL_SPEC_LIGHT_KINDS): a
-// renderer that first met point lights of one falloff must take the spots, the other falloff and
-// the suns added later to the same set.
+// Every technique's lighting pipelines are specialized to the kinds the set holds
+// (UL_SPEC_LIGHT_KINDS, techniques/kinds_pipeline.h): a renderer that first met point lights of one
+// falloff must take the spots, the other falloff and the suns added later to the same set.
 TEST_F(MixedTypesTest, ARendererFollowsTheKindsAddedToItsSet) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
   const LightSet mixed = mixedLights(scene);
-  LightSet grown;
+  LightSet points;
   for (const PointLight& l : mixed.lights())
-    if (l.type == LightType::Point) grown.add(l);
-  RendererOptions o{.technique = Technique::Deferred, .width = 128, .height = 80, .specular = true, .ambient = 0.02f};
-  auto renderer = engine().createRenderer(scene, o);
-  renderer->renderFrame(*scene.camera, grown, 0.0);
+    if (l.type == LightType::Point && l.falloff == LightFalloff::Attenuation) points.add(l);
+  LightSet grown = points;
   for (const PointLight& l : mixed.lights())
-    if (l.type != LightType::Point) grown.add(l);
-  renderer->renderFrame(*scene.camera, grown, 0.0);
-  o.technique = Technique::Unified;
-  EXPECT_TRUE(matchesUnified("deferred", render(scene, o, *scene.camera, grown), renderer->readback()));
+    if (l.type != LightType::Point || l.falloff != LightFalloff::Attenuation) grown.add(l);
+  RendererOptions o{.technique = Technique::Unified, .width = 128, .height = 80, .specular = true, .ambient = 0.02f};
+  for (const std::string& t : techniqueNames()) {
+    o.technique = tech(t);
+    const Image fresh = render(scene, o, *scene.camera, grown);  // a renderer that met every kind first
+    auto renderer = engine().createRenderer(scene, o);
+    renderer->renderFrame(*scene.camera, points, 0.0);
+    ASSERT_GT(pixelsOver(fresh, renderer->readback(), 8), size_t(128 * 80) / 4) << t << ": the added kinds must show";
+    renderer->renderFrame(*scene.camera, grown, 0.0);
+    EXPECT_EQ(pixelsOver(fresh, renderer->readback(), 0), 0u) << t;
+  }
 }
 
 TEST_F(MixedTypesTest, MoreDirectionalLightsThanTheFrameCarriesAreRefused) {

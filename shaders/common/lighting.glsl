@@ -14,18 +14,43 @@ layout(std430, set = 0, binding = UL_BINDING_LIGHTS) readonly buffer LightBlock 
 layout(std430, set = 0, binding = UL_BINDING_LIGHT_PARAMS) readonly buffer LightParamBlock { GpuLightParams lightParams[]; };
 layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer MaterialBlock { GpuMaterial materials[]; };
 
-GpuPointLight loadLight(uint i) {
-  GpuLightParams p = lightParams[i];
-  return GpuPointLight(lightPositions[i], p.color, p.attenuation, p.direction, p.cone, p.kind);
+// The parts of a light that lights of `kinds` need beyond position, range, colour and attenuation
+// (48 bytes): a pipeline of point lights with one falloff reads no more, which halves what the
+// culled loops load and stage per light (the H100 lighting passes ran 2x slower reading all 96).
+bool kindsNeedDirection(uint kinds) { return (kinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) != 0u; }
+bool kindsNeedCone(uint kinds) { return (kinds & UL_LIGHT_KINDS_SPOT) != 0u; }
+bool kindsNeedKind(uint kinds) {
+  const uint falloffs = UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW;
+  return kindsNeedDirection(kinds) || (kinds & falloffs) == falloffs;
 }
 
-// The frame's surface response: UL_SHADING_LAMBERT, _BLINN_PHONG or _PBR (brdf.h).
-uint shadingModel() { return frame.flags.y; }
+// Light i as lights of `kinds` are evaluated: the parts they never read are zero, not loaded.
+GpuPointLight loadLightOfKinds(uint i, uint kinds) {
+  GpuPointLight l;
+  l.positionRange = lightPositions[i];
+  l.color = lightParams[i].color;
+  l.attenuation = lightParams[i].attenuation;
+  l.direction = kindsNeedDirection(kinds) ? lightParams[i].direction : vec4(0.0);
+  l.cone = kindsNeedCone(kinds) ? lightParams[i].cone : vec4(0.0);
+  l.kind = kindsNeedKind(kinds) ? lightParams[i].kind : uvec4(0u);
+  return l;
+}
+GpuPointLight loadLight(uint i) { return loadLightOfKinds(i, kLightKinds); }
+
+// The surface response: UL_SHADING_LAMBERT, _BLINN_PHONG or _PBR (brdf.h). Fixed for the pipeline
+// where the renderer knows it (UL_SPEC_SPECULAR: 0 Lambert, 1 Blinn-Phong, 3 PBR), else (2) the
+// frame's flags.y: the loop over lights then carries every model's code behind a uniform branch,
+// which cost the H100's forward passes registers, and llvmpipe runs both sides of every branch.
+layout(constant_id = UL_SPEC_SPECULAR) const uint kSpecular = 2u;
+uint shadingModel() {
+  return kSpecular == 2u ? frame.flags.y : kSpecular == 3u ? UL_SHADING_PBR
+                                         : kSpecular == 1u ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
+}
 
 // Light i's own position (point_light.h's lightPosition), reading only what it needs.
 vec3 lightPositionOf(uint i) {
   vec4 sphere = lightPositions[i];
-  if (lightParams[i].kind.x != UL_LIGHT_SPOT) return sphere.xyz;
+  if (!kindsNeedCone(kLightKinds) || lightParams[i].kind.x != UL_LIGHT_SPOT) return sphere.xyz;
   return sphere.xyz - lightParams[i].direction.xyz * lightParams[i].cone.w;
 }
 
@@ -43,7 +68,7 @@ void accumulateListLightAt(GpuPointLight l, vec3 P, SurfaceBrdf s, inout vec3 di
   accumulateLightOfKindsAt(l, kListLightKinds, P, s, diffuse, specularSum);
 }
 void accumulateListLightWorld(uint i, vec3 P, SurfaceBrdf s, inout vec3 diffuse, inout vec3 specularSum) {
-  accumulateListLightAt(loadLight(i), P, s, diffuse, specularSum);
+  accumulateListLightAt(loadLightOfKinds(i, kListLightKinds), P, s, diffuse, specularSum);
 }
 
 // World-space evaluation of light i at P (the unified loop body).

@@ -144,7 +144,7 @@ using uint = uint32_t;
 #define UL_SPEC_CULL_MODE 2         // culling: 0 tiles with depth bounds, 1 clusters (depth slices)
 #define UL_SPEC_DEPTH_SOURCE 3      // tile depth: 0 the depth image, 1 the compute raster's buffer
 #define UL_SPEC_SHADE_LANES 4       // tile light loop: 0 lights staged in shared memory, n: n lanes of a subgroup hold them
-#define UL_SPEC_SPECULAR 5          // tile light loop's shading model: 0 Lambert, 1 Blinn-Phong, 3 PBR, 2 the frame's flags.y
+#define UL_SPEC_SPECULAR 5          // lighting's shading model: 0 Lambert, 1 Blinn-Phong, 3 PBR, 2 the frame's flags.y
 #define UL_MAX_SHADE_LANES 16       // tile light loop: the most subgroup lanes one step broadcasts
 #define UL_SPEC_CULL_GROUP 6        // coarse and fine culling: invocations of a workgroup (default UL_COARSE_WORKGROUP, UL_CULL_WORKGROUP)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves

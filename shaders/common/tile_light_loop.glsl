@@ -12,9 +12,12 @@
 //    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
 //  The lights' kinds are the pipeline's UL_SPEC_LIGHT_KINDS (lighting.glsl): a list never holds a
 //  directional light, and the kinds a set lacks compile away.
-// The shading model is a specialization constant where the technique knows it (kSpecular: 0
-// Lambert, 1 Blinn-Phong, 3 PBR; 2 the frame's flags.y): llvmpipe runs both sides of every branch,
-// so a specular term switched off by a uniform still cost its pow per evaluation.
+// The shading model is lighting.glsl's shadingModel() (a specialization constant where the
+// technique knows it): llvmpipe runs both sides of every branch, so a specular term switched off
+// by a uniform still cost its pow per evaluation.
+// The staged lights take 48 bytes of shared memory each for point lights of one falloff, not 96:
+// on the H100 the 24 KiB workgroups of all six parts held visibility-compute's lighting at 6.39 ms
+// at 1M lights, 3.77 with 12 KiB (docs/benchmarks.md, 2026-12-15).
 // Include after the light-list bindings (lightListCounts, lightLists), lighting.glsl and
 // light_lists.glsl; call from uniform control flow (barriers, subgroup broadcasts).
 #ifndef UNILIGHT_TILE_LIGHT_LOOP_GLSL
@@ -24,26 +27,57 @@
 #extension GL_KHR_shader_subgroup_ballot : require
 
 layout(constant_id = UL_SPEC_SHADE_LANES) const uint kShadeLanes = 0u;
-layout(constant_id = UL_SPEC_SPECULAR) const uint kSpecular = 2u;
 
-shared GpuPointLight sLights[UL_SHADE_BATCH];
+// The staged lights, a part an array: a pipeline stores and reads only the parts its light kinds
+// need (lighting.glsl's kindsNeed*), 48 bytes a light for point lights of one falloff.
+// The parts a pipeline never reads get one slot: the NVIDIA driver keeps a declared shared array
+// whether or not it is used (24 KiB a workgroup for all six, 12 KiB for the three). Integer
+// arithmetic, the same tests as lighting.glsl's kindsNeed* (a specialization-constant expression
+// cannot branch): SPOT is bit 0, DIRECTIONAL bit 1, the two falloffs bits 2 and 3.
+const uint kNeedDirection = ((kListLightKinds & 3u) + 3u) / 4u;
+const uint kNeedCone = kListLightKinds & 1u;
+const uint kNeedKind = (kNeedDirection + ((kListLightKinds >> 2u) & (kListLightKinds >> 3u) & 1u) + 1u) / 2u;
+const uint kDirectionSlots = 1u + kNeedDirection * (UL_SHADE_BATCH - 1u);
+const uint kConeSlots = 1u + kNeedCone * (UL_SHADE_BATCH - 1u);
+const uint kKindSlots = 1u + kNeedKind * (UL_SHADE_BATCH - 1u);
+shared vec4 sLightSphere[UL_SHADE_BATCH], sLightColor[UL_SHADE_BATCH], sLightAttenuation[UL_SHADE_BATCH];
+shared vec4 sLightDirection[kDirectionSlots], sLightCone[kConeSlots];
+shared uvec4 sLightKind[kKindSlots];
 
-// The surface response's model for this pipeline (brdf.h's UL_SHADING_*).
-uint tileShadingModel() {
-  return kSpecular == 2u ? shadingModel() : kSpecular == 3u ? UL_SHADING_PBR
-                                          : kSpecular == 1u ? UL_SHADING_BLINN_PHONG : UL_SHADING_LAMBERT;
+void stageListLight(uint slot, GpuPointLight l) {
+  sLightSphere[slot] = l.positionRange;
+  sLightColor[slot] = l.color;
+  sLightAttenuation[slot] = l.attenuation;
+  if (kindsNeedDirection(kListLightKinds)) sLightDirection[slot] = l.direction;
+  if (kindsNeedCone(kListLightKinds)) sLightCone[slot] = l.cone;
+  if (kindsNeedKind(kListLightKinds)) sLightKind[slot] = l.kind;
 }
+GpuPointLight stagedListLight(uint slot) {
+  return GpuPointLight(sLightSphere[slot], sLightColor[slot], sLightAttenuation[slot],
+                       kindsNeedDirection(kListLightKinds) ? sLightDirection[slot] : vec4(0.0),
+                       kindsNeedCone(kListLightKinds) ? sLightCone[slot] : vec4(0.0),
+                       kindsNeedKind(kListLightKinds) ? sLightKind[slot] : uvec4(0u));
+}
+// Lane j's light, broadcast to the subgroup (only the parts the kinds need).
+GpuPointLight broadcastListLight(GpuPointLight l, uint j) {
+  return GpuPointLight(subgroupBroadcast(l.positionRange, j), subgroupBroadcast(l.color, j),
+                       subgroupBroadcast(l.attenuation, j),
+                       kindsNeedDirection(kListLightKinds) ? subgroupBroadcast(l.direction, j) : vec4(0.0),
+                       kindsNeedCone(kListLightKinds) ? subgroupBroadcast(l.cone, j) : vec4(0.0),
+                       kindsNeedKind(kListLightKinds) ? subgroupBroadcast(l.kind, j) : uvec4(0u));
+}
+
 
 void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
                                 inout vec3 diffuse, inout vec3 specularSum) {
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
-    if (k < count) sLights[gl_LocalInvocationIndex] = loadLight(lightLists[base + k]);
+    if (k < count) stageListLight(gl_LocalInvocationIndex, loadLightOfKinds(lightLists[base + k], kListLightKinds));
     barrier();
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (covered) {
       for (uint j = 0u; j < batch; ++j) {
-        accumulateListLightAt(sLights[j], P, surface, diffuse, specularSum);
+        accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
       }
     }
     barrier();
@@ -59,13 +93,11 @@ void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surfac
   uint lanes = min(kShadeLanes, gl_SubgroupSize);
   for (uint first = 0u; first < count; first += lanes) {
     // Lanes past the list's end load its last light, which no step below reads.
-    GpuPointLight mine = loadLight(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)]);
+    GpuPointLight mine =
+        loadLightOfKinds(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)], kListLightKinds);
     uint batch = min(lanes, count - first);
     for (uint j = 0u; j < batch; ++j) {
-      GpuPointLight l = GpuPointLight(subgroupBroadcast(mine.positionRange, j), subgroupBroadcast(mine.color, j),
-                                      subgroupBroadcast(mine.attenuation, j), subgroupBroadcast(mine.direction, j),
-                                      subgroupBroadcast(mine.cone, j), subgroupBroadcast(mine.kind, j));
-      accumulateListLightAt(l, P, surface, diffuse, specularSum);
+      accumulateListLightAt(broadcastListLight(mine, j), P, surface, diffuse, specularSum);
     }
   }
 }
@@ -74,7 +106,7 @@ void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surfac
 // each covered pixel evaluated. With lanes, uncovered pixels evaluate them too (a broadcast needs
 // every lane), and their sums are never used.
 uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 diffuse, out vec3 specularSum) {
-  surface.model = tileShadingModel();
+  surface.model = shadingModel();
   uint list = gl_WorkGroupID.y * frame.cullGrid.x + gl_WorkGroupID.x;
   uint count = lightListCounts[list];
   uint base = listFirstEntry(list);
@@ -96,7 +128,7 @@ vec3 shadeTilePixel(bool inside, bool covered, uvec2 pixel, SurfacePoint s) {
   uint count = accumulateTileLights(covered, s.P, surfaceBrdf(s), diffuse, specularSum);
   if (inside) recordLightCount(pixel, covered ? count + frame.counts.y : 0u);
   if (!covered) return vec3(0.0);
-  return composeShaded(tileShadingModel(), s.albedo, s.metallic, s.occlusion, s.emissive, frame.shading.x, diffuse,
+  return composeShaded(shadingModel(), s.albedo, s.metallic, s.occlusion, s.emissive, frame.shading.x, diffuse,
                        specularSum, s.specularStrength);
 }
 #endif

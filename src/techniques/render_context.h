@@ -83,6 +83,11 @@ struct RenderContext {
   // technique that culls on the CPU (computed on the first call of a frame).
   std::function<const glm::vec4*()> hostLightPositions;
   uint32_t countLights() const { return options.view == ViewMode::LightCount ? 1u : 0u; }
+  // The UL_SPEC_SPECULAR value of the renderer's shading (resolved, never Auto): fixed for every
+  // lighting pipeline (lighting.glsl's shadingModel()).
+  uint32_t shadingSpecialization() const {
+    return options.shading == Shading::Pbr ? 3u : options.shading == Shading::BlinnPhong ? 1u : 0u;
+  }
   // Times the work recorded into cmd since its pass began or the last mark (FrameRecorder::mark).
   gpu::FrameRecorder* recorder = nullptr;
   void mark(VkCommandBuffer cmd, const char* name) const {

@@ -180,13 +180,14 @@ void drawBlendedPass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::P
 }
 
 void SinglePassTechnique::create(RenderContext& ctx) {
-  pipeline_ = makeScenePipeline(ctx, vertexShader_, fragmentShader_, {}, {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
-  blended_ = makeBlendedPipeline(ctx, vertexShader_, fragmentShader_, {});
+  pipeline_ = makeLitScenePipeline(ctx, vertexShader_, fragmentShader_, {}, {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+  blended_ = makeLitBlendedPipeline(ctx, vertexShader_, fragmentShader_, {});
 }
 
 void SinglePassTechnique::record(RenderContext& ctx, gpu::FrameRecorder& recorder) {
   // One pass: raster and lighting are the same draw.
-  drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_, blended_, true);
+  drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds),
+                  blended_.get(ctx.lightKinds), true);
 }
 
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
@@ -213,6 +214,27 @@ gpu::Pipeline makeBlendedPipeline(const RenderContext& ctx, std::span<const uint
   if (!sceneHasAlphaBlend(*ctx.scene)) return {};
   return makeScenePipeline(ctx, vertexShader, fragmentShader, std::move(specialization), {ctx.hdrFormat}, false,
                            VK_COMPARE_OP_GREATER, gpu::Blend::Over);
+}
+
+KindsPipeline makeLitScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                   std::span<const uint32_t> fragmentShader,
+                                   std::vector<gpu::SpecializationValue> specialization,
+                                   std::vector<VkFormat> colorFormats, bool depthWrite, VkCompareOp depthCompare) {
+  specialization.push_back({UL_SPEC_SPECULAR, ctx.shadingSpecialization()});
+  return KindsPipeline(std::move(specialization), [&ctx, vertexShader, fragmentShader, colorFormats, depthWrite,
+                                                   depthCompare](std::vector<gpu::SpecializationValue> spec) {
+    return makeScenePipeline(ctx, vertexShader, fragmentShader, std::move(spec), colorFormats, depthWrite, depthCompare);
+  });
+}
+
+KindsPipeline makeLitBlendedPipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                     std::span<const uint32_t> fragmentShader,
+                                     std::vector<gpu::SpecializationValue> specialization) {
+  specialization.push_back({UL_SPEC_SPECULAR, ctx.shadingSpecialization()});
+  return KindsPipeline(std::move(specialization),
+                       [&ctx, vertexShader, fragmentShader](std::vector<gpu::SpecializationValue> spec) {
+                         return makeBlendedPipeline(ctx, vertexShader, fragmentShader, std::move(spec));
+                       });
 }
 
 }  // namespace unilight::techniques

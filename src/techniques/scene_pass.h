@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "techniques/kinds_pipeline.h"
 #include "techniques/technique.h"
 
 namespace unilight::techniques {
@@ -70,6 +71,16 @@ gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32
 gpu::Pipeline makeBlendedPipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
                                   std::span<const uint32_t> fragmentShader,
                                   std::vector<gpu::SpecializationValue> specialization);
+// makeScenePipeline and makeBlendedPipeline for passes that evaluate lights: one pipeline per
+// set of light kinds (kinds_pipeline.h), got with get(ctx.lightKinds) when recording, with the
+// renderer's shading model fixed (UL_SPEC_SPECULAR).
+KindsPipeline makeLitScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                   std::span<const uint32_t> fragmentShader,
+                                   std::vector<gpu::SpecializationValue> specialization,
+                                   std::vector<VkFormat> colorFormats, bool depthWrite, VkCompareOp depthCompare);
+KindsPipeline makeLitBlendedPipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,
+                                     std::span<const uint32_t> fragmentShader,
+                                     std::vector<gpu::SpecializationValue> specialization);
 // Begins dynamic rendering into the HDR target (cleared or loaded) with the depth buffer.
 void beginHdrRendering(VkCommandBuffer cmd, const RenderContext& ctx, bool clearColor,
                        bool clearDepth, bool withColor = true);
@@ -87,7 +98,7 @@ class SinglePassTechnique final : public LightingTechnique {
 
  private:
   std::span<const uint32_t> vertexShader_, fragmentShader_;
-  gpu::Pipeline pipeline_, blended_;
+  KindsPipeline pipeline_, blended_;
 };
 
 }  // namespace unilight::techniques

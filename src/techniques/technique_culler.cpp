@@ -11,9 +11,7 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
 }
 
 TileShading TechniqueCuller::tileShading(const RenderContext& ctx) {
-  // The renderer's shading is resolved (never Auto): fixed for the pipeline.
-  const Shading s = ctx.options.shading;
-  return {ctx.shadeLanes, s == Shading::Pbr ? 3 : s == Shading::BlinnPhong ? 1 : 0};
+  return {ctx.shadeLanes, int32_t(ctx.shadingSpecialization())};
 }
 
 std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {

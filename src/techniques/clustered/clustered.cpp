@@ -16,18 +16,19 @@ class ClusteredTechnique final : public LightingTechnique {
     set_ = gpu::DescriptorSet(*ctx.device, TechniqueCuller::outputBindings(VK_SHADER_STAGE_FRAGMENT_BIT));
     ctx.techniqueSet = &set_;
     culler_.create(ctx, CullMode::Clusters, set_);
-    forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
-                                 {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
-                                 {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
-    forwardBlended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
-                                          {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+    forward_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
+                                    {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
+                                    {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+    forwardBlended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
+                                             {{UL_SPEC_CULL_MODE, 1u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, true);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_.get(ctx.lightKinds),
+                    forwardBlended_.get(ctx.lightKinds), true);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -37,7 +38,7 @@ class ClusteredTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline forward_, forwardBlended_;  // opaque and MASK draws; BLEND ones, back to front
+  KindsPipeline forward_, forwardBlended_;  // opaque and MASK draws; BLEND ones, back to front
 };
 
 }  // namespace

@@ -51,7 +51,7 @@ class DeferredTechnique final : public LightingTechnique {
                                  {}, formats, true, VK_COMPARE_OP_GREATER);
     // BLEND surfaces loop over every light: the tile lists were culled against the G-buffer's
     // depth, which a transparent surface in front of it lies outside of (README).
-    blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+    blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
     lighting_ = std::make_unique<DeferredLighting::Impl>(
         device, DeferredLightingOptions{ctx.options.width, ctx.options.height, ctx.countLights() != 0},
         TechniqueCuller::tileShading(ctx));
@@ -82,7 +82,7 @@ class DeferredTechnique final : public LightingTechnique {
     if (ctx.countLights()) frame.lightCounts = ctx.lightCountBuffer->handle();
     lighting_->record(recorder.beginPass("lighting"), frame, false, ctx.lightKinds);  // the pass carries the barriers
     // Transparents: forward, back to front over the lit image.
-    if (sceneHasAlphaBlend(*ctx.scene)) drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
+    if (sceneHasAlphaBlend(*ctx.scene)) drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_.get(ctx.lightKinds));
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -97,7 +97,8 @@ class DeferredTechnique final : public LightingTechnique {
   TechniqueCuller culler_;
   gpu::Image albedo_, normal_, position_, surface_, emissive_;  // surface_, emissive_: withSurface_ only
   bool withSurface_ = true;
-  gpu::Pipeline gbuffer_, blended_;
+  gpu::Pipeline gbuffer_;
+  KindsPipeline blended_;
   std::unique_ptr<DeferredLighting::Impl> lighting_;
   std::array<uint32_t, UL_MAX_DIRECTIONAL_LIGHTS> directional_{};  // this frame's, from the frame uniforms
 };

@@ -9,6 +9,7 @@
 
 #include "embedded_shaders.h"
 #include "gpu/frame_timer.h"
+#include "techniques/kinds_pipeline.h"
 #include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
@@ -21,24 +22,32 @@ class NormalMapTechnique final : public LightingTechnique {
     gpu::GraphicsPipelineDesc desc;
     desc.vertexShader = shaders::normalmap_vert;
     desc.fragmentShader = shaders::normalmap_frag;
-    desc.specialization = {{UL_SPEC_LIGHTS_PER_PASS, lightsPerPass_}};
+    desc.specialization = {{UL_SPEC_LIGHTS_PER_PASS, lightsPerPass_}, {UL_SPEC_SPECULAR, ctx.shadingSpecialization()}};
     desc.colorFormats = {ctx.hdrFormat};
     desc.depthFormat = ctx.depthFormat;
-    const auto sets = ctx.rasterSetLayouts();
+    // Each pipeline per light kinds (kinds_pipeline.h).
+    auto lit = [&ctx](gpu::GraphicsPipelineDesc d) {
+      return KindsPipeline(d.specialization, [&ctx, d](std::vector<gpu::SpecializationValue> spec) {
+        gpu::GraphicsPipelineDesc withKinds = d;
+        withKinds.specialization = std::move(spec);
+        const auto sets = ctx.rasterSetLayouts();
+        return gpu::Pipeline(*ctx.device, withKinds, sets, sizeof(gs::DrawConstants));
+      });
+    };
     // The first pass overwrites (nearer fragments replace farther ones) and lays down depth;
     // blending it would keep the light of surfaces drawn before the nearer ones hid them.
-    firstPass_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    firstPass_ = lit(desc);
     desc.blend = gpu::Blend::Add;  // RGBA16F target: passes add without 8-bit rounding each time
     desc.depthWrite = false;
     desc.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
-    laterPasses_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    laterPasses_ = lit(desc);
     if (!sceneHasAlphaBlend(*ctx.scene)) return;
     // BLEND draws lay down no depth: every pass of theirs tests in front of the opaque depth.
     desc.depthCompare = VK_COMPARE_OP_GREATER;
     desc.blend = gpu::Blend::Over;
-    blendedFirstPass_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    blendedFirstPass_ = lit(desc);
     desc.blend = gpu::Blend::AddCovered;
-    blendedLaterPasses_ = gpu::Pipeline(*ctx.device, desc, sets, sizeof(gs::DrawConstants));
+    blendedLaterPasses_ = lit(desc);
   }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
@@ -46,9 +55,11 @@ class NormalMapTechnique final : public LightingTechnique {
     beginHdrRendering(cmd, ctx, true, true);
     bindSceneGeometry(cmd, ctx);
     const std::vector<uint32_t> opaque = drawsOf(ctx, DrawSet::Opaque);
-    drawPasses(cmd, ctx, firstPass_, laterPasses_, opaque);
+    const uint32_t kinds = ctx.lightKinds;
+    drawPasses(cmd, ctx, firstPass_.get(kinds), laterPasses_.get(kinds), opaque);
     for (uint32_t blended : blendedDrawsBackToFront(ctx))
-      drawPasses(cmd, ctx, blendedFirstPass_, blendedLaterPasses_, std::span<const uint32_t>(&blended, 1));
+      drawPasses(cmd, ctx, blendedFirstPass_.get(kinds), blendedLaterPasses_.get(kinds),
+                 std::span<const uint32_t>(&blended, 1));
     vkCmdEndRendering(cmd);
   }
 
@@ -72,8 +83,8 @@ class NormalMapTechnique final : public LightingTechnique {
   }
 
   uint32_t lightsPerPass_ = UL_DEFAULT_LIGHTS_PER_PASS;
-  gpu::Pipeline firstPass_, laterPasses_;
-  gpu::Pipeline blendedFirstPass_, blendedLaterPasses_;  // only for a scene with BLEND draws
+  KindsPipeline firstPass_, laterPasses_;
+  KindsPipeline blendedFirstPass_, blendedLaterPasses_;  // only for a scene with BLEND draws
 };
 
 }  // namespace

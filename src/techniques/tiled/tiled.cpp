@@ -21,12 +21,12 @@ class TiledTechnique final : public LightingTechnique {
                                       sceneHasAlphaMask(*ctx.scene) ? std::span<const uint32_t>(shaders::depth_prepass_masked_frag)
                                                                     : std::span<const uint32_t>(),
                                       {}, {}, true, VK_COMPARE_OP_GREATER);
-    forward_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
+    forward_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
                                  {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
-                                 {ctx.hdrFormat}, false, VK_COMPARE_OP_GREATER_OR_EQUAL);
+                                    {ctx.hdrFormat}, false, VK_COMPARE_OP_GREATER_OR_EQUAL);
     // BLEND surfaces loop over every light: the tile lists were culled against the opaque depth,
     // which a transparent surface in front of it lies outside of (README).
-    forwardBlended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+    forwardBlended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
@@ -35,7 +35,8 @@ class TiledTechnique final : public LightingTechnique {
     // Depth pre-pass of the opaque draws: BLEND surfaces hide nothing behind them.
     drawScenePass(recorder.beginPass("raster"), ctx, depthPrepass_, true, true, false, {}, {}, DrawSet::Opaque);
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, false);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_.get(ctx.lightKinds),
+                    forwardBlended_.get(ctx.lightKinds), false);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }
@@ -45,7 +46,8 @@ class TiledTechnique final : public LightingTechnique {
  private:
   TechniqueCuller culler_;
   gpu::DescriptorSet set_;
-  gpu::Pipeline depthPrepass_, forward_, forwardBlended_;
+  gpu::Pipeline depthPrepass_;
+  KindsPipeline forward_, forwardBlended_;
 };
 
 }  // namespace

@@ -21,11 +21,11 @@ class UnifiedCulledTechnique final : public LightingTechnique {
         {UL_BINDING_LIGHT_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT}};
     set_ = gpu::DescriptorSet(*ctx.device, lists);
     ctx.techniqueSet = &set_;
-    pipeline_ = makeScenePipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
-                                  {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}}, {ctx.hdrFormat}, true,
-                                  VK_COMPARE_OP_GREATER);
-    blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
-                                   {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
+    pipeline_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
+                                     {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}}, {ctx.hdrFormat}, true,
+                                     VK_COMPARE_OP_GREATER);
+    blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_culled_frag,
+                                      {{UL_SPEC_COUNT_LIGHTS, ctx.countLights()}});
   }
 
   // Host work: test every light against every chunk's box, in light order.
@@ -71,7 +71,8 @@ class UnifiedCulledTechnique final : public LightingTechnique {
     VkBufferCopy region{0, 0, uploadBytes_};
     vkCmdCopyBuffer(cmd, staging_.handle(), lists_gpu_.handle(), 1, &region);
 
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_, blended_, true, drawLights_);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds),
+                    blended_.get(ctx.lightKinds), true, drawLights_);
   }
 
   bool finishFrame(RenderContext&, FrameStats& stats) override {
@@ -85,7 +86,7 @@ class UnifiedCulledTechnique final : public LightingTechnique {
 
  private:
   gpu::DescriptorSet set_;
-  gpu::Pipeline pipeline_, blended_;  // opaque and MASK draws; BLEND ones, back to front
+  KindsPipeline pipeline_, blended_;  // opaque and MASK draws; BLEND ones, back to front
   std::vector<uint32_t> lists_;
   std::vector<std::vector<uint32_t>> perDraw_;
   std::vector<glm::uvec2> drawLights_;

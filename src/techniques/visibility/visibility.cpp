@@ -75,7 +75,7 @@ class VisibilityTechnique final : public LightingTechnique {
     const bool blended = sceneHasAlphaBlend(scene);
     if (computeRaster_)
       own.push_back({UL_BINDING_VISIBILITY_BUFFER, kBuf, 1,
-                     VK_SHADER_STAGE_COMPUTE_BIT | (blended ? VK_SHADER_STAGE_FRAGMENT_BIT : 0u)});
+                     VK_SHADER_STAGE_COMPUTE_BIT | (blended ? VkShaderStageFlags(VK_SHADER_STAGE_FRAGMENT_BIT) : 0u)});
     set_ = gpu::DescriptorSet(device, own);
     set_.writeImage(UL_BINDING_HDR_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, ctx.hdr->view(), VK_NULL_HANDLE,
                     VK_IMAGE_LAYOUT_GENERAL);
@@ -94,7 +94,7 @@ class VisibilityTechnique final : public LightingTechnique {
         resolve.vertexInput = false;
         const auto sets = ctx.rasterSetLayouts();
         depthResolve_ = gpu::Pipeline(device, resolve, sets, sizeof(gs::DrawConstants));
-        blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+        blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
       }
     } else {
       // With alphaMode MASK materials the raster needs the texture coordinates for the alpha test.
@@ -104,11 +104,16 @@ class VisibilityTechnique final : public LightingTechnique {
                                   {VK_FORMAT_R32_UINT}, true, VK_COMPARE_OP_GREATER);
       // BLEND surfaces loop over every light: the tile lists were culled against the raster's
       // depth, which a transparent surface in front of it lies outside of (README).
-      blended_ = makeBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+      blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
     }
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
-    shade_ = gpu::Pipeline(device, computeRaster_ ? shaders::visibility_shade_buffer_comp : shaders::visibility_shade_comp,
-                           ctx.setLayouts(shadeSet_.layout()), 0, TechniqueCuller::tileShadingSpecialization(ctx));
+    shade_ = KindsPipeline(TechniqueCuller::tileShadingSpecialization(ctx),
+                           [&ctx, this](std::vector<gpu::SpecializationValue> spec) {
+                             return gpu::Pipeline(*ctx.device,
+                                                  computeRaster_ ? shaders::visibility_shade_buffer_comp
+                                                                 : shaders::visibility_shade_comp,
+                                                  ctx.setLayouts(shadeSet_.layout()), 0, spec);
+                           });
   }
 
   void prepare(RenderContext& ctx) override { culler_.prepare(ctx); }
@@ -122,7 +127,7 @@ class VisibilityTechnique final : public LightingTechnique {
                     {}, DrawSet::Opaque);  // triangle ids + depth of the opaque draws (BLEND ones come last)
     culler_.record(recorder.beginPass("cull"), ctx);
     VkCommandBuffer cmd = recorder.beginPass("lighting");
-    gpu::dispatchCompute(cmd, shade_,
+    gpu::dispatchCompute(cmd, shade_.get(ctx.lightKinds),
                          {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_VIS_SET, shadeSet_.set()}, {UL_TECHNIQUE_SET, set_.set()}},
                          ctx.frame.cullGrid.x, ctx.frame.cullGrid.y, 1);  // one workgroup a tile
     if (!sceneHasAlphaBlend(*ctx.scene)) return;
@@ -135,7 +140,7 @@ class VisibilityTechnique final : public LightingTechnique {
       vkCmdEndRendering(resolve);
     }
     // Transparents: forward, back to front over the lit image.
-    drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_);
+    drawBlendedPass(recorder.beginPass("raster+lighting"), ctx, blended_.get(ctx.lightKinds));
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override {
@@ -161,8 +166,9 @@ class VisibilityTechnique final : public LightingTechnique {
   gpu::Buffer triangleMaterials_;
   gpu::Sampler pointSampler_;
   gpu::DescriptorSet shadeSet_, set_;
-  gpu::Pipeline raster_, shade_;
-  gpu::Pipeline blended_;       // the forward pass of BLEND draws
+  gpu::Pipeline raster_;
+  KindsPipeline shade_;
+  KindsPipeline blended_;       // the forward pass of BLEND draws
   gpu::Pipeline depthResolve_;  // visibility-compute with BLEND draws: its depth for that pass
 };
 
