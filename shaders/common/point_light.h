@@ -102,8 +102,17 @@ UL_FN void accumulateLightSample(LightSample s, SurfaceBrdf surface, UL_INOUT(ve
 }
 
 // A light's terms at a surface point, added to diffuse and specularSum (toP and axis as sampleLight's).
+// A point beyond the range (or at the light) skips the whole evaluation, not only the radiance:
+// most entries of a culled list lie beyond the range at a given pixel (about 70% at 1M courtyard
+// lights), and with only sampleLight's zero sample the GPU compilers evaluated the surface
+// response for each of them too. The sums are the same either way (adding a zero term).
 UL_FN void accumulateLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint kinds, SurfaceBrdf surface,
                                   UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
+  bool directional = (kinds & UL_LIGHT_KINDS_DIRECTIONAL) != 0u && l.kind.x == UL_LIGHT_DIRECTIONAL;
+  if (!directional) {
+    float d = length(toP);
+    if (!(d < lightRangeOfKinds(l, kinds)) || d <= 0.0f) return;
+  }
   accumulateLightSample(sampleLightOfKinds(l, toP, axis, kinds), surface, diffuse, specularSum);
 }
 UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,
