@@ -100,9 +100,13 @@ struct LightCuller::Impl {
   // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
   static constexpr uint64_t kInitialEntriesPerList = 16;
   // The fine pass's scratch (K entries a list, cull_lists.comp): lists of up to K lights are culled
-  // once, longer ones twice. K is what kScratchBytes holds, at most kMaxScratchEntriesPerList (a
-  // 1080p tile grid at 1M lights of 1.16 m: about 1,000 a list, K 2,056).
-  static constexpr uint64_t kMaxScratchEntriesPerList = 4096, kScratchBytes = 64ull << 20;
+  // once, longer ones twice. K is what the scratch budget holds, at most kMaxScratchEntriesPerList.
+  // The budget is 1/128 of the device-local heap within [kMinScratchBytes, kMaxScratchBytes]: on
+  // the H100 (80 GB) a 1080p tile grid at 1M lights of 1.16 m had lists longer than the 2,056 of a
+  // 64 MiB budget, and the tiles culled twice held the dispatch at 5.0 ms against 2.9 for one
+  // culling (docs/benchmarks.md, 2026-12-15). Only the entries written are touched.
+  static constexpr uint64_t kMaxScratchEntriesPerList = 8192, kMinScratchBytes = 64ull << 20,
+                            kMaxScratchBytes = 512ull << 20;
 };
 
 }  // namespace unilight

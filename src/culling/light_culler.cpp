@@ -134,11 +134,13 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.counts = listCounts_.handle();
   // The fine pass keeps each list's first K lights while it counts the list, then copies them
-  // into place: only lists longer than K are culled twice. K: within kScratchBytes.
+  // into place: only lists longer than K are culled twice. K: within the scratch budget.
+  const uint64_t scratchBytes = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 128, kMinScratchBytes,
+                                                     kMaxScratchBytes);
   scratchEntriesPerList_ =
       scratchEntriesPerList
           ? scratchEntriesPerList
-          : uint32_t(std::clamp<uint64_t>(kScratchBytes / (lists * 4), 1, kMaxScratchEntriesPerList));
+          : uint32_t(std::clamp<uint64_t>(scratchBytes / (lists * 4), 1, kMaxScratchEntriesPerList));
   listScratch_ = gpu::Buffer(device, lists * scratchEntriesPerList_ * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                              "light list scratch");
   set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
