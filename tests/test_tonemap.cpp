@@ -1,11 +1,15 @@
 // The display transform: each tone curve holds its source's values (worked out in double from the
 // published formulas, independently of shaders/common/tonemap.h), maps 0 to 0 and never decreases;
-// the resolve pass writes what the C++ twin of the curves computes from the same HDR pixels; and
-// auto exposure's GPU log-average equals a CPU average of the same HDR image.
+// the resolve pass writes what the C++ twin of the curves computes from the same HDR pixels; its
+// sRGB encoding (a table, no pow) gives the formula's exact 8-bit code for every float, on the CPU
+// and in the resolve; and auto exposure's GPU log-average equals a CPU average of the same HDR image.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/tonemap_reference.h"
 #include "gpu_test_util.h"
+#include "techniques/display_pass.h"
 #include "techniques/renderer.h"
 
 namespace unilight::test {
@@ -71,6 +75,57 @@ TEST(ToneCurves, NamesRoundTrip) {
   EXPECT_FALSE(parseToneMap("filmic").has_value());
 }
 
+// The sRGB transfer function in double, written here from IEC 61966-2-1 as point_light.h states
+// it (linearToSrgb), and the 8-bit code it rounds to: what the resolve's table must give exactly.
+double srgbDouble(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+int exactCode(float c) { return int(std::floor(255.0 * srgbDouble(double(c)) + 0.5)); }
+
+// The table's encoding of c, as resolve.comp computes it (tonemap.h's functions, compiled as C++).
+int tableCode(float c) {
+  const std::vector<uint32_t>& table = techniques::srgbEncodeTable();
+  const uint32_t bucket = reference::srgbTableBucket(c);
+  return int(reference::srgb8FromTable(c, bucket, table.at(bucket)));
+}
+
+// The thresholds are where the formula's code steps, to the float; and the table gives the
+// formula's code for every float where any code could change (each side of every threshold and
+// every bucket edge, 8 floats deep) and across [0, 1]: max error 0 codes. The encoding is a step
+// function whose steps are only at those points, so these inputs cover every float.
+TEST(SrgbEncoding, TableGivesTheFormulasCodeForEveryFloat) {
+  const std::vector<float>& thresholds = techniques::srgbEncodeThresholds();
+  ASSERT_EQ(thresholds.size(), 255u);
+  for (int i = 0; i < 255; ++i) {
+    EXPECT_EQ(exactCode(thresholds[size_t(i)]), i + 1) << "threshold " << i;
+    EXPECT_EQ(exactCode(std::nextafter(thresholds[size_t(i)], 0.0f)), i) << "below threshold " << i;
+  }
+  std::vector<float> edges(thresholds.begin(), thresholds.end());
+  for (int k = 0; k <= UL_SRGB_TABLE_SIZE; ++k) edges.push_back(float(k) / UL_SRGB_TABLE_SIZE);
+  int worst = 0;
+  std::string worstAt;
+  auto check = [&](float c) {
+    const int error = std::abs(tableCode(c) - exactCode(c));
+    if (error > worst) worst = error, worstAt = fmt::format("{:a}: table {}, formula {}", c, tableCode(c), exactCode(c));
+  };
+  size_t checked = 0;
+  for (float edge : edges) {
+    float below = edge, above = edge;
+    for (int step = 0; step < 8; ++step, checked += 2) {
+      check(below = std::nextafter(below, -1.0f));
+      check(above = std::nextafter(above, 2.0f));
+    }
+    check(edge);
+  }
+  for (int i = 0; i <= 1 << 20; ++i, ++checked) check(float(i) / float(1 << 20));
+  for (float c : {0.0f, -0.0f, -1.0f, 1.0f, 1.5f, 1e30f, 1e-45f, 1e-38f, std::numeric_limits<float>::infinity()}) check(c);
+  EXPECT_EQ(worst, 0) << "worst at " << worstAt;
+  EXPECT_GT(checked, size_t(1) << 20);
+  EXPECT_EQ(tableCode(1.0f), 255);
+  EXPECT_EQ(tableCode(0.0f), 0);
+}
+
 // The courtyard at 96x64 lit brightly enough that every curve's shoulder is in use.
 class DisplayTest : public GpuTest {
  protected:
@@ -116,6 +171,29 @@ TEST_F(DisplayTest, ResolveWritesTheCurveOfTheHdrImage) {
   for (size_t a = 0; a < images.size(); ++a)
     for (size_t b = a + 1; b < images.size(); ++b)
       EXPECT_NE(images[a].rgba, images[b].rgba) << toneMapName(kCurves[a]) << " and " << toneMapName(kCurves[b]);
+}
+
+// Without a tone curve the resolve's pixels are the formula's exact codes of hdr x exposure (the
+// float product, as the shader forms it), every channel of every pixel, at exposures that put
+// the frame's values across the whole code range.
+TEST_F(DisplayTest, ResolveEncodesSrgbExactly) {
+  std::vector<bool> codesSeen(256, false);
+  for (float exposure : {0.8f, 0.05f, 3.0f}) {
+    SCOPED_TRACE(fmt::format("exposure {}", exposure));
+    RendererOptions ro{.technique = Technique::Unified, .width = 96, .height = 64, .ambient = 0.05f,
+                       .exposure = exposure, .toneMap = ToneMap::None};
+    Frame f = renderFrame(ro);
+    size_t bad = 0;
+    std::string first;
+    for (uint32_t i = 0; i < 96u * 64u; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const int want = exactCode(float(f.capture.hdr[i][c]) * exposure), got = f.image.rgba[i * 4 + c];
+        codesSeen[size_t(got)] = true;
+        if (got != want && bad++ == 0) first = fmt::format("pixel {} channel {}: {} on the GPU, {} exactly", i, c, got, want);
+      }
+    EXPECT_EQ(bad, 0u) << first;
+  }
+  EXPECT_GT(std::count(codesSeen.begin(), codesSeen.end(), true), 200) << "the frames do not cover the code range";
 }
 
 // The GPU's log-average luminance is the CPU's over the same HDR pixels, and the resolve applied

@@ -98,14 +98,17 @@ using uint = uint32_t;
 
 // ---- Shared pass descriptor set (resolve and light-count view) -------------------------------
 #define UL_RESOLVE_BINDING_HDR 0    // rgba16f storage image: the frame's lighting result
-#define UL_RESOLVE_BINDING_OUT 1    // image2D rgba8: display-ready sRGB-encoded pixels
+#define UL_RESOLVE_BINDING_EXPOSURE_UNIFORM 1 // uniform ExposureState: the auto-exposure result, as the resolve reads it
 #define UL_RESOLVE_BINDING_COUNT 2  // buffer uint[]: lights evaluated per pixel (debug view)
 #define UL_RESOLVE_WORKGROUP 8      // resolve runs in 8x8 workgroups
+#define UL_RESOLVE_PIXELS_X 4       // pixels of a row each resolve invocation writes (one uvec4 of display words)
 #define UL_RESOLVE_BINDING_EXPOSURE 3 // buffer ExposureState: the auto-exposure result (read with UL_RESOLVE_AUTO_EXPOSURE)
 #define UL_RESOLVE_BINDING_PARTIALS 4 // buffer vec2[]: per-workgroup sum of log luminance and pixel count
 // The resolve writes packed RGBA8 words to a buffer that a copy moves into the display image:
 // lavapipe's storage-image stores cost ~5x its buffer stores (measured in the commit that made this).
-#define UL_RESOLVE_BINDING_DISPLAY_WORDS 5 // buffer uint[] per pixel: packUnorm4x8 of the display colour
+#define UL_RESOLVE_BINDING_DISPLAY_WORDS 5 // buffer uvec4[]: RGBA8 display words, rows padded to UL_RESOLVE_PIXELS_X
+#define UL_RESOLVE_BINDING_SRGB_TABLE 6 // uniform uvec4[UL_SRGB_TABLE_SIZE / 4]: the sRGB encoding's buckets (tonemap.h)
+#define UL_SRGB_TABLE_SIZE 4096     // buckets over [0, 1]: each narrower than the closest two 8-bit sRGB thresholds
 
 // Tone curves (the resolve's UL_SPEC_TONEMAP), applied to the exposed HDR colour before sRGB encoding.
 #define UL_TONEMAP_NONE 0u          // clamp to [0, 1] (the seed's display transform)
@@ -114,7 +117,7 @@ using uint = uint32_t;
 #define UL_TONEMAP_AGX 3u           // AgX (Sobotka), as Blender 4 / three.js apply it
 
 // Auto exposure: a reduction over the HDR image, then one workgroup that turns it into an exposure.
-#define UL_EXPOSURE_TILE_X 64       // pixels a reduce workgroup covers across (one invocation a column)
+#define UL_EXPOSURE_TILE_X 64       // pixels a reduce workgroup covers across (one invocation a column; CPU devices: a subgroup's width)
 #define UL_EXPOSURE_TILE_Y 16       // pixels each reduce invocation sums down its column
 #define UL_EXPOSURE_FINAL_WORKGROUP 256
 #define UL_EXPOSURE_MIN_LUMINANCE 1.0e-4f // pixels darker than this (the unlit background) are left out
@@ -162,6 +165,7 @@ using uint = uint32_t;
 #define UL_LIGHT_KINDS_WINDOW 8u        // a point or spot light with UL_FALLOFF_WINDOW
 #define UL_LIGHT_KINDS_ALL 15u
 #define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
+#define UL_SPEC_EXPOSURE_GROUP 12   // auto-exposure reduce: invocations of a workgroup (default UL_EXPOSURE_TILE_X; CPU devices: one subgroup)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

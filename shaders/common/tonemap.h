@@ -82,6 +82,24 @@ UL_TFN vec3 applyToneMap(vec3 exposed, uint mode) {
   return exposed;
 }
 
+// The sRGB transfer function to 8 bits without a pow: exactly round(255 * linearToSrgb(c)) of the
+// formula evaluated in double, for every float c (clamped to [0, 1]), where the resolve's pow,
+// evaluated per lane by llvmpipe as log2 and exp2 polynomials, cost a third of the pass. [0, 1]
+// is cut into UL_SRGB_TABLE_SIZE buckets, narrower than the closest two code thresholds (the
+// linear segment's 1 / (255 x 12.92) = 3.0e-4), so a bucket holds at most one threshold. A
+// bucket's table entry (DisplayPass's srgbEncodeTable) is its first value's code (bits 24..31)
+// and where in the bucket the next code starts (bits 0..23, a fraction of the bucket in units of
+// 2^-24, exact since a threshold's float has no lower bits there; 0xFFFFFF: no threshold).
+UL_TFN uint srgbTableBucket(float c) {
+  return min(uint(clamp(c, 0.0f, 1.0f) * float(UL_SRGB_TABLE_SIZE)), uint(UL_SRGB_TABLE_SIZE - 1));
+}
+UL_TFN uint srgb8FromTable(float c, uint bucket, uint entry) {
+  // Exact: the scale is a power of two and the bucket's integer start subtracts without rounding.
+  float inBucket = clamp(c, 0.0f, 1.0f) * float(UL_SRGB_TABLE_SIZE) - float(bucket);
+  uint code = (entry >> 24) + (uint(inBucket * 16777216.0f) >= (entry & 0xFFFFFFu) ? 1u : 0u);
+  return min(code, 255u);  // c = 1 lands at the last bucket's end
+}
+
 // Rec.709 relative luminance of a linear colour (what auto exposure averages).
 UL_TFN float luminance709(vec3 c) { return dot(c, vec3(0.2126f, 0.7152f, 0.0722f)); }
 

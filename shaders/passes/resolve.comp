@@ -3,6 +3,8 @@
 // sRGB transfer function), or, in the light-count view, the lights evaluated per pixel as a heat
 // map (0 .. full scale). It writes packed RGBA8 words to a buffer, which the pass then copies into
 // the display image (a storage-image store costs lavapipe several times a buffer store).
+// Each invocation resolves UL_RESOLVE_PIXELS_X pixels of a row and stores their words at once:
+// llvmpipe stores a buffer lane by lane, so one store of four words costs little more than one.
 #include "shared_types.h"
 #include "point_light.h"
 #include "heatmap.h"
@@ -11,27 +13,42 @@
 layout(local_size_x = UL_RESOLVE_WORKGROUP, local_size_y = UL_RESOLVE_WORKGROUP) in;
 layout(set = 0, binding = UL_RESOLVE_BINDING_HDR, rgba16f) uniform readonly image2D hdrImage;
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_COUNT) readonly buffer CountBlock { uint lightCounts[]; };
-layout(std430, set = 0, binding = UL_RESOLVE_BINDING_EXPOSURE) readonly buffer ExposureBlock { ExposureState autoExposure; };
-layout(std430, set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_WORDS) writeonly buffer DisplayBlock { uint displayWords[]; };
+// The auto-exposure result as a uniform: llvmpipe reads a storage buffer lane by lane, a uniform once.
+layout(std140, set = 0, binding = UL_RESOLVE_BINDING_EXPOSURE_UNIFORM) uniform ExposureBlock { ExposureState autoExposure; };
+// Rows of UL_RESOLVE_PIXELS_X-word groups (a row's last group padded past the width).
+layout(std430, set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_WORDS) writeonly buffer DisplayBlock { uvec4 displayWords[]; };
+layout(std140, set = 0, binding = UL_RESOLVE_BINDING_SRGB_TABLE) uniform SrgbTableBlock { uvec4 srgbTable[UL_SRGB_TABLE_SIZE / 4]; };
 layout(push_constant) uniform Push { ResolveConstants pc; };
 layout(constant_id = UL_SPEC_TONEMAP) const uint kToneMap = UL_TONEMAP_NONE;
 layout(constant_id = UL_SPEC_AUTO_EXPOSURE) const uint kAutoExposure = 0u;
 layout(constant_id = UL_SPEC_HEATMAP) const uint kHeatmap = 0u;
 
+uint srgb8(float c) {
+  uint bucket = srgbTableBucket(c);
+  return srgb8FromTable(c, bucket, srgbTable[bucket >> 2][bucket & 3u]);
+}
+
+// The display word of pixel p (inside the image).
+uint displayWord(ivec2 p, float exposure) {
+  if (kHeatmap == 1u)
+    return packUnorm4x8(vec4(heatColor(float(lightCounts[p.y * pc.sizeModeScale.x + p.x]) / float(pc.sizeModeScale.w)), 1.0));
+  vec3 hdr = imageLoad(hdrImage, p).rgb;
+  // UL_TONEMAP_NONE is the exposed colour itself, which the encoding clamps (the seed's transform).
+  vec3 c = kToneMap == UL_TONEMAP_NONE ? hdr * exposure : applyToneMap(hdr * exposure, kToneMap);
+  return srgb8(c.r) | (srgb8(c.g) << 8) | (srgb8(c.b) << 16) | 0xFF000000u;
+}
+
 void main() {
-  uvec2 p = gl_GlobalInvocationID.xy;
-  if (p.x >= pc.sizeModeScale.x || p.y >= pc.sizeModeScale.y) return;
-  uint pixel = p.y * pc.sizeModeScale.x + p.x;
-  vec3 c;
-  if (kHeatmap == 1u) {
-    c = heatColor(float(lightCounts[pixel]) / float(pc.sizeModeScale.w));
-  } else {
-    float exposure = pc.exposure.x;
-    if (kAutoExposure == 1u) exposure *= autoExposure.exposure;
-    vec3 hdr = imageLoad(hdrImage, ivec2(p)).rgb;
-    // UL_TONEMAP_NONE is encodeDisplay itself (exposure, clamp, sRGB): the seed's pixels exactly.
-    if (kToneMap == UL_TONEMAP_NONE) c = encodeDisplay(hdr, exposure);
-    else c = encodeDisplay(applyToneMap(hdr * exposure, kToneMap), 1.0);
+  uvec2 group = gl_GlobalInvocationID.xy;
+  uint groupsPerRow = (pc.sizeModeScale.x + UL_RESOLVE_PIXELS_X - 1) / UL_RESOLVE_PIXELS_X;
+  if (group.x >= groupsPerRow || group.y >= pc.sizeModeScale.y) return;
+  float exposure = pc.exposure.x;
+  if (kAutoExposure == 1u) exposure *= autoExposure.exposure;
+  uvec4 words;
+  for (int i = 0; i < UL_RESOLVE_PIXELS_X; ++i) {
+    // Padding past the width repeats the last pixel (the copy to the display image skips it).
+    int x = min(int(group.x) * UL_RESOLVE_PIXELS_X + i, int(pc.sizeModeScale.x) - 1);
+    words[i] = displayWord(ivec2(x, group.y), exposure);
   }
-  displayWords[pixel] = packUnorm4x8(vec4(c, 1.0));
+  displayWords[group.y * groupsPerRow + group.x] = words;
 }
