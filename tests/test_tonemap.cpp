@@ -107,7 +107,9 @@ TEST(SrgbEncoding, TableGivesTheFormulasCodeForEveryFloat) {
   std::string worstAt;
   auto check = [&](float c) {
     const int error = std::abs(tableCode(c) - exactCode(c));
-    if (error > worst) worst = error, worstAt = fmt::format("{:a}: table {}, formula {}", c, tableCode(c), exactCode(c));
+    if (error <= worst) return;
+    worst = error;
+    worstAt = fmt::format("{:a}: table {}, formula {}", c, tableCode(c), exactCode(c));
   };
   size_t checked = 0;
   for (float edge : edges) {
@@ -119,7 +121,8 @@ TEST(SrgbEncoding, TableGivesTheFormulasCodeForEveryFloat) {
     check(edge);
   }
   for (int i = 0; i <= 1 << 20; ++i, ++checked) check(float(i) / float(1 << 20));
-  for (float c : {0.0f, -0.0f, -1.0f, 1.0f, 1.5f, 1e30f, 1e-45f, 1e-38f, std::numeric_limits<float>::infinity()}) check(c);
+  for (float c : {0.0f, -0.0f, -1.0f, 1.0f, 1.5f, 1e30f, 1e-45f, 1e-38f, std::numeric_limits<float>::infinity()})
+    check(c);
   EXPECT_EQ(worst, 0) << "worst at " << worstAt;
   EXPECT_GT(checked, size_t(1) << 20);
   EXPECT_EQ(tableCode(1.0f), 255);
@@ -189,7 +192,8 @@ TEST_F(DisplayTest, ResolveEncodesSrgbExactly) {
       for (int c = 0; c < 3; ++c) {
         const int want = exactCode(float(f.capture.hdr[i][c]) * exposure), got = f.image.rgba[i * 4 + c];
         codesSeen[size_t(got)] = true;
-        if (got != want && bad++ == 0) first = fmt::format("pixel {} channel {}: {} on the GPU, {} exactly", i, c, got, want);
+        if (got != want && bad++ == 0)
+          first = fmt::format("pixel {} channel {}: {} on the GPU, {} exactly", i, c, got, want);
       }
     EXPECT_EQ(bad, 0u) << first;
   }

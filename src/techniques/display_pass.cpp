@@ -101,10 +101,12 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
                          VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
   display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
-  displayWords_ = gpu::Buffer(device_, size_t(rowWords()) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal, "display words");
+  displayWords_ =
+      gpu::Buffer(device_, size_t(rowWords()) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal, "display words");
   // One subgroup a reduce workgroup on CPU devices (exposure_reduce.comp says why).
-  const uint32_t reduceWidth =
-      device_.info().type == "CPU" ? std::min<uint32_t>(device_.subgroupSize(), UL_EXPOSURE_TILE_X) : UL_EXPOSURE_TILE_X;
+  const uint32_t reduceWidth = device_.info().type == "CPU"
+                                   ? std::min<uint32_t>(device_.subgroupSize(), UL_EXPOSURE_TILE_X)
+                                   : UL_EXPOSURE_TILE_X;
   reduceGroupsX_ = (w + reduceWidth - 1) / reduceWidth;
   reduceGroupsY_ = (h + UL_EXPOSURE_TILE_Y - 1) / UL_EXPOSURE_TILE_Y;
   partials_ = gpu::Buffer(device_, size_t(reduceGroupsX_) * reduceGroupsY_ * 8, kStorage,

@@ -47,7 +47,9 @@ class DisplayPass {
  private:
   gs::ResolveConstants constants(uint32_t heatmapScale) const;
   // Display words a row of the resolve's buffer holds: the width padded to UL_RESOLVE_PIXELS_X.
-  uint32_t rowWords() const { return (options_.width + UL_RESOLVE_PIXELS_X - 1) / UL_RESOLVE_PIXELS_X * UL_RESOLVE_PIXELS_X; }
+  uint32_t rowWords() const {
+    return (options_.width + UL_RESOLVE_PIXELS_X - 1) / UL_RESOLVE_PIXELS_X * UL_RESOLVE_PIXELS_X;
+  }
 
   gpu::Device& device_;
   RendererOptions options_;
