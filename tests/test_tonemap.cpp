@@ -11,6 +11,7 @@
 #include "gpu_test_util.h"
 #include "techniques/display_pass.h"
 #include "techniques/renderer.h"
+#include "techniques/testing.h"
 
 namespace unilight::test {
 namespace {
@@ -198,6 +199,29 @@ TEST_F(DisplayTest, ResolveEncodesSrgbExactly) {
     EXPECT_EQ(bad, 0u) << first;
   }
   EXPECT_GT(std::count(codesSeen.begin(), codesSeen.end(), true), 200) << "the frames do not cover the code range";
+}
+
+// GPUs' resolve stores the display image itself; CPU devices' writes words that a copy moves there
+// (display_pass.cpp): both give the same image, tone curves, auto exposure and heat map included.
+TEST_F(DisplayTest, ResolveToTheImageGivesTheWordsImage) {
+  static const Scene scene = makeCourtyardScene({.textureSize = 64});
+  const LightSet lights =
+      LightSet::procedural({.count = 24, .seed = 3, .intensity = 2.0f, .radius = 6.0f}, scene.bounds.min, scene.bounds.max);
+  const RendererOptions cases[] = {
+      {.technique = Technique::Unified, .width = 97, .height = 61, .toneMap = ToneMap::None},
+      {.technique = Technique::Unified, .width = 97, .height = 61, .toneMap = ToneMap::PbrNeutral, .autoExposure = true},
+      {.technique = Technique::Tiled, .width = 97, .height = 61, .view = ViewMode::LightCount},
+  };
+  for (const RendererOptions& ro : cases) {
+    Image images[2];
+    for (int toImage : {0, 1}) {
+      auto renderer = techniques::createRendererForTesting(engine(), scene, ro, {.resolveToImage = toImage});
+      renderer->renderFrame(*scene.camera, lights, 0.0);
+      images[toImage] = renderer->readback();
+    }
+    EXPECT_EQ(pixelsOver(images[0], images[1], 0), 0u) << "tone map " << int(ro.toneMap) << ", view " << int(ro.view);
+    EXPECT_GT(pixelsOver(images[0], Image{97, 61, std::vector<uint8_t>(97 * 61 * 4, 0)}, 8), 97u * 61u / 4);
+  }
 }
 
 // The GPU's log-average luminance is the CPU's over the same HDR pixels, and the resolve applied

@@ -22,6 +22,10 @@ layout(push_constant) uniform Push { ResolveConstants pc; };
 layout(constant_id = UL_SPEC_TONEMAP) const uint kToneMap = UL_TONEMAP_NONE;
 layout(constant_id = UL_SPEC_AUTO_EXPOSURE) const uint kAutoExposure = 0u;
 layout(constant_id = UL_SPEC_HEATMAP) const uint kHeatmap = 0u;
+// GPUs store the display image directly: the words and their copy cost the H100 0.10 of the
+// pass's 0.13 ms at 1920x1080 (docs/benchmarks.md, 2026-12-15); CPU devices keep the words.
+layout(constant_id = UL_SPEC_RESOLVE_TO_IMAGE) const uint kToImage = 0u;
+layout(set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_IMAGE, rgba8) uniform writeonly image2D displayImage;
 
 uint srgb8(float c) {
   uint bucket = srgbTableBucket(c);
@@ -44,6 +48,13 @@ void main() {
   if (group.x >= groupsPerRow || group.y >= pc.sizeModeScale.y) return;
   float exposure = pc.exposure.x;
   if (kAutoExposure == 1u) exposure *= autoExposure.exposure;
+  if (kToImage == 1u) {  // the word as the UNORM8 store gives it back exactly (k / 255 -> k)
+    for (int i = 0; i < UL_RESOLVE_PIXELS_X; ++i) {
+      ivec2 p = ivec2(int(group.x) * UL_RESOLVE_PIXELS_X + i, int(group.y));
+      if (p.x < int(pc.sizeModeScale.x)) imageStore(displayImage, p, unpackUnorm4x8(displayWord(p, exposure)));
+    }
+    return;
+  }
   uvec4 words;
   for (int i = 0; i < UL_RESOLVE_PIXELS_X; ++i) {
     // Padding past the width repeats the last pixel (the copy to the display image skips it).

@@ -92,17 +92,19 @@ const std::vector<uint32_t>& srgbEncodeTable() {
 }
 
 DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, const gpu::Image& hdr,
-                         const gpu::Buffer& lightCount)
-    : device_(device), options_(options) {
+                         const gpu::Buffer& lightCount, int32_t toImage)
+    : device_(device), options_(options), toImage_(toImage >= 0 ? toImage != 0 : device.info().type != "CPU") {
   if (!(options.exposureKey > 0.0f) || !std::isfinite(options.exposureKey))
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("auto-exposure key {} must be > 0 and finite", options.exposureKey));
   const uint32_t w = options.width, h = options.height;
   gpu::ImageDesc display{w, h, 1, VK_FORMAT_R8G8B8A8_UNORM,
-                         VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
+                         VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                             VK_IMAGE_USAGE_STORAGE_BIT};
   display_ = gpu::createImageInLayout(device_, display, VK_IMAGE_LAYOUT_GENERAL, "display image");
-  displayWords_ =
-      gpu::Buffer(device_, size_t(rowWords()) * h * 4, kStorage, gpu::MemoryUse::DeviceLocal, "display words");
+  // CPU devices: the words the copy moves into the display image (GPUs store it directly).
+  displayWords_ = gpu::Buffer(device_, toImage_ ? 16 : size_t(rowWords()) * h * 4, kStorage,
+                              gpu::MemoryUse::DeviceLocal, "display words");
   // One subgroup a reduce workgroup on CPU devices (exposure_reduce.comp says why).
   const uint32_t reduceWidth = device_.info().type == "CPU"
                                    ? std::min<uint32_t>(device_.subgroupSize(), UL_EXPOSURE_TILE_X)
@@ -134,6 +136,7 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
       {UL_RESOLVE_BINDING_PARTIALS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_SRGB_TABLE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_DISPLAY_IMAGE, kImage, 1, VK_SHADER_STAGE_COMPUTE_BIT},
   };
   set_ = gpu::DescriptorSet(device_, bindings);
   set_.writeImage(UL_RESOLVE_BINDING_HDR, kImage, hdr.view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
@@ -143,11 +146,13 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   set_.writeBuffer(UL_RESOLVE_BINDING_PARTIALS, kBuf, partials_.handle());
   set_.writeBuffer(UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, displayWords_.handle());
   set_.writeBuffer(UL_RESOLVE_BINDING_SRGB_TABLE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, srgbTable_.handle());
+  set_.writeImage(UL_RESOLVE_BINDING_DISPLAY_IMAGE, kImage, display_.view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
   VkDescriptorSetLayout layouts[] = {set_.layout()};
   resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants),
                                    {{UL_SPEC_TONEMAP, toneMapMode(options.toneMap)},
                                     {UL_SPEC_AUTO_EXPOSURE, options.autoExposure ? 1u : 0u},
-                                    {UL_SPEC_HEATMAP, options.view == ViewMode::LightCount ? 1u : 0u}});
+                                    {UL_SPEC_HEATMAP, options.view == ViewMode::LightCount ? 1u : 0u},
+                                    {UL_SPEC_RESOLVE_TO_IMAGE, toImage_ ? 1u : 0u}});
   if (options_.autoExposure) {
     reducePipeline_ = gpu::Pipeline(device_, shaders::exposure_reduce_comp, layouts, sizeof(gs::ResolveConstants),
                                     {{UL_SPEC_EXPOSURE_GROUP, reduceWidth}});
@@ -176,8 +181,16 @@ void DisplayPass::recordResolve(VkCommandBuffer cmd, uint32_t heatmapScale) {
   gpu::dispatchCompute(cmd, resolvePipeline_, {{0, set_.set()}},
                        (rowWords() / UL_RESOLVE_PIXELS_X + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP,
                        (options_.height + UL_RESOLVE_WORKGROUP - 1) / UL_RESOLVE_WORKGROUP, 1, &pc, sizeof(pc));
+  if (toImage_) {  // the same contract: a barrier from the compute write to later work
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    return;
+  }
+  // The copy reads the words and writes the image, which the resolve's set also names as a
+  // storage image (its store compiled out here, but synchronization validation counts the binding).
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
   VkBufferImageCopy region{};
   region.bufferRowLength = rowWords();
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

@@ -30,8 +30,9 @@ class DisplayPass {
  public:
   // Checks the display options (InvalidArgument naming the bad one). hdr and lightCount are the
   // renderer's: the frame's lighting result (GENERAL layout) and the per-pixel light counts.
+  // toImage: tests (testing.h's resolveToImage); -1 the device's pick.
   DisplayPass(gpu::Device& device, const RendererOptions& options, const gpu::Image& hdr,
-              const gpu::Buffer& lightCount);
+              const gpu::Buffer& lightCount, int32_t toImage = -1);
 
   // The auto-exposure pass ("exposure"), recorded only when options.autoExposure is on.
   bool autoExposure() const { return options_.autoExposure; }
@@ -53,6 +54,7 @@ class DisplayPass {
 
   gpu::Device& device_;
   RendererOptions options_;
+  bool toImage_;  // GPUs: the resolve stores the display image itself (resolve.comp)
   uint32_t reduceGroupsX_ = 0, reduceGroupsY_ = 0;
   gpu::Image display_;
   gpu::Buffer displayWords_, partials_, exposureState_, srgbTable_;

@@ -116,7 +116,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   technique_ = info->create();
   recorder_ = std::make_unique<gpu::FrameRecorder>(device, device.info().gpuTimestamps);
   uploadScene();
-  createTargets();
+  createTargets(testing.resolveToImage);
   ensureLightCapacity(std::max<uint64_t>(options.maxLights, 1024));
 
   ctx_.device = &device_;
@@ -150,7 +150,7 @@ TechniqueRenderer::~TechniqueRenderer() {
   }
 }
 
-void TechniqueRenderer::createTargets() {
+void TechniqueRenderer::createTargets(int32_t resolveToImage) {
   const uint32_t w = options_.width, h = options_.height;
   // Targets live in GENERAL: each is a colour/depth attachment, a storage image and a texture
   // over one frame; pass boundaries carry the barriers.
@@ -202,7 +202,7 @@ void TechniqueRenderer::createTargets() {
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   }
 
-  display_ = std::make_unique<DisplayPass>(device_, options_, hdr_, lightCount_);
+  display_ = std::make_unique<DisplayPass>(device_, options_, hdr_, lightCount_, resolveToImage);
 }
 
 void TechniqueRenderer::ensureLightCapacity(size_t count) {

@@ -51,7 +51,7 @@ class TechniqueRenderer : public Renderer {
 
  private:
   void uploadScene();
-  void createTargets();
+  void createTargets(int32_t resolveToImage);  // resolveToImage: testing.h's knob
   void ensureLightCapacity(size_t count);
   void updateFrameUniforms(const Camera& camera);
   void packLights(const LightSet& lights, double timeSeconds);

@@ -21,6 +21,9 @@ struct RendererTestingOptions {
   // GPU culling: the entries a list keeps in the fine pass's scratch (lists longer than this are
   // culled twice), so a test can make long lists on a small view; 0 = what the budget allows.
   uint32_t cullScratchEntries = 0;
+  // The resolve: 1 stores the display image (GPUs' way), 0 writes words and copies them (CPU
+  // devices'), so a test can hold the two to the same image on one device; -1 = the device's pick.
+  int32_t resolveToImage = -1;
 };
 
 // Engine::createRenderer with the knobs above.
