@@ -17,12 +17,16 @@ layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer Material
 // The parts of a light that lights of `kinds` need beyond position, range, colour and attenuation
 // (48 bytes): a pipeline of point lights with one falloff reads no more, which halves what the
 // culled loops load and stage per light (the H100 lighting passes ran 2x slower reading all 96).
-bool kindsNeedDirection(uint kinds) { return (kinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) != 0u; }
-bool kindsNeedCone(uint kinds) { return (kinds & UL_LIGHT_KINDS_SPOT) != 0u; }
-bool kindsNeedKind(uint kinds) {
-  const uint falloffs = UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW;
-  return kindsNeedDirection(kinds) || (kinds & falloffs) == falloffs;
-}
+// 1 or 0, in integer arithmetic so that specialization-constant expressions can use them too
+// (tile_light_loop.glsl sizes its staging by them; such an expression cannot branch): SPOT is
+// bit 0, DIRECTIONAL bit 1, the two falloffs bits 2 and 3 (kinds_pipeline.h asserts it).
+#define UL_KINDS_NEED_DIRECTION(kinds) ((((kinds) & 3u) + 3u) / 4u)  // spot or directional
+#define UL_KINDS_NEED_CONE(kinds) ((kinds) & 1u)                       // spot
+#define UL_KINDS_NEED_KIND(kinds) /* spot, directional, or both falloffs */ \
+  ((UL_KINDS_NEED_DIRECTION(kinds) + (((kinds) >> 2u) & ((kinds) >> 3u) & 1u) + 1u) / 2u)
+bool kindsNeedDirection(uint kinds) { return UL_KINDS_NEED_DIRECTION(kinds) != 0u; }
+bool kindsNeedCone(uint kinds) { return UL_KINDS_NEED_CONE(kinds) != 0u; }
+bool kindsNeedKind(uint kinds) { return UL_KINDS_NEED_KIND(kinds) != 0u; }
 
 // Light i as lights of `kinds` are evaluated: the parts they never read are zero, not loaded.
 GpuPointLight loadLightOfKinds(uint i, uint kinds) {

@@ -31,15 +31,10 @@ layout(constant_id = UL_SPEC_SHADE_LANES) const uint kShadeLanes = 0u;
 // The staged lights, a part an array: a pipeline stores and reads only the parts its light kinds
 // need (lighting.glsl's kindsNeed*), 48 bytes a light for point lights of one falloff.
 // The parts a pipeline never reads get one slot: the NVIDIA driver keeps a declared shared array
-// whether or not it is used (24 KiB a workgroup for all six, 12 KiB for the three). Integer
-// arithmetic, the same tests as lighting.glsl's kindsNeed* (a specialization-constant expression
-// cannot branch): SPOT is bit 0, DIRECTIONAL bit 1, the two falloffs bits 2 and 3.
-const uint kNeedDirection = ((kListLightKinds & 3u) + 3u) / 4u;
-const uint kNeedCone = kListLightKinds & 1u;
-const uint kNeedKind = (kNeedDirection + ((kListLightKinds >> 2u) & (kListLightKinds >> 3u) & 1u) + 1u) / 2u;
-const uint kDirectionSlots = 1u + kNeedDirection * (UL_SHADE_BATCH - 1u);
-const uint kConeSlots = 1u + kNeedCone * (UL_SHADE_BATCH - 1u);
-const uint kKindSlots = 1u + kNeedKind * (UL_SHADE_BATCH - 1u);
+// whether or not it is used (24 KiB a workgroup for all six, 12 KiB for the three).
+const uint kDirectionSlots = 1u + UL_KINDS_NEED_DIRECTION(kListLightKinds) * (UL_SHADE_BATCH - 1u);
+const uint kConeSlots = 1u + UL_KINDS_NEED_CONE(kListLightKinds) * (UL_SHADE_BATCH - 1u);
+const uint kKindSlots = 1u + UL_KINDS_NEED_KIND(kListLightKinds) * (UL_SHADE_BATCH - 1u);
 shared vec4 sLightSphere[UL_SHADE_BATCH], sLightColor[UL_SHADE_BATCH], sLightAttenuation[UL_SHADE_BATCH];
 shared vec4 sLightDirection[kDirectionSlots], sLightCone[kConeSlots];
 shared uvec4 sLightKind[kKindSlots];
