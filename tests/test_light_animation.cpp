@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -214,6 +216,26 @@ uint64_t expectExactCountMatchesHost(techniques::TechniqueRenderer& renderer, co
   return host;
 }
 
+// A deferred frame of `lights` at t = 0.5 (72x40) and its exact count, held to the host's count
+// (expectExactCountMatchesHost).
+struct CountedFrame {
+  RendererOptions options{.technique = Technique::Deferred, .width = 72, .height = 40};
+  std::unique_ptr<Renderer> renderer;
+  techniques::TechniqueRenderer* internal = nullptr;
+  LightCountStats exact;
+  uint64_t host = 0;
+};
+CountedFrame countedDeferredFrame(Engine& engine, const Scene& scene, const LightSet& lights) {
+  CountedFrame f;
+  f.renderer = engine.createRenderer(scene, f.options);
+  f.renderer->renderFrame(*scene.camera, lights, 0.5);
+  f.exact = f.renderer->countLightsInRange();
+  f.internal = dynamic_cast<techniques::TechniqueRenderer*>(f.renderer.get());
+  if (!f.internal) throw std::runtime_error("createRenderer did not return a TechniqueRenderer");
+  f.host = expectExactCountMatchesHost(*f.internal, f.options, f.exact);
+  return f;
+}
+
 // Spots counted by their cone (not their culling sphere) and every directional light at every
 // surface point: 40 spots pointing down, 2 directional lights, 200 point lights.
 TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
@@ -240,13 +262,11 @@ TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
     v.insert(v.begin() + 50 * k, sun);
   }
   const LightSet lights(v);
-  const RendererOptions options{.technique = tech("deferred"), .width = 72, .height = 40};
-  auto renderer = engine().createRenderer(scene, options);
-  renderer->renderFrame(*scene.camera, lights, 0.5);
-  const LightCountStats exact = renderer->countLightsInRange();
-  auto* internal = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
-  ASSERT_NE(internal, nullptr);
-  const uint64_t host = expectExactCountMatchesHost(*internal, options, exact);
+  const CountedFrame f = countedDeferredFrame(engine(), scene, lights);
+  const RendererOptions& options = f.options;
+  const LightCountStats& exact = f.exact;
+  const uint64_t host = f.host;
+  techniques::TechniqueRenderer* internal = f.internal;
   // Against what the spots' spheres and no directionals would count, the two differences apart.
   const auto capture = internal->captureCulling();
   uint64_t surfaces = 0;
@@ -271,13 +291,10 @@ TEST_F(GpuTest, ExactLightCountHoldsSpotsByTheirConeAndDirectionalsEverywhere) {
 TEST_F(GpuTest, ExactLightCountMatchesAHostCountAndBoundsTheLists) {
   const Scene scene = smallCourtyard();
   const LightSet lights = movingLights(scene, 1500);
-  const RendererOptions options{.technique = tech("deferred"), .width = 72, .height = 40};
-  auto renderer = engine().createRenderer(scene, options);
-  renderer->renderFrame(*scene.camera, lights, 0.5);
-  const LightCountStats exact = renderer->countLightsInRange();
-  auto* internal = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
-  ASSERT_NE(internal, nullptr);
-  const uint64_t host = expectExactCountMatchesHost(*internal, options, exact);
+  const CountedFrame f = countedDeferredFrame(engine(), scene, lights);
+  const RendererOptions& options = f.options;
+  const LightCountStats& exact = f.exact;
+  const uint64_t host = f.host;
   EXPECT_GT(host, 1000u) << "the frame has lights in range to count";
   const double pixels = double(options.width) * options.height;
   EXPECT_DOUBLE_EQ(exact.mean, double(exact.total) / pixels);
