@@ -174,12 +174,18 @@ void expectClustersMatchReference(uint32_t width, uint32_t height, uint32_t scra
   ASSERT_FALSE(frame.result.recordAgain) << "grown lists must hold the frame within a few rounds";
   EXPECT_GT(culler.output().entryCapacity, firstCapacity) << "the fine lists grew too";
   EXPECT_EQ(frame.result.longestList, *std::max_element(frame.counts.begin(), frame.counts.end()));
+  const uint32_t scratch = frame.result.scratchEntries;
+  EXPECT_EQ(int64_t(frame.result.listsCulledTwice),
+            std::count_if(frame.counts.begin(), frame.counts.end(), [&](uint32_t n) { return n > scratch; }))
+      << "lists longer than the scratch of " << scratch;
 
   size_t nonEmpty = 0;
   EXPECT_EQ(expectListsWithinReference(frame, reference, true, &nonEmpty), frame.result.entries);
   EXPECT_GT(nonEmpty, reference.size() / 4) << "most clusters see lights";
   if (scratchEntries > 0) {
     EXPECT_GT(frame.result.longestList, 4 * scratchEntries) << "lists must outgrow the scratch by several steps";
+    EXPECT_EQ(scratch, scratchEntries);
+    EXPECT_GT(frame.result.listsCulledTwice, 0u);
   }
   const std::vector<std::string> messages = f.caller.takeMessages();
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();

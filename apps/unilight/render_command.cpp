@@ -132,11 +132,13 @@ int runRender(const RenderOptions& o) {
     std::map<std::string, std::vector<double>> passMs, detailMs;
     TimingClock clock = TimingClock::WallClock;
     uint64_t firstUploadBytes = 0, lastUploadBytes = 0;
+    FrameStats last;
     std::vector<double> hostMs;
     for (uint64_t f = 0; f < frames; ++f) {
       FrameStats s = renderer->renderFrame(loaded.camera, loaded.lights, double(f) / 60.0);
       clock = s.clock;
       (f == 0 ? firstUploadBytes : lastUploadBytes) = s.lightUploadBytes;
+      last = s;
       if (f == 0 && frames > 1) continue;  // frame 1 warms up caches and pipelines
       frameMs.push_back(s.frameMs);
       hostMs.push_back(s.cpuMs);
@@ -159,6 +161,11 @@ int runRender(const RenderOptions& o) {
                                "GPU); host work before submit {:.3f} ms median\n",
                                "", firstUploadBytes, frames > 1 ? lastUploadBytes : firstUploadBytes, frames,
                                summarize(hostMs).median);
+    if (o.scene.verbose && last.listScratch > 0)  // GPU culling
+      std::cout << fmt::format("{:<16} light lists (frame {}): {} entries, longest {}; {} lists longer than the "
+                               "scratch of {} entries were culled twice\n",
+                               "", frames, last.listEntries, last.longestList, last.listsCulledTwice,
+                               last.listScratch);
     if (ro.view == ViewMode::LightCount) {
       LightCountStats lc = renderer->lightCountStats();
       std::cout << fmt::format("{:<16} lights evaluated per pixel: mean {:.2f}, max {}\n", "", lc.mean, lc.max);

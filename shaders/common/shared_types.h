@@ -326,6 +326,8 @@ struct ListState {
   uint maxListLength;   // longest tile/cluster list wanted this frame
   uint entries;         // tile/cluster list entries wanted: the frame's counter the lists take their places from (the sum of their lengths, mod 2^32)
   uint overflow;        // UL_LIST_OVERFLOW_* bits; 0 when every list was written whole
+  uint longLists;       // tile/cluster lists longer than the culler's scratch (culled a second time)
+  uint pad0, pad1, pad2;
 };
 #define UL_LIST_OVERFLOW_CUT 1u     // a list was cut short (coarse: longer than its capacity; fine: more entries than the buffer holds)
 #define UL_LIST_OVERFLOW_WRAPPED 2u // the fine lists want 2^32 entries or more (entries wrapped)

@@ -110,6 +110,7 @@ void main() {
       if (wrapped) atomicOr(listState.overflow, UL_LIST_OVERFLOW_WRAPPED);
       if (wrapped || firstEntry + wanted > capacity) atomicOr(listState.overflow, UL_LIST_OVERFLOW_CUT);
       atomicMax(listState.maxListLength, wanted);
+      if (wanted > frame.cullSegments.z) atomicAdd(listState.longLists, 1u);
       firstEntry = min(firstEntry, capacity);
     }
     uint room = min(wanted, capacity - firstEntry);  // what the buffer holds of it

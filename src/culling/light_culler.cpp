@@ -305,6 +305,8 @@ CullResult LightCuller::Impl::finishFrame() {
   const uint64_t wanted = (s.overflow & UL_LIST_OVERFLOW_WRAPPED) ? (1ull << 32) : s.entries;
   r.entries = std::min<uint64_t>(wanted, entryCapacity_);
   r.longestList = s.maxListLength;
+  r.listsCulledTwice = s.longLists;
+  r.scratchEntries = scratchEntriesPerList_;
   if (!s.overflow) return r;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped. (A frame
   // whose coarse lists were cut short wants more fine entries once they grow: a second round.)
@@ -343,7 +345,7 @@ techniques::CullingSnapshot LightCuller::Impl::snapshot(gpu::Device& d) const {
     out.tileDepth.resize(uint64_t(tilesX_) * tilesY_);
     std::memcpy(out.tileDepth.data(), depth.data(), out.tileDepth.size() * sizeof(gs::TileDepth));
   }
-  std::vector<uint32_t> state = readWords(d, state_, 4);
+  std::vector<uint32_t> state = readWords(d, state_, sizeof(gs::ListState) / 4);
   std::memcpy(&out.state, state.data(), sizeof(out.state));
   return out;
 }

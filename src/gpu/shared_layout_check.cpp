@@ -42,7 +42,7 @@ static_assert(offsetof(FrameUniforms, counts) == 256 + 5 * 16);
 static_assert(offsetof(FrameUniforms, flags) == 256 + 6 * 16);
 static_assert(sizeof(DrawConstants) == 20);
 static_assert(sizeof(Vertex) == UL_VERTEX_FLOATS * 4);
-static_assert(sizeof(ListState) == 16);
+static_assert(sizeof(ListState) == 32);
 static_assert(sizeof(ResolveConstants) == 48);  // push constants: within the 128 bytes every device has
 static_assert(offsetof(ResolveConstants, exposureGrid) == 32);
 static_assert(sizeof(ExposureState) == 16);

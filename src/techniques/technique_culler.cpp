@@ -57,6 +57,9 @@ void TechniqueCuller::record(VkCommandBuffer cmd, RenderContext& ctx) {
 bool TechniqueCuller::finishFrame(RenderContext& ctx, FrameStats& stats) {
   const CullResult r = culler_->impl().finishFrame();
   stats.listEntries = r.entries;
+  stats.longestList = r.longestList;
+  stats.listsCulledTwice = r.listsCulledTwice;
+  stats.listScratch = r.scratchEntries;
   if (!r.recordAgain) return false;
   if (outputs_) culler_->impl().bindOutputs(*outputs_);  // the grown lists
   prepare(ctx);
