@@ -463,5 +463,31 @@ TEST_F(LoadedSceneTechniques, TwoCylinderEngineHundredLights) {
   expectEveryTechnique(scene, *scene.camera, lights, 96, 64, 2);
 }
 
+// The scenes unilight makes (the built-in courtyard, the bench's generated floor-four-boxes) wind
+// every triangle counter-clockwise seen from its normals' side, as glTF and the back-face culling
+// of every technique expect: floor-four-boxes was written clockwise until 2026-12-15, so the
+// floor, facing the camera's back, was culled and only the boxes' far insides drew.
+size_t trianglesFacingAway(const Scene& scene) {
+  size_t away = 0;
+  for (size_t t = 0; t + 2 < scene.indices.size(); t += 3) {
+    const Vertex& a = scene.vertices[scene.indices[t]];
+    const Vertex& b = scene.vertices[scene.indices[t + 1]];
+    const Vertex& c = scene.vertices[scene.indices[t + 2]];
+    const glm::vec3 geometric = glm::cross(b.position - a.position, c.position - a.position);
+    if (glm::dot(geometric, a.normal + b.normal + c.normal) <= 0.0f) ++away;
+  }
+  return away;
+}
+
+TEST(GeneratedScenes, TrianglesFaceAlongTheirNormals) {
+  const Scene courtyard = makeCourtyardScene();
+  EXPECT_EQ(trianglesFacingAway(courtyard), 0u) << "of " << courtyard.indices.size() / 3 << " courtyard triangles";
+  const std::string path = assetPath("../../bench/scenes/floor-four-boxes/floor-four-boxes.gltf");
+  REQUIRE_ASSET(path);
+  const Scene floor = loadGltfScene(path);
+  ASSERT_EQ(floor.indices.size(), 3u * 7680u);
+  EXPECT_EQ(trianglesFacingAway(floor), 0u) << "of 7680 floor-four-boxes triangles";
+}
+
 }  // namespace
 }  // namespace unilight::test

@@ -23,7 +23,7 @@ def grid(origin, du, dv, normal, cells):
         for i in range(cells):
             a = j * (cells + 1) + i
             b, c, d = a + 1, a + cells + 1, a + cells + 2
-            idx += [a, c, b, b, c, d]  # counter-clockwise seen from the normal's side
+            idx += [a, b, c, b, d, c]  # counter-clockwise seen from the normal's side: (b - a) x (c - a) = du x dv
     return verts, idx
 
 
