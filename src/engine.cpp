@@ -45,12 +45,14 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   //   3c26299; docs/benchmarks.md "lavapipe, 2026-12-15 (branch cpu3)"):
   //   - unified for 1 to kCpuUnifiedUpTo lights on a scene of at most kCpuUnifiedMaxDraws draws:
   //     brute force has no depth pre-pass, culling or tile depth to pay for (floor-four-boxes, 2
-  //     draws: 32 against tiled's 53 at 1 light, 42 against 56 at 8, 82 against 59 at 32), but it
-  //     shades every layer of overdraw (the courtyard, 143 draws: 191 against 150 at 1 light);
+  //     draws, with its floor drawn since 58c03f6, wall clock at 186c2a4: 47.5 against tiled's 69.2
+  //     at 1 light, 70.3 against 83.6 at 8, 187 against 86 at 32), but it shades every layer of
+  //     overdraw (the courtyard, 143 draws: 191 against 150 CPU ms at 1 light);
   //   - tiled below kCpuTiledBelow lights (courtyard, radius 1.16 m: 172 against deferred's 188 at
   //     512; 259 against 220 at 2,048; floor-four-boxes: tiled ahead at every count to 10,000);
   //   - deferred from there (courtyard: 259 against 407 at 4,096, 404 against 734 at 10,000;
-  //     floor-four-boxes: 148 against 105 at 4,096, the count where the two scenes' losses balance).
+  //     floor-four-boxes: 185 against tiled's 142 at 4,096, the count where the two scenes' losses
+  //     balance).
   //   visibility-compute is no contender there (2.4 s of shading at 8 lights).
   // A count of 0 (unknown) never picks unified, which refuses counts past its evaluation limit, nor
   // does the light-count view, which is for culled techniques.
