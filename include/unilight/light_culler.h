@@ -71,8 +71,7 @@ struct CullResult {
   bool recordAgain = false;
   uint64_t entries = 0;        // list entries written (all lists)
   uint32_t longestList = 0;    // the longest list wanted
-  // Lists longer than the fine pass's scratch (scratchEntries, in shared memory) are culled a
-  // second time (docs/library.md).
+  // Lists longer than the culler's scratch (scratchEntries a list) are culled a second time.
   uint32_t listsCulledTwice = 0;
   uint32_t scratchEntries = 0;
 };

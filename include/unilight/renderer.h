@@ -34,8 +34,8 @@ struct FrameStats {
   uint32_t listGrowths = 0;      // times the light-list pool grew (and the frame re-ran)
   uint64_t listEntries = 0;      // light-list entries written by culling this frame
   uint32_t longestList = 0;      // GPU culling: the longest tile/cluster list this frame
-  uint32_t listsCulledTwice = 0; // GPU culling: lists longer than the fine pass's scratch, culled twice
-  uint32_t listScratch = 0;      // GPU culling: that scratch's entries (docs/library.md)
+  uint32_t listsCulledTwice = 0; // GPU culling: lists longer than the scratch (listScratch a list)
+  uint32_t listScratch = 0;
   // Light data sent host-to-device this frame: the changed lights' motion and colours (80 bytes a
   // light) and the animation's 16 bytes of push constants (the time); 16 for lights only moving.
   uint64_t lightUploadBytes = 0;
