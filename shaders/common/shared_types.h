@@ -46,6 +46,7 @@ using uint = uint32_t;
 #define UL_BINDING_VISIBILITY_BUFFER 16 // buffer uvec2[] per pixel (compute raster): x triangle + 1, y depth bits
 #define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
 #define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
+#define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries, before its place is known
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and
@@ -163,7 +164,6 @@ using uint = uint32_t;
 #define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
 #define UL_SPEC_EXPOSURE_GROUP 12   // auto-exposure reduce: invocations of a workgroup (default UL_EXPOSURE_TILE_X; CPU devices: one subgroup)
 #define UL_SPEC_RESOLVE_TO_IMAGE 13 // resolve: 1 stores into the display image (GPUs), 0 writes the words the copy moves there (CPU devices)
-#define UL_SPEC_CULL_SCRATCH 14     // fine culling: K, the entries of a list its workgroup keeps in shared memory (longer lists are culled twice)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -259,7 +259,7 @@ struct FrameUniforms {
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: entries the packed tile/cluster lists hold (all lists together), z: coarse tiles x, w: coarse tiles y
-  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, zw: 0
+  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: entries a list keeps in the scratch (longer lists are culled again for the rest)
   // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
   uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };

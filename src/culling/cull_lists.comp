@@ -3,8 +3,8 @@
 // its 2.5D depth mask) or per cluster (clustered: 32 px x exponential depth slice). It tests only
 // its coarse tile's list against the tile's view-space box, and writes its list packed, in one
 // dispatch:
-//  1. cull: the passing lights, in light order; the first K go to the workgroup's scratch in
-//     shared memory, and the workgroup counts them all;
+//  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
+//     scratch (K a list), and the workgroup counts them all;
 //  2. place: one invocation takes the list's first entry from the frame's counter
 //     (atomicAdd on listState.entries) and reports an overflow (the lists want more entries than
 //     the buffer holds, or the counter wrapped): the list is cut at the buffer's end and lists
@@ -14,8 +14,8 @@
 //     same lights), writing its lights from K on straight into place.
 // The lists are packed end to end (memory is the frame's entries, not lists x the longest list),
 // each list contiguous and in light order; which list comes first in the buffer varies.
-// K (UL_SPEC_CULL_SCRATCH) is what the device's shared memory holds (culler_internal.h: a power of
-// two, at most 8192), so the longest lists decide how many cull twice.
+// K is what the culler's scratch budget allows (culler_internal.h: 1/128 of the device-local heap
+// within 64..512 MiB, at most 8192 a list), so the longest lists decide how many cull twice.
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
@@ -24,8 +24,8 @@
 // between its subgroups each, and one subgroup has none to switch to.
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
-layout(constant_id = UL_SPEC_CULL_SCRATCH) const uint kScratch = 1024u;
-shared uint sScratch[kScratch];  // step 1's first K lights of the list, step 3's source
+// Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
+layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
 shared uint sFirstEntry, sRoom, sWanted;  // step 2's results, for the whole workgroup
 
@@ -38,9 +38,9 @@ struct ListRegion {
 };
 
 // Steps 1 and 4: the coarse tile's segments in order, so the list stays sorted by light index.
-// The lights that pass get slots 0, 1, ... in light order; toScratch: slots below kScratch go to the
-// scratch; else slots from kScratch up to `room` go to lightLists at firstEntry.
-void cullList(ListRegion region, bool toScratch, uint firstEntry, uint room) {
+// The lights that pass get slots 0, 1, ... in light order; toScratch: slots below `kept` go to the
+// scratch at scratchBase; else slots from `kept` up to `room` go to lightLists at firstEntry.
+void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, uint firstEntry, uint room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   bool empty = region.z0 > region.z1;
@@ -60,9 +60,9 @@ void cullList(ListRegion region, bool toScratch, uint firstEntry, uint room) {
       }
       uint slot = orderedAppend(passes ? 1u : 0u);
       if (toScratch) {
-        if (passes && slot < kScratch) sScratch[slot] = i;
+        if (passes && slot < kept) listScratch[scratchBase + slot] = i;
       } else {
-        if (passes && slot >= kScratch && slot < room) lightLists[firstEntry + slot] = i;
+        if (passes && slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
       }
     }
   }
@@ -90,11 +90,13 @@ void main() {
   uvec2 coarseXY = id.xy * tileSize / uint(UL_COARSE_TILE_SIZE);
   region.coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
   region.box = tileBox(p0, p1, region.z0, region.z1);
+  uint kept = frame.cullSegments.z;
+  uint scratchBase = list * kept;
 
   // 1. Cull into the scratch, counting the list.
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
-  cullList(region, true, 0u, 0u);
+  cullList(region, true, kept, scratchBase, 0u, 0u);
   barrier();
 
   // 2. The list's place. An empty list takes no entries (and no atomic): entry 0, length 0.
@@ -108,7 +110,7 @@ void main() {
       if (wrapped) atomicOr(listState.overflow, UL_LIST_OVERFLOW_WRAPPED);
       if (wrapped || firstEntry + wanted > capacity) atomicOr(listState.overflow, UL_LIST_OVERFLOW_CUT);
       atomicMax(listState.maxListLength, wanted);
-      if (wanted > kScratch) atomicAdd(listState.longLists, 1u);
+      if (wanted > frame.cullSegments.z) atomicAdd(listState.longLists, 1u);
       firstEntry = min(firstEntry, capacity);
     }
     uint room = min(wanted, capacity - firstEntry);  // what the buffer holds of it
@@ -120,14 +122,15 @@ void main() {
     sWanted = wanted;
     sListLength = 0u;  // for step 4
   }
-  barrier();  // also makes step 1's scratch writes visible to step 3's reads (shared memory)
+  memoryBarrierBuffer();  // the scratch writes of step 1, for step 3's reads by other invocations
+  barrier();
   uint firstEntry = sFirstEntry, room = sRoom;
 
   // 3. The scratch into place, spread over the workgroup.
   uint group = gl_NumSubgroups * gl_SubgroupSize;
-  uint copied = min(room, kScratch);
-  for (uint k = stepLane(); k < copied; k += group) lightLists[firstEntry + k] = sScratch[k];
+  uint copied = min(room, kept);
+  for (uint k = stepLane(); k < copied; k += group) lightLists[firstEntry + k] = listScratch[scratchBase + k];
 
   // 4. A list longer than the scratch: culled again, its lights from slot K on written in place.
-  if (sWanted > kScratch && room > kScratch) cullList(region, false, firstEntry, room);
+  if (sWanted > kept && room > kept) cullList(region, false, kept, 0u, firstEntry, room);
 }

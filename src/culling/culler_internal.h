@@ -92,25 +92,21 @@ struct LightCuller::Impl {
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
-      placeholder_;
+      placeholder_, listScratch_;
   gpu::Image placeholderDepth_;  // VisibilityBuffer: what the unused depth-image binding names
   gpu::Sampler depthSampler_;
   gpu::DescriptorSet set_;
   gpu::Pipeline preparePipeline_, tileDepthPipeline_, coarsePipeline_, listsPipeline_;
   // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
   static constexpr uint64_t kInitialEntriesPerList = 16;
-  // The fine pass's scratch (K entries in the workgroup's shared memory, cull_lists.comp): lists of
-  // up to K lights are culled once, longer ones twice. K: the largest power of two, at most
-  // kMaxScratchEntries, whose 4 K bytes leave kSharedReserve of the device's shared memory to the
-  // pass's other shared variables (ordered_append.glsl's, about 0.5 KiB): 8192 on the H100 (48 KiB),
-  // 4096 on lavapipe (32 KiB). A global scratch of K a list (1724890..d600743) cost a round trip
-  // through memory; in shared memory the copy reads on-chip.
-  static constexpr uint32_t kMaxScratchEntries = 8192, kSharedReserve = 2048;
-  static uint32_t sharedScratchEntries(uint32_t maxSharedBytes) {
-    uint32_t k = kMaxScratchEntries;
-    while (k > 1 && 4ull * k + kSharedReserve > maxSharedBytes) k /= 2;
-    return k;
-  }
+  // The fine pass's scratch (K entries a list, cull_lists.comp): lists of up to K lights are culled
+  // once, longer ones twice. K is what the scratch budget holds, at most kMaxScratchEntriesPerList.
+  // The budget is 1/128 of the device-local heap within [kMinScratchBytes, kMaxScratchBytes]: on
+  // the H100 (80 GB) a 1080p tile grid at 1M lights of 1.16 m had lists longer than the 2,056 of a
+  // 64 MiB budget, and the tiles culled twice held the dispatch at 5.0 ms against 2.9 for one
+  // culling (docs/benchmarks.md, 2026-12-15). Only the entries written are touched.
+  static constexpr uint64_t kMaxScratchEntriesPerList = 8192, kMinScratchBytes = 64ull << 20,
+                            kMaxScratchBytes = 512ull << 20;
 };
 
 }  // namespace unilight

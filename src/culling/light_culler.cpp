@@ -71,6 +71,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
       {UL_BINDING_COARSE_LISTS, kBuf, 1, kCompute},
       {UL_BINDING_VIEW_SPHERES, kBuf, 1, kCompute},
       {UL_BINDING_TILE_DEPTH, kBuf, 1, kCompute},
+      {UL_BINDING_LIST_SCRATCH, kBuf, 1, kCompute},
   };
   // The depth sources only where tile depth runs: every binding of a set must hold a descriptor
   // when it is bound (lavapipe reads them all at bind time).
@@ -92,11 +93,6 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.info().type == "CPU");
   const uint32_t group = workgroupSize > 0 ? uint32_t(workgroupSize) : device.subgroupSize();
   std::vector<gpu::SpecializationValue> coarseSpec = spec, listsSpec = spec;
-  // The fine pass keeps each list's first K lights in shared memory while it counts the list, then
-  // copies them into place: only lists longer than K are culled twice.
-  scratchEntriesPerList_ = scratchEntriesPerList ? scratchEntriesPerList
-                                                 : sharedScratchEntries(device.limits().maxComputeSharedMemorySize);
-  listsSpec.push_back({UL_SPEC_CULL_SCRATCH, scratchEntriesPerList_});
   std::vector<gpu::SpecializationValue> depthSpec = {
       {UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}};
   if (oneSubgroup) {
@@ -137,6 +133,17 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
                             "light list lengths and offsets");
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.counts = listCounts_.handle();
+  // The fine pass keeps each list's first K lights while it counts the list, then copies them
+  // into place: only lists longer than K are culled twice. K: within the scratch budget.
+  const uint64_t scratchBytes = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 128, kMinScratchBytes,
+                                                     kMaxScratchBytes);
+  scratchEntriesPerList_ =
+      scratchEntriesPerList
+          ? scratchEntriesPerList
+          : uint32_t(std::clamp<uint64_t>(scratchBytes / (lists * 4), 1, kMaxScratchEntriesPerList));
+  listScratch_ = gpu::Buffer(device, lists * scratchEntriesPerList_ * 4, kStorage, gpu::MemoryUse::DeviceLocal,
+                             "light list scratch");
+  set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
   output.tilesX = tilesX_;
   output.tilesY = tilesY_;
   output.slices = slices_;
@@ -205,7 +212,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
 }
 
 void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
-  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, 0, 0);
+  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, scratchEntriesPerList_, 0);
   f.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
   f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(entryCapacity_), coarseX_, coarseY_);
 }
@@ -350,6 +357,9 @@ std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() c
           {fmt::format("light lists ({} entries over every {}, packed)", entryCapacity_,
                        mode == CullMode::Clusters ? "cluster" : "tile"),
            lightLists_.size() + listCounts_.size()},
+          {fmt::format("light list scratch ({} per {})", scratchEntriesPerList_,
+                       mode == CullMode::Clusters ? "cluster" : "tile"),
+           listScratch_.size()},
           {"tile depth bounds and list state", tileDepth_.size() + state_.size()}};
 }
 
