@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "core/culling_reference.h"
+#include "engine_access.h"
 #include "gpu/device.h"
 #include "gpu_test_util.h"
 #include "techniques/renderer.h"
@@ -466,7 +467,7 @@ TEST_P(CullingListsTest, SpotLightsByTheirConeAndDirectionalLightsInNoList) {
 // tiles, so that steps end part-full and subgroups pass part of their lights.
 // Lavapipe runs this at 8; tests/device/run-gpu-suite.sh at the GPU's size (32 on the H100).
 TEST_P(CullingListsTest, CompactionAtTheDeviceSubgroupSize) {
-  const uint32_t s = gpu::Device(gpu::DeviceOptions{}).subgroupSize();
+  const uint32_t s = detail::EngineAccess::device(engine()).subgroupSize();  // the fixture's device
   RecordProperty("subgroup_size", int(s));
   std::printf("device subgroup size: %u\n", s);
   ASSERT_GE(s, 4u);
@@ -503,7 +504,7 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const LightSet lights = LightSet::procedural({.count = 5000, .seed = 21, .radius = 1.5f}, scene.bounds.min,
                                                scene.bounds.max);
-  const uint32_t s = gpu::Device(gpu::DeviceOptions{}).subgroupSize();
+  const uint32_t s = detail::EngineAccess::device(engine()).subgroupSize();  // the fixture's device
   for (int32_t group : {0, int32_t(s), int32_t(2 * s)}) {
     SCOPED_TRACE(::testing::Message() << "culling workgroup " << group << " (0: the wide GPU groups)");
     expectListsMatchReference(renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group}));

@@ -300,6 +300,12 @@ TEST(HostileOptions, EachBadValueHasItsOwnMessageNamingTheOption) {
 // lavapipe's largest storage buffer is 128 MiB: at 4 bytes a pixel, 8192x4096 fits and 8193x4096
 // does not. The error names --size, the value and the device's limit.
 TEST(HostileOptions, ASizeBeyondTheDeviceNamesTheSizeAndTheLimit) {
+  // 8193x4096 passes the CLI's own 16384 bound but not lavapipe's largest storage buffer; a GPU's
+  // limits (the H100: 4 GiB buffers) hold it, and it renders there.
+  const CliResult devices = runCli({"devices"});
+  if (devices.out.rfind("0: ", 0) == 0 && devices.out.find(" (CPU, ") == std::string::npos)
+    GTEST_SKIP() << "device 0 is no CPU device and holds an 8193x4096 frame (the limit is lavapipe's): "
+                 << devices.out.substr(0, devices.out.find('\n'));
   ScratchDir dir;
   const CliResult r = runCli({"render", "--size", "8193x4096", "--frames", "1", "--lights", "1", "--technique",
                               "unified", "--out", (dir / "o.png").string()});
