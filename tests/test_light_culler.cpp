@@ -198,6 +198,51 @@ TEST(PublicLightCuller, ClustersOnTheCallersDeviceHoldExactlyTheLightsTheGeometr
 // Enough clusters for thousands of lists to take their places at once, the most entries a buffer grows to.
 TEST(PublicLightCuller, PackedListsOfThousandsOfClusters) { expectClustersMatchReference(640, 360); }
 
+// The scratch grows to the longest list: 10,000 lights of 100 m all reach each of a 32x32 view's
+// 16 clusters, past the initial 8,192 entries a list; once a frame has seen them, the next one
+// keeps every list in the scratch (none culled twice), and its lists are still exact.
+TEST(PublicLightCuller, TheScratchGrowsToHoldTheLongestList) {
+  CullerFixture f;
+  const Scene scene = makeCourtyardScene({.textureSize = 32});
+  const LightSet lights = LightSet::procedural({.count = 10000, .seed = 3, .radius = 100.0f}, scene.bounds.min,
+                                               scene.bounds.max);
+  const std::vector<glm::vec4> positions = positionsOf(lights);
+  auto lightBuffer = f.caller.hostBuffer(positions.size() * sizeof(glm::vec4));
+  std::memcpy(lightBuffer->mapped, positions.data(), lightBuffer->size);
+  const uint32_t size = 32;
+  const CullView view = courtyardView(scene, 1.0f);
+  LightCuller culler(f.engine, {.width = size, .height = size, .depth = CullDepth::None});
+  const uint32_t n = uint32_t(positions.size());
+
+  Frame first = cullOnce(f, culler, lightBuffer->buffer, n, view);
+  EXPECT_EQ(first.result.scratchEntries, 8192u) << "the initial scratch";
+  Frame frame = first;
+  for (int round = 0; round < 4 && frame.result.recordAgain; ++round)
+    frame = cullOnce(f, culler, lightBuffer->buffer, n, view);
+  ASSERT_FALSE(frame.result.recordAgain);
+  Frame grown = cullOnce(f, culler, lightBuffer->buffer, n, view);
+  ASSERT_FALSE(grown.result.recordAgain);
+  EXPECT_GT(grown.result.longestList, 8192u) << "lists must outgrow the initial scratch";
+  EXPECT_GE(grown.result.scratchEntries, grown.result.longestList) << "the scratch grew to the longest list";
+  EXPECT_EQ(grown.result.listsCulledTwice, 0u);
+
+  gs::FrameUniforms u{};
+  u.viewFromWorld = view.viewFromWorld;
+  u.viewFromClip = glm::inverse(view.clipFromView);
+  u.viewport = glm::vec4(float(size), float(size), 1.0f / float(size), 1.0f / float(size));
+  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
+  const float logDepth = std::log(view.farPlane / view.nearPlane);
+  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
+  u.cullGrid = glm::uvec4(culler.output().tilesX, culler.output().tilesY, culler.output().slices,
+                          culler.output().tileSize);
+  std::vector<gs::GpuPointLight> gpuLights;
+  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
+  const auto reference = core::referenceLightLists(u, gpuLights, {});
+  EXPECT_EQ(expectListsWithinReference(grown, reference, true), grown.result.entries);
+  const std::vector<std::string> messages = f.caller.takeMessages();
+  EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
+}
+
 // Lists longer than the scratch: the first K lights copied from it, the rest culled again straight
 // into place, in the frame that overflows (cut lists) and in the grown one (whole lists). K = 1:
 // every list that holds a light is culled twice; 5: short lists once, long ones twice.

@@ -44,7 +44,7 @@ struct LightCuller::Impl {
 
   // initialListCapacity, workgroupSize, scratchEntriesPerList: tests (techniques/testing.h); 0, -1
   // and 0 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
-  // scratchEntriesPerList n: lists longer than n are culled twice).
+  // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
        int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0);
 
@@ -83,6 +83,9 @@ struct LightCuller::Impl {
 
  private:
   void allocate(uint64_t coarseCapacity, uint64_t entryCapacity);
+  // The scratch for K entries a list (the descriptor in the culler's own set rewritten).
+  void allocateScratch(uint32_t entriesPerList);
+  bool scratchGrows_ = true;
   void ensureSphereCapacity(uint32_t lightCount);
   void writeUniforms(const CullLights& lights, const CullView& view);
 
@@ -100,13 +103,17 @@ struct LightCuller::Impl {
   // The packed lists' first size: entries for this many lights a list on average (they grow to fit).
   static constexpr uint64_t kInitialEntriesPerList = 16;
   // The fine pass's scratch (K entries a list, cull_lists.comp): lists of up to K lights are culled
-  // once, longer ones twice. K is what the scratch budget holds, at most kMaxScratchEntriesPerList.
-  // The budget is 1/128 of the device-local heap within [kMinScratchBytes, kMaxScratchBytes]: on
-  // the H100 (80 GB) a 1080p tile grid at 1M lights of 1.16 m had lists longer than the 2,056 of a
-  // 64 MiB budget, and the tiles culled twice held the dispatch at 5.0 ms against 2.9 for one
-  // culling (docs/benchmarks.md, 2026-12-15). Only the entries written are touched.
-  static constexpr uint64_t kMaxScratchEntriesPerList = 8192, kMinScratchBytes = 64ull << 20,
-                            kMaxScratchBytes = 512ull << 20;
+  // once, longer ones twice, and the longest list's workgroup sets the dispatch's time. K starts at
+  // what 1/128 of the device-local heap holds within [kMinScratchBytes, kMaxScratchBytes], at most
+  // kInitialScratchEntriesPerList; after a frame whose longest list exceeded K, K grows to the next
+  // power of two above it (finishFrame), within 1/64 of the heap and kMaxGrownScratchBytes, at most
+  // kMaxScratchEntriesPerList. On the H100 (80 GB) at 1M courtyard lights of 1.16 m, 1920x1080: the
+  // longest list held 28,443 lights, and with K = 8,192 the 141 lists culled twice held the fine
+  // pass at 4.54 ms against about 2.4 for one culling at 3b1970a (docs/benchmarks.md, 2026-12-15
+  // 11:00 UTC). Only the entries written are touched.
+  static constexpr uint64_t kInitialScratchEntriesPerList = 8192, kMaxScratchEntriesPerList = 65536,
+                            kMinScratchBytes = 64ull << 20, kMaxScratchBytes = 512ull << 20,
+                            kMaxGrownScratchBytes = 2048ull << 20;
 };
 
 }  // namespace unilight

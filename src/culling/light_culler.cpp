@@ -134,16 +134,14 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
   output.counts = listCounts_.handle();
   // The fine pass keeps each list's first K lights while it counts the list, then copies them
-  // into place: only lists longer than K are culled twice. K: within the scratch budget.
+  // into place: only lists longer than K are culled twice. K: within the scratch budget, growing
+  // to the longest list (finishFrame); a test's K stays as given.
   const uint64_t scratchBytes = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 128, kMinScratchBytes,
                                                      kMaxScratchBytes);
-  scratchEntriesPerList_ =
-      scratchEntriesPerList
-          ? scratchEntriesPerList
-          : uint32_t(std::clamp<uint64_t>(scratchBytes / (lists * 4), 1, kMaxScratchEntriesPerList));
-  listScratch_ = gpu::Buffer(device, lists * scratchEntriesPerList_ * 4, kStorage, gpu::MemoryUse::DeviceLocal,
-                             "light list scratch");
-  set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
+  scratchGrows_ = scratchEntriesPerList == 0;
+  allocateScratch(scratchEntriesPerList
+                      ? scratchEntriesPerList
+                      : uint32_t(std::clamp<uint64_t>(scratchBytes / (lists * 4), 1, kInitialScratchEntriesPerList)));
   output.tilesX = tilesX_;
   output.tilesY = tilesY_;
   output.slices = slices_;
@@ -296,6 +294,14 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
                        VK_ACCESS_2_SHADER_READ_BIT);
 }
 
+void LightCuller::Impl::allocateScratch(uint32_t entriesPerList) {
+  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+  gpu::Buffer scratch(device, lists * entriesPerList * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list scratch");
+  listScratch_ = std::move(scratch);  // the old one's frames have completed (finishFrame, or none yet)
+  scratchEntriesPerList_ = entriesPerList;
+  set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
+}
+
 CullResult LightCuller::Impl::finishFrame() {
   stateReadback_.invalidate();
   gs::ListState s;
@@ -307,6 +313,22 @@ CullResult LightCuller::Impl::finishFrame() {
   r.longestList = s.maxListLength;
   r.listsCulledTwice = s.longLists;
   r.scratchEntries = scratchEntriesPerList_;
+  // The next frame holds this one's longest list in the scratch, where the budget allows (the
+  // frame that completed is done with the old buffer; the next record() reads the new K).
+  if (scratchGrows_ && s.maxListLength > scratchEntriesPerList_) {
+    const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+    const uint64_t budget = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 64, kMinScratchBytes,
+                                                 kMaxGrownScratchBytes);
+    const uint64_t holdsLongest = std::min<uint64_t>(std::bit_ceil(uint64_t(s.maxListLength)), kMaxScratchEntriesPerList);
+    const uint64_t k = std::min<uint64_t>(holdsLongest, budget / (lists * 4));
+    if (k > scratchEntriesPerList_) {
+      try {
+        allocateScratch(uint32_t(k));
+      } catch (const Error&) {  // no memory for it now: the lists stay right, the long ones culled twice
+        scratchGrows_ = false;
+      }
+    }
+  }
   if (!s.overflow) return r;
   // Grow to what this frame wanted (rounded up) and run it again: no light is dropped. (A frame
   // whose coarse lists were cut short wants more fine entries once they grow: a second round.)
