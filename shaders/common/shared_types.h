@@ -108,6 +108,7 @@ using uint = uint32_t;
 #define UL_RESOLVE_BINDING_DISPLAY_WORDS 5 // buffer uvec4[]: RGBA8 display words, rows padded to UL_RESOLVE_PIXELS_X
 #define UL_RESOLVE_BINDING_SRGB_TABLE 6 // uniform uvec4[UL_SRGB_TABLE_SIZE / 4]: the sRGB encoding's buckets (tonemap.h)
 #define UL_RESOLVE_BINDING_DISPLAY_IMAGE 7 // rgba8 storage image: the display image, written directly on GPUs (UL_SPEC_RESOLVE_TO_IMAGE)
+#define UL_RESOLVE_BINDING_SRGB_TABLE_STORAGE 8 // buffer uvec4[]: the same table as a storage buffer, as GPUs read it (UL_SPEC_SRGB_TABLE_STORAGE)
 #define UL_SRGB_TABLE_SIZE 4096     // buckets over [0, 1]: each narrower than the closest two 8-bit sRGB thresholds
 
 // Tone curves (the resolve's UL_SPEC_TONEMAP), applied to the exposed HDR colour before sRGB encoding.
@@ -164,6 +165,7 @@ using uint = uint32_t;
 #define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
 #define UL_SPEC_EXPOSURE_GROUP 12   // auto-exposure reduce: invocations of a workgroup (default UL_EXPOSURE_TILE_X; CPU devices: one subgroup)
 #define UL_SPEC_RESOLVE_TO_IMAGE 13 // resolve: 1 stores into the display image (GPUs), 0 writes the words the copy moves there (CPU devices)
+#define UL_SPEC_SRGB_TABLE_STORAGE 14 // resolve: 1 reads the sRGB table as a storage buffer (GPUs: with UL_SPEC_RESOLVE_TO_IMAGE), 0 as a uniform buffer (CPU devices)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

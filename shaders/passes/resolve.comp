@@ -18,6 +18,12 @@ layout(std140, set = 0, binding = UL_RESOLVE_BINDING_EXPOSURE_UNIFORM) uniform E
 // Rows of UL_RESOLVE_PIXELS_X-word groups (a row's last group padded past the width).
 layout(std430, set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_WORDS) writeonly buffer DisplayBlock { uvec4 displayWords[]; };
 layout(std140, set = 0, binding = UL_RESOLVE_BINDING_SRGB_TABLE) uniform SrgbTableBlock { uvec4 srgbTable[UL_SRGB_TABLE_SIZE / 4]; };
+// The same table as a storage buffer, for GPUs: a uniform read at an index that differs across a
+// subgroup is serialized per distinct address on NVIDIA (the resolve took 0.08 to 0.25 ms at
+// 1920x1080 on the H100 by how varied the image was, against 3b1970a's 0.024 with pow);
+// llvmpipe reads a storage buffer lane by lane, a uniform in one gather.
+layout(std430, set = 0, binding = UL_RESOLVE_BINDING_SRGB_TABLE_STORAGE) readonly buffer SrgbTableStorage { uvec4 srgbTableStorage[]; };
+layout(constant_id = UL_SPEC_SRGB_TABLE_STORAGE) const uint kTableInStorage = 0u;
 layout(push_constant) uniform Push { ResolveConstants pc; };
 layout(constant_id = UL_SPEC_TONEMAP) const uint kToneMap = UL_TONEMAP_NONE;
 layout(constant_id = UL_SPEC_AUTO_EXPOSURE) const uint kAutoExposure = 0u;
@@ -29,7 +35,8 @@ layout(set = 0, binding = UL_RESOLVE_BINDING_DISPLAY_IMAGE, rgba8) uniform write
 
 uint srgb8(float c) {
   uint bucket = srgbTableBucket(c);
-  return srgb8FromTable(c, bucket, srgbTable[bucket >> 2][bucket & 3u]);
+  uint entry = kTableInStorage == 1u ? srgbTableStorage[bucket >> 2][bucket & 3u] : srgbTable[bucket >> 2][bucket & 3u];
+  return srgb8FromTable(c, bucket, entry);
 }
 
 // The display word of pixel p (inside the image).

@@ -116,10 +116,11 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   // Written as a storage buffer (exposure_final.comp), read as a uniform (resolve.comp).
   exposureState_ = gpu::Buffer(device_, sizeof(gs::ExposureState), kStorage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                gpu::MemoryUse::DeviceLocal, "auto-exposure result");
-  // A uniform buffer: llvmpipe gathers a uniform's lanes in one go, a storage buffer's one by one.
+  // Read as a uniform buffer on CPU devices (llvmpipe gathers a uniform's lanes in one go, a
+  // storage buffer's one by one), as a storage buffer on GPUs (resolve.comp says why).
   const std::vector<uint32_t>& table = srgbEncodeTable();
   srgbTable_ = gpu::createBufferWithData(device_, table.data(), table.size() * sizeof(uint32_t),
-                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "sRGB encoding table");
+                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | kStorage, "sRGB encoding table");
   VkCommandBuffer cmd = device_.beginOneShot();
   vkCmdFillBuffer(cmd, exposureState_.handle(), 0, VK_WHOLE_SIZE, 0);
   device_.submitOneShot(cmd);
@@ -137,6 +138,7 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
       {UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_SRGB_TABLE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT},
       {UL_RESOLVE_BINDING_DISPLAY_IMAGE, kImage, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+      {UL_RESOLVE_BINDING_SRGB_TABLE_STORAGE, kBuf, 1, VK_SHADER_STAGE_COMPUTE_BIT},
   };
   set_ = gpu::DescriptorSet(device_, bindings);
   set_.writeImage(UL_RESOLVE_BINDING_HDR, kImage, hdr.view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
@@ -147,12 +149,14 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   set_.writeBuffer(UL_RESOLVE_BINDING_DISPLAY_WORDS, kBuf, displayWords_.handle());
   set_.writeBuffer(UL_RESOLVE_BINDING_SRGB_TABLE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, srgbTable_.handle());
   set_.writeImage(UL_RESOLVE_BINDING_DISPLAY_IMAGE, kImage, display_.view(), VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+  set_.writeBuffer(UL_RESOLVE_BINDING_SRGB_TABLE_STORAGE, kBuf, srgbTable_.handle());
   VkDescriptorSetLayout layouts[] = {set_.layout()};
   resolvePipeline_ = gpu::Pipeline(device_, shaders::resolve_comp, layouts, sizeof(gs::ResolveConstants),
                                    {{UL_SPEC_TONEMAP, toneMapMode(options.toneMap)},
                                     {UL_SPEC_AUTO_EXPOSURE, options.autoExposure ? 1u : 0u},
                                     {UL_SPEC_HEATMAP, options.view == ViewMode::LightCount ? 1u : 0u},
-                                    {UL_SPEC_RESOLVE_TO_IMAGE, toImage_ ? 1u : 0u}});
+                                    {UL_SPEC_RESOLVE_TO_IMAGE, toImage_ ? 1u : 0u},
+                                    {UL_SPEC_SRGB_TABLE_STORAGE, toImage_ ? 1u : 0u}});  // the GPU path, both
   if (options_.autoExposure) {
     reducePipeline_ = gpu::Pipeline(device_, shaders::exposure_reduce_comp, layouts, sizeof(gs::ResolveConstants),
                                     {{UL_SPEC_EXPOSURE_GROUP, reduceWidth}});
