@@ -48,6 +48,38 @@ std::vector<glm::vec4> positionsOf(const LightSet& lights) {
   return out;
 }
 
+// The courtyard and procedural lights in its volume, their positions in a host buffer the culler reads.
+struct CourtyardLights {
+  Scene scene;
+  std::vector<glm::vec4> positions;
+  std::unique_ptr<CallerDevice::HostBuffer> buffer;
+};
+CourtyardLights courtyardLights(CullerFixture& f, const ProceduralLightOptions& options) {
+  CourtyardLights c{makeCourtyardScene({.textureSize = 32}), {}, nullptr};
+  c.positions = positionsOf(LightSet::procedural(options, c.scene.bounds.min, c.scene.bounds.max));
+  c.buffer = f.caller.hostBuffer(c.positions.size() * sizeof(glm::vec4));
+  std::memcpy(c.buffer->mapped, c.positions.data(), c.buffer->size);
+  return c;
+}
+
+// The reference lists of a culler's view, from the same inputs as its uniforms.
+std::vector<core::ReferenceLightList> referenceListsOf(const LightCuller& culler, const CullView& view,
+                                                       const std::vector<glm::vec4>& positions) {
+  const float width = float(culler.options().width), height = float(culler.options().height);
+  gs::FrameUniforms u{};
+  u.viewFromWorld = view.viewFromWorld;
+  u.viewFromClip = glm::inverse(view.clipFromView);
+  u.viewport = glm::vec4(width, height, 1.0f / width, 1.0f / height);
+  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
+  const float logDepth = std::log(view.farPlane / view.nearPlane);
+  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
+  u.cullGrid = glm::uvec4(culler.output().tilesX, culler.output().tilesY, culler.output().slices,
+                          culler.output().tileSize);
+  std::vector<gs::GpuPointLight> gpuLights;
+  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
+  return core::referenceLightLists(u, gpuLights, {});
+}
+
 // One frame: the caller's command buffer records the culling, then copies the lists out.
 struct Frame {
   CullResult result;
@@ -131,14 +163,12 @@ uint64_t expectListsWithinReference(const Frame& frame, const std::vector<core::
 void expectClustersMatchReference(uint32_t width, uint32_t height, uint32_t scratchEntries = 0) {
   SCOPED_TRACE(::testing::Message() << width << "x" << height << ", scratch " << scratchEntries);
   CullerFixture f;
-  const Scene scene = makeCourtyardScene({.textureSize = 32});
   // Large radii: every coarse list wants more than the initial 256 entries, the fine lists more
   // entries than the buffer's first size.
-  const LightSet lights = LightSet::procedural({.count = 700, .seed = 11, .radius = 9.0f}, scene.bounds.min,
-                                               scene.bounds.max);
-  const std::vector<glm::vec4> positions = positionsOf(lights);
-  auto lightBuffer = f.caller.hostBuffer(positions.size() * sizeof(glm::vec4));
-  std::memcpy(lightBuffer->mapped, positions.data(), lightBuffer->size);
+  const CourtyardLights c = courtyardLights(f, {.count = 700, .seed = 11, .radius = 9.0f});
+  const Scene& scene = c.scene;
+  const std::vector<glm::vec4>& positions = c.positions;
+  const auto& lightBuffer = c.buffer;
   const CullView view = courtyardView(scene, float(width) / float(height));
 
   // The reference, from the same inputs as the culler's uniforms.
@@ -148,18 +178,7 @@ void expectClustersMatchReference(uint32_t width, uint32_t height, uint32_t scra
                            : LightCuller(std::make_unique<LightCuller::Impl>(
                                  detail::EngineAccess::device(f.engine), options,
                                  techniques::CullDepthSource::None, 0, -1, scratchEntries));
-  gs::FrameUniforms u{};
-  u.viewFromWorld = view.viewFromWorld;
-  u.viewFromClip = glm::inverse(view.clipFromView);
-  u.viewport = glm::vec4(float(width), float(height), 1.0f / float(width), 1.0f / float(height));
-  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
-  const float logDepth = std::log(view.farPlane / view.nearPlane);
-  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
-  u.cullGrid = glm::uvec4(culler.output().tilesX, culler.output().tilesY, culler.output().slices,
-                          culler.output().tileSize);
-  std::vector<gs::GpuPointLight> gpuLights;
-  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
-  const auto reference = core::referenceLightLists(u, gpuLights, {});
+  const auto reference = referenceListsOf(culler, view, positions);
 
   const uint32_t firstCapacity = culler.output().entryCapacity;
   Frame first = cullOnce(f, culler, lightBuffer->buffer, uint32_t(positions.size()), view);
@@ -203,12 +222,10 @@ TEST(PublicLightCuller, PackedListsOfThousandsOfClusters) { expectClustersMatchR
 // keeps every list in the scratch (none culled twice), and its lists are still exact.
 TEST(PublicLightCuller, TheScratchGrowsToHoldTheLongestList) {
   CullerFixture f;
-  const Scene scene = makeCourtyardScene({.textureSize = 32});
-  const LightSet lights = LightSet::procedural({.count = 10000, .seed = 3, .radius = 100.0f}, scene.bounds.min,
-                                               scene.bounds.max);
-  const std::vector<glm::vec4> positions = positionsOf(lights);
-  auto lightBuffer = f.caller.hostBuffer(positions.size() * sizeof(glm::vec4));
-  std::memcpy(lightBuffer->mapped, positions.data(), lightBuffer->size);
+  const CourtyardLights c = courtyardLights(f, {.count = 10000, .seed = 3, .radius = 100.0f});
+  const Scene& scene = c.scene;
+  const std::vector<glm::vec4>& positions = c.positions;
+  const auto& lightBuffer = c.buffer;
   const uint32_t size = 32;
   const CullView view = courtyardView(scene, 1.0f);
   LightCuller culler(f.engine, {.width = size, .height = size, .depth = CullDepth::None});
@@ -226,18 +243,7 @@ TEST(PublicLightCuller, TheScratchGrowsToHoldTheLongestList) {
   EXPECT_GE(grown.result.scratchEntries, grown.result.longestList) << "the scratch grew to the longest list";
   EXPECT_EQ(grown.result.listsCulledTwice, 0u);
 
-  gs::FrameUniforms u{};
-  u.viewFromWorld = view.viewFromWorld;
-  u.viewFromClip = glm::inverse(view.clipFromView);
-  u.viewport = glm::vec4(float(size), float(size), 1.0f / float(size), 1.0f / float(size));
-  u.projection = glm::vec4(view.nearPlane, view.farPlane, 0.0f, 0.0f);
-  const float logDepth = std::log(view.farPlane / view.nearPlane);
-  u.clusterDepth = glm::vec4(logDepth / float(UL_CLUSTER_SLICES), view.nearPlane, float(UL_CLUSTER_SLICES) / logDepth, 0);
-  u.cullGrid = glm::uvec4(culler.output().tilesX, culler.output().tilesY, culler.output().slices,
-                          culler.output().tileSize);
-  std::vector<gs::GpuPointLight> gpuLights;
-  for (const glm::vec4& p : positions) gpuLights.push_back({p, glm::vec4(0.0f), glm::vec4(0.0f)});
-  const auto reference = core::referenceLightLists(u, gpuLights, {});
+  const auto reference = referenceListsOf(culler, view, positions);
   EXPECT_EQ(expectListsWithinReference(grown, reference, true), grown.result.entries);
   const std::vector<std::string> messages = f.caller.takeMessages();
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
