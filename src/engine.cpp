@@ -60,7 +60,7 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   constexpr uint64_t kCpuUnifiedUpTo = 8;
   constexpr size_t kCpuUnifiedMaxDraws = 16;
   constexpr uint64_t kCpuTiledBelow = 4096;
-  const bool cpu = impl_->device.info().type == "CPU";
+  const bool cpu = impl_->device.isCpu();
   const bool fewDraws = scene && scene->draws.size() <= kCpuUnifiedMaxDraws && view != ViewMode::LightCount;
   const Technique pick = !cpu                                                    ? Technique::VisibilityCompute
                          : lightCount >= 1 && lightCount <= kCpuUnifiedUpTo && fewDraws ? Technique::Unified

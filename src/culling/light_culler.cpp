@@ -90,7 +90,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   if (workgroupSize > 0 && !std::has_single_bit(uint32_t(workgroupSize)))
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("LightCuller: culling workgroup size {} is not a power of two", workgroupSize));
-  const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.info().type == "CPU");
+  const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.isCpu());
   const uint32_t group = workgroupSize > 0 ? uint32_t(workgroupSize) : device.subgroupSize();
   std::vector<gpu::SpecializationValue> coarseSpec = spec, listsSpec = spec;
   std::vector<gpu::SpecializationValue> depthSpec = {

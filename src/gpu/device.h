@@ -39,6 +39,9 @@ class Device {
   VkCommandPool commandPool() const { return commandPool_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+  // A CPU implementation (Mesa lavapipe): the paths tuned for llvmpipe (one-subgroup workgroups,
+  // uniform-buffer reads, the display words' copy) key on this.
+  bool isCpu() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   const DeviceInfo& info() const { return info_; }
   bool isLavapipe() const { return driverId_ == VK_DRIVER_ID_MESA_LLVMPIPE; }
   uint32_t subgroupSize() const { return subgroupSize_; }

@@ -93,7 +93,7 @@ const std::vector<uint32_t>& srgbEncodeTable() {
 
 DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, const gpu::Image& hdr,
                          const gpu::Buffer& lightCount, int32_t toImage)
-    : device_(device), options_(options), toImage_(toImage >= 0 ? toImage != 0 : device.info().type != "CPU") {
+    : device_(device), options_(options), toImage_(toImage >= 0 ? toImage != 0 : !device.isCpu()) {
   if (!(options.exposureKey > 0.0f) || !std::isfinite(options.exposureKey))
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("auto-exposure key {} must be > 0 and finite", options.exposureKey));
@@ -106,7 +106,7 @@ DisplayPass::DisplayPass(gpu::Device& device, const RendererOptions& options, co
   displayWords_ = gpu::Buffer(device_, toImage_ ? 16 : size_t(rowWords()) * h * 4, kStorage,
                               gpu::MemoryUse::DeviceLocal, "display words");
   // One subgroup a reduce workgroup on CPU devices (exposure_reduce.comp says why).
-  const uint32_t reduceWidth = device_.info().type == "CPU"
+  const uint32_t reduceWidth = device_.isCpu()
                                    ? std::min<uint32_t>(device_.subgroupSize(), UL_EXPOSURE_TILE_X)
                                    : UL_EXPOSURE_TILE_X;
   reduceGroupsX_ = (w + reduceWidth - 1) / reduceWidth;

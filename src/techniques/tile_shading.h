@@ -21,7 +21,7 @@ struct TileShading {
 
   // The UL_SPEC_SHADE_LANES and UL_SPEC_SPECULAR values for device.
   std::vector<gpu::SpecializationValue> specialization(const gpu::Device& device) const {
-    uint32_t n = lanes >= 0 ? uint32_t(lanes) : device.info().type == "CPU" ? device.subgroupSize() : 0u;
+    uint32_t n = lanes >= 0 ? uint32_t(lanes) : device.isCpu() ? device.subgroupSize() : 0u;
     return {{UL_SPEC_SHADE_LANES, std::min<uint32_t>(n, UL_MAX_SHADE_LANES)},
             {UL_SPEC_SPECULAR, specular >= 0 ? uint32_t(specular) : 2u}};
   }
