@@ -4,6 +4,7 @@
 // its shaders sit beside it in src/culling/.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,8 +84,13 @@ struct LightCuller::Impl {
 
  private:
   void allocate(uint64_t coarseCapacity, uint64_t entryCapacity);
+  uint64_t listCount() const { return uint64_t(tilesX_) * tilesY_ * slices_; }
   // The scratch for K entries a list (the descriptor in the culler's own set rewritten).
   void allocateScratch(uint32_t entriesPerList);
+  // K: `wanted` entries a list, or fewer where budgetBytes (over every list) holds fewer; at least 1.
+  uint32_t scratchEntriesWithin(uint64_t wanted, uint64_t budgetBytes) const {
+    return uint32_t(std::clamp<uint64_t>(budgetBytes / (listCount() * 4), 1, wanted));
+  }
   bool scratchGrows_ = true;
   void ensureSphereCapacity(uint32_t lightCount);
   void writeUniforms(const CullLights& lights, const CullView& view);

@@ -128,7 +128,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   set_.writeBuffer(UL_BINDING_LIST_STATE, kBuf, state_.handle());
   if (source != CullDepthSource::None) set_.writeBuffer(UL_BINDING_VISIBILITY_BUFFER, kBuf, placeholder_.handle());
   // Per list: its length, then its first entry.
-  const uint64_t lists = tiles * slices_;
+  const uint64_t lists = listCount();
   listCounts_ = gpu::Buffer(device, 2 * lists * 4, kStorage, gpu::MemoryUse::DeviceLocal,
                             "light list lengths and offsets");
   set_.writeBuffer(UL_BINDING_LIGHT_GRID, kBuf, listCounts_.handle());
@@ -139,9 +139,8 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   const uint64_t scratchBytes = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 128, kMinScratchBytes,
                                                      kMaxScratchBytes);
   scratchGrows_ = scratchEntriesPerList == 0;
-  allocateScratch(scratchEntriesPerList
-                      ? scratchEntriesPerList
-                      : uint32_t(std::clamp<uint64_t>(scratchBytes / (lists * 4), 1, kInitialScratchEntriesPerList)));
+  allocateScratch(scratchEntriesPerList ? scratchEntriesPerList
+                                        : scratchEntriesWithin(kInitialScratchEntriesPerList, scratchBytes));
   output.tilesX = tilesX_;
   output.tilesY = tilesY_;
   output.slices = slices_;
@@ -295,8 +294,7 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
 }
 
 void LightCuller::Impl::allocateScratch(uint32_t entriesPerList) {
-  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
-  gpu::Buffer scratch(device, lists * entriesPerList * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list scratch");
+  gpu::Buffer scratch(device, listCount() * entriesPerList * 4, kStorage, gpu::MemoryUse::DeviceLocal, "light list scratch");
   listScratch_ = std::move(scratch);  // the old one's frames have completed (finishFrame, or none yet)
   scratchEntriesPerList_ = entriesPerList;
   set_.writeBuffer(UL_BINDING_LIST_SCRATCH, kBuf, listScratch_.handle());
@@ -316,14 +314,13 @@ CullResult LightCuller::Impl::finishFrame() {
   // The next frame holds this one's longest list in the scratch, where the budget allows (the
   // frame that completed is done with the old buffer; the next record() reads the new K).
   if (scratchGrows_ && s.maxListLength > scratchEntriesPerList_) {
-    const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
     const uint64_t budget = std::clamp<uint64_t>(device.deviceLocalHeapBytes() / 64, kMinScratchBytes,
                                                  kMaxGrownScratchBytes);
-    const uint64_t holdsLongest = std::min<uint64_t>(std::bit_ceil(uint64_t(s.maxListLength)), kMaxScratchEntriesPerList);
-    const uint64_t k = std::min<uint64_t>(holdsLongest, budget / (lists * 4));
+    const uint32_t k = scratchEntriesWithin(
+        std::min<uint64_t>(std::bit_ceil(uint64_t(s.maxListLength)), kMaxScratchEntriesPerList), budget);
     if (k > scratchEntriesPerList_) {
       try {
-        allocateScratch(uint32_t(k));
+        allocateScratch(k);
       } catch (const Error&) {  // no memory for it now: the lists stay right, the long ones culled twice
         scratchGrows_ = false;
       }
@@ -353,7 +350,7 @@ techniques::CullingSnapshot LightCuller::Impl::snapshot(gpu::Device& d) const {
   out.tilesY = tilesY_;
   out.slices = slices_;
   out.tileSize = tileSize_;
-  const uint64_t lists = uint64_t(tilesX_) * tilesY_ * slices_;
+  const uint64_t lists = listCount();
   std::vector<uint32_t> counts = readWords(d, listCounts_, 2 * lists);
   std::vector<uint32_t> entries = readWords(d, lightLists_, entryCapacity_);
   out.lists.resize(lists);
