@@ -160,6 +160,11 @@ void drawBlendedDraws(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::
 
 }  // namespace
 
+void drawForwardPass(VkCommandBuffer cmd, const RenderContext& ctx, KindsPipeline& opaque, KindsPipeline& blended,
+                     bool clearDepth, std::span<const glm::uvec2> perDrawLights) {
+  drawForwardPass(cmd, ctx, opaque.get(ctx.lightKinds), blended.get(ctx.lightKinds), clearDepth, perDrawLights);
+}
+
 void drawForwardPass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& opaque,
                      const gpu::Pipeline& blended, bool clearDepth, std::span<const glm::uvec2> perDrawLights) {
   beginHdrRendering(cmd, ctx, true, clearDepth);
@@ -186,8 +191,7 @@ void SinglePassTechnique::create(RenderContext& ctx) {
 
 void SinglePassTechnique::record(RenderContext& ctx, gpu::FrameRecorder& recorder) {
   // One pass: raster and lighting are the same draw.
-  drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds),
-                  blended_.get(ctx.lightKinds), true);
+  drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_, blended_, true);
 }
 
 gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32_t> vertexShader,

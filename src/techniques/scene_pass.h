@@ -54,6 +54,9 @@ void drawScenePass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pip
 // empty when the scene has no BLEND draw), in one rendering scope.
 void drawForwardPass(VkCommandBuffer cmd, const RenderContext& ctx, const gpu::Pipeline& opaque,
                      const gpu::Pipeline& blended, bool clearDepth, std::span<const glm::uvec2> perDrawLights = {});
+// The same with the pipelines of the frame's light kinds (ctx.lightKinds; makeLit*Pipeline).
+void drawForwardPass(VkCommandBuffer cmd, const RenderContext& ctx, KindsPipeline& opaque, KindsPipeline& blended,
+                     bool clearDepth, std::span<const glm::uvec2> perDrawLights = {});
 // The Blended draws alone, back to front with pipeline `blended`, over the lit HDR target and the
 // depth of what is drawn (both loaded): the forward pass of transparents after a technique that
 // lights its opaque surfaces in compute (deferred, visibility). Records nothing when the scene has

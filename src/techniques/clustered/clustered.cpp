@@ -27,8 +27,7 @@ class ClusteredTechnique final : public LightingTechnique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_.get(ctx.lightKinds),
-                    forwardBlended_.get(ctx.lightKinds), true);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, true);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

@@ -22,7 +22,7 @@ class TiledTechnique final : public LightingTechnique {
                                                                     : std::span<const uint32_t>(),
                                       {}, {}, true, VK_COMPARE_OP_GREATER);
     forward_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::culled_forward_frag,
-                                 {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
+                                    {{UL_SPEC_CULL_MODE, 0u}, {UL_SPEC_COUNT_LIGHTS, ctx.countLights()}},
                                     {ctx.hdrFormat}, false, VK_COMPARE_OP_GREATER_OR_EQUAL);
     // BLEND surfaces loop over every light: the tile lists were culled against the opaque depth,
     // which a transparent surface in front of it lies outside of (README).
@@ -35,8 +35,7 @@ class TiledTechnique final : public LightingTechnique {
     // Depth pre-pass of the opaque draws: BLEND surfaces hide nothing behind them.
     drawScenePass(recorder.beginPass("raster"), ctx, depthPrepass_, true, true, false, {}, {}, DrawSet::Opaque);
     culler_.record(recorder.beginPass("cull"), ctx);
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_.get(ctx.lightKinds),
-                    forwardBlended_.get(ctx.lightKinds), false);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, forward_, forwardBlended_, false);
   }
 
   bool finishFrame(RenderContext& ctx, FrameStats& stats) override { return culler_.finishFrame(ctx, stats); }

@@ -71,8 +71,7 @@ class UnifiedCulledTechnique final : public LightingTechnique {
     VkBufferCopy region{0, 0, uploadBytes_};
     vkCmdCopyBuffer(cmd, staging_.handle(), lists_gpu_.handle(), 1, &region);
 
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds),
-                    blended_.get(ctx.lightKinds), true, drawLights_);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_, blended_, true, drawLights_);
   }
 
   bool finishFrame(RenderContext&, FrameStats& stats) override {
