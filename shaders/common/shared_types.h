@@ -308,7 +308,7 @@ struct RasterTriangle {
   ivec4 xy01;           // x0, y0, x1, y1 (subpixels)
   ivec4 xy2;            // x2, y2, box min x | min y << 16, box max x | max y << 16 (pixels)
   vec4 depth;           // xyz: reverse-Z depth of vertices 0, 1, 2; w: 1 / (twice the area in subpixels^2)
-  uvec4 info;           // x: scene triangle + 1, y: blocks across the box, z, w: unused
+  uvec4 info;           // x: scene triangle + 1, y: blocks across the box, z: 1 if its material is alphaMode MASK, w: unused
 };
 
 // The compute rasterizer's counters. Setup never writes past a capacity: it counts what it

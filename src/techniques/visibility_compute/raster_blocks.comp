@@ -29,9 +29,10 @@ vec3 pixelRay(vec2 pixel) {
 // gradients come from the pixel rays as visibility's shading pass takes them (the centre, and the
 // 2x2 quad's top-left pixel and its neighbours: a fragment shader's coarse derivatives), so the
 // mip level is the one the raster passes' implicit-LOD alpha test samples.
+// Called only for pieces that setup marked MASK (RasterTriangle.info.z), so the other pixels
+// read no material.
 bool maskedOutAt(uint triangle, uvec2 pixel) {
   GpuMaterial m = materials[triangleMaterials[triangle]];
-  if (m.modes.x != UL_ALPHA_MASK) return false;
   uint i0 = sceneIndices[triangle * 3u], i1 = sceneIndices[triangle * 3u + 1u], i2 = sceneIndices[triangle * 3u + 2u];
   vec3 p0 = vertexPosition(i0), e1 = vertexPosition(i1) - p0, e2 = vertexPosition(i2) - p0;
   vec2 uv0 = vertexUv(i0), du1 = vertexUv(i1) - uv0, du2 = vertexUv(i2) - uv0;
@@ -66,7 +67,7 @@ void main() {
   float depth = (float(w0) * t.depth.x + float(w1) * t.depth.y + float(w2) * t.depth.z) * t.depth.w;
   depth = min(depth, 1.0);          // the near plane, up to rounding of the clipped vertices
   if (!(depth > 0.0)) return;       // at or beyond the far plane (0 is the clear value), or NaN
-  if (maskedOutAt(t.info.x - 1u, uvec2(pixel))) return;
+  if (t.info.z != 0u && maskedOutAt(t.info.x - 1u, uvec2(pixel))) return;
   uint64_t value = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(t.info.x);
   atomicMax(visibility[uint(pixel.y) * uint(frame.viewport.x) + uint(pixel.x)], value);
 }

@@ -19,7 +19,8 @@ vec4 clipPlane(int i, vec2 guard) {
   return vec4(0.0, -1.0, 0.0, guard.y);
 }
 
-void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
+// masked: the triangle's material is alphaMode MASK (the raster tests its alpha per pixel).
+void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle, bool masked) {
   const float scale = float(1 << UL_SWR_SUBPIXEL_BITS);
   vec2 size = frame.viewport.xy;
   vec3 w = vec3(c0.w, c1.w, c2.w);
@@ -63,7 +64,7 @@ void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle) {
   // Depth comes from the exact edge functions: their weights are never negative inside, so the
   // sum has no cancellation, whatever the triangle's size or shape.
   t.depth = vec4(z, 1.0 / float(area));
-  t.info = uvec4(triangle + 1u, blocks.x, 0u, 0u);
+  t.info = uvec4(triangle + 1u, blocks.x, masked ? 1u : 0u, 0u);
   pieces[piece] = t;
   for (uint k = 0u; k < blockCount; ++k) rasterBlocks[first + k] = uvec2(piece, k);
 }
@@ -76,7 +77,9 @@ void main() {
   uint material = triangleMaterials[tri];
   if (material == UL_SWR_UNDRAWN_TRIANGLE) return;  // the raster passes draw only the scene's draws
   // alphaMode BLEND is drawn after the shading, forward (visibility.cpp): it hides nothing here.
-  if (materials[material].modes.x == UL_ALPHA_BLEND) return;
+  uint alphaMode = materials[material].modes.x;
+  if (alphaMode == UL_ALPHA_BLEND) return;
+  bool masked = alphaMode == UL_ALPHA_MASK;
   vec4 c[3];
   for (int k = 0; k < 3; ++k) {
     c[k] = clipPosition(frame.clipFromWorld, vertexPosition(sceneIndices[tri * 3u + uint(k)]));
@@ -89,7 +92,7 @@ void main() {
     if (dot(pl, c[0]) < 0.0 || dot(pl, c[1]) < 0.0 || dot(pl, c[2]) < 0.0) inside = false;
   }
   if (inside) {
-    emitPiece(c[0], c[1], c[2], tri);
+    emitPiece(c[0], c[1], c[2], tri, masked);
     return;
   }
   // Sutherland-Hodgman against the five planes: at most 8 vertices, a fan of 6 pieces.
@@ -111,5 +114,5 @@ void main() {
     n = m;
     for (int k = 0; k < n; ++k) poly[k] = next[k];
   }
-  for (int k = 1; k + 1 < n; ++k) emitPiece(poly[0], poly[k], poly[k + 1], tri);
+  for (int k = 1; k + 1 < n; ++k) emitPiece(poly[0], poly[k], poly[k + 1], tri, masked);
 }
