@@ -20,6 +20,7 @@
 #include "engine_access.h"
 #include "gpu/device.h"
 #include "gpu_test_util.h"
+#include "shared_types.h"
 #include "techniques/renderer.h"
 #include "techniques/testing.h"
 
@@ -509,6 +510,23 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
     SCOPED_TRACE(::testing::Message() << "culling workgroup " << group << " (0: the wide GPU groups)");
     expectListsMatchReference(renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group}));
   }
+}
+
+// The fine pass reads its coarse tile's segments in chunks of one workgroup of segments (a
+// prefix sum over their counts, then steps across segment ends): with one subgroup a workgroup
+// and more segments than its lanes, lists span two chunks and segments that are empty in a tile.
+TEST_P(CullingListsTest, SegmentsPastOneWorkgroupAreReadInChunks) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const uint32_t s = detail::EngineAccess::device(engine()).subgroupSize();  // the fixture's device
+  const uint32_t count = (s + 2u) * uint32_t(UL_COARSE_SEGMENT) + 100u;
+  const LightSet lights = LightSet::procedural({.count = count, .seed = 5, .radius = 0.4f}, scene.bounds.min,
+                                               scene.bounds.max);
+  const Capture c = renderAndCapture(scene, *scene.camera, lights, {.cullGroup = int32_t(s)});
+  expectListsMatchReference(c);
+  size_t lastChunk = 0;  // lists holding a light of the second chunk's segments
+  for (const auto& list : c.culling.lists)
+    lastChunk += !list.empty() && list.back() >= s * uint32_t(UL_COARSE_SEGMENT);
+  EXPECT_GT(lastChunk, 0u);
 }
 
 // Lists longer than the fine pass's scratch (K entries a list; the budget gives thousands, so on
