@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# One H100 run (2026-12-15, afternoon): the resolve's sRGB table as a storage buffer (7064b71), the
+# MASK-only material reads of the compute raster (9969a6c) and the fine cull's chunked segments
+# (6b44aa2) against the landed 3b1970a, one bench process per case and binary, 1920x1080, courtyard, lights moving,
+# 20 frames after 3 of warm-up; then why vkCreateInstance fails from about the 30th Engine of one
+# process: one cheap culling test repeated 40 times, as is and with the NVIDIA ICD preloaded (so the
+# loader's dlclose at each instance's end cannot unload it).
+# Carry .gl, .devpkg and build-device (tests/device/run-gpu-suite.sh pack build).
+#   BINS="unilight-3b1970a unilight-<new>" bench/h100-2026-12-15f.sh
+set -u
+for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
+export LD_LIBRARY_PATH=$PWD/.devpkg/lib
+bins=${BINS:?set BINS}; new=${bins##* }
+run() { # binary technique counts mode
+  printf "%s %s %s " $1 $2 $4
+  timeout 90 .devpkg/$1 bench --modes $4 --techniques $2 --light-counts $3 --sizes 1920x1080 --frames 20 \
+    --warmup 3 --out-dir "/tmp/bench/$2-$1-$4-$3" 2>&1 | grep -E "^(fixed|coverage) |rror" | tr -s ' ' | tr '\n' '|'; echo
+}
+{
+nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
+for b in $bins; do
+  run $b visibility-compute 1000 fixed
+  run $b visibility-compute 100000 fixed
+  run $b visibility-compute 1000000 fixed
+  run $b visibility-compute 1000 coverage
+  run $b visibility-compute 1000000 coverage
+  run $b deferred 1000000 fixed
+done
+for n in 100000 1000000; do
+  echo "== render --verbose $new visibility-compute $n"
+  timeout 60 .devpkg/$new render --technique visibility-compute --lights $n --radius 1.16 --size 1920x1080 \
+    --frames 20 --verbose --out /tmp/v.png 2>&1 | grep -E "frame|passes|steps"
+done
+} 2>&1 | tee "$OUT/summary.txt"
+if [ -f build-device/suite.tar.gz ]; then
+  root=$(mktemp -d); tar -C "$root" -xzf build-device/suite.tar.gz
+  export LD_LIBRARY_PATH="$root/suite/lib:$LD_LIBRARY_PATH" VK_LAYER_PATH="$root/suite/layer"
+  export UNILIGHT_ASSETS_DIR="$PWD/tests/data"
+  icd=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+  [ -f "$icd" ] && export VK_DRIVER_FILES="$icd"
+  lib=$(grep -o '"library_path"[^,]*' "$icd" | sed 's/.*: *"//; s/"$//')
+  echo "ICD library: $lib" | tee -a "$OUT/summary.txt"
+  t=$root/suite/bin/test_culling_lists
+  filter='GpuCulled/CullingListsTest.SpotLightsByTheirConeAndDirectionalLightsInNoList/tiled'
+  for mode in plain preload; do
+    pre=""; [ $mode = preload ] && pre="$lib"
+    (cd /tmp && LD_PRELOAD="$pre" timeout 200 "$t" --gtest_filter="$filter" --gtest_repeat=40 > "$OUT/repeat-$mode.log" 2>&1)
+    echo "$mode: exit $? passed $(grep -c '^\[       OK \]' "$OUT/repeat-$mode.log") failed $(grep -c '^\[  FAILED  \] Gpu' "$OUT/repeat-$mode.log") first failure at repetition $(grep -n 'Repeating all tests\|FAILED  \] Gpu' "$OUT/repeat-$mode.log" | grep -m1 -B1 FAILED | head -1)" | tee -a "$OUT/summary.txt"
+    grep -m2 -i "could not\|vkCreateInstance\|error" "$OUT/repeat-$mode.log" | cut -c1-300 | tee -a "$OUT/summary.txt"
+  done
+fi
