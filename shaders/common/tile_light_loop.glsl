@@ -25,6 +25,7 @@
 #include "surface_point.glsl"
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 layout(constant_id = UL_SPEC_SHADE_LANES) const uint kShadeLanes = 0u;
 
@@ -63,35 +64,78 @@ GpuPointLight broadcastListLight(GpuPointLight l, uint j) {
 }
 
 
+// The subgroup's covered surface points as a box, so that a light whose sphere misses the box is
+// skipped by the whole subgroup: lanes evaluate only the list's lights that reach one of them.
+// A list is culled against the tile's box (16x16 pixels and their depth bounds); a subgroup's
+// pixels are a part of the tile, and most of a list lies beyond the range of every one of them
+// (about 70% of the list entries at a pixel, courtyard, 1M lights). Skipped lights are ones each
+// lane's own range test (point_light.h) rejects: the sums are the same, in the same order.
+struct PointBox {
+  vec3 lo, hi;
+  float slack;  // float error of the lanes' own tests against the box's: well above it
+};
+PointBox subgroupPointBox(bool covered, vec3 P) {
+  const float kFar = 3.0e38;
+  PointBox b;
+  b.lo = subgroupMin(covered ? P : vec3(kFar));
+  b.hi = subgroupMax(covered ? P : vec3(-kFar));  // no covered lane: lo > hi, which no light reaches
+  vec3 m = max(abs(b.lo), abs(b.hi));
+  b.slack = 1.0e-5 * max(m.x, max(m.y, m.z));
+  return b;
+}
+// Whether the sphere (centre, radius) may reach a point of the box (conservative by its slack and
+// the radius's 1e-4; NaN or infinite parts count as reaching).
+bool sphereReachesPointBox(vec4 sphere, PointBox b) {
+  if (b.lo.x > b.hi.x) return false;
+  vec3 d = max(max(b.lo - sphere.xyz, sphere.xyz - b.hi), vec3(0.0));
+  float c = max(abs(sphere.x), max(abs(sphere.y), abs(sphere.z)));
+  return !(length(d) > sphere.w * 1.0001 + b.slack + 1.0e-5 * c);
+}
+
+// The lowest lane of a non-empty ballot, taken out of it (the lights of a ballot, in order).
+uint takeLowestLane(inout uvec4 ballot) {
+  uint lane = subgroupBallotFindLSB(ballot);
+  ballot[lane / 32u] &= ~(1u << (lane % 32u));
+  return lane;
+}
+
 void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
                                 inout vec3 diffuse, inout vec3 specularSum) {
+  PointBox box = subgroupPointBox(covered, P);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) stageListLight(gl_LocalInvocationIndex, loadLightOfKinds(lightLists[base + k], kListLightKinds));
     barrier();
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
-    if (covered) {
-      for (uint j = 0u; j < batch; ++j) {
-        accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+    for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
+      uint mine = part + gl_SubgroupInvocationID;
+      uvec4 reach = subgroupBallot(mine < batch && sphereReachesPointBox(sLightSphere[mine], box));
+      while (reach != uvec4(0u)) {
+        uint j = part + takeLowestLane(reach);
+        if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
       }
     }
     barrier();
   }
 }
 
-// The broadcast's lane is dynamically uniform (SPIR-V 1.5): a loop of `batch` steps. On llvmpipe a
-// loop stops once every lane is done, where an unrolled statement per lane ran all of them, masked:
-// at one light a tile the lighting pass took 112 CPU ms unrolled, 63 as a loop (no change at 10k;
-// docs/benchmarks.md, lavapipe 2026-12-15, branch cpu3).
-void accumulateTileLightsLanes(uint count, uint base, vec3 P, SurfaceBrdf surface, inout vec3 diffuse,
-                               inout vec3 specularSum) {
+// The broadcast's lane is dynamically uniform (SPIR-V 1.5): a loop over the ballot's lanes. On
+// llvmpipe a loop stops once every lane is done, where an unrolled statement per lane ran all of
+// them, masked: at one light a tile the lighting pass took 112 CPU ms unrolled, 63 as a loop (no
+// change at 10k; docs/benchmarks.md, lavapipe 2026-12-15, branch cpu3). llvmpipe runs both sides of
+// a branch, so the lanes' own range tests saved nothing there: the ballot skips the light itself.
+void accumulateTileLightsLanes(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
+                               inout vec3 diffuse, inout vec3 specularSum) {
+  PointBox box = subgroupPointBox(covered, P);
   uint lanes = min(kShadeLanes, gl_SubgroupSize);
   for (uint first = 0u; first < count; first += lanes) {
     // Lanes past the list's end load its last light, which no step below reads.
     GpuPointLight mine =
         loadLightOfKinds(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)], kListLightKinds);
     uint batch = min(lanes, count - first);
-    for (uint j = 0u; j < batch; ++j) {
+    uvec4 reach = subgroupBallot(gl_SubgroupInvocationID < batch && sphereReachesPointBox(mine.positionRange, box));
+    while (reach != uvec4(0u)) {
+      uint j = takeLowestLane(reach);
       accumulateListLightAt(broadcastListLight(mine, j), P, surface, diffuse, specularSum);
     }
   }
@@ -111,7 +155,7 @@ uint accumulateTileLights(bool covered, vec3 P, SurfaceBrdf surface, out vec3 di
   if (kShadeLanes == 0u)
     accumulateTileLightsShared(count, base, covered, P, surface, diffuse, specularSum);
   else
-    accumulateTileLightsLanes(count, base, P, surface, diffuse, specularSum);
+    accumulateTileLightsLanes(count, base, covered, P, surface, diffuse, specularSum);
   return count;
 }
 
