@@ -92,12 +92,9 @@ bool sphereReachesPointBox(vec4 sphere, PointBox b) {
   return !(length(d) > sphere.w * 1.0001 + b.slack + 1.0e-5 * c);
 }
 
-// The lowest lane of a non-empty ballot, taken out of it (the lights of a ballot, in order).
-uint takeLowestLane(inout uvec4 ballot) {
-  uint lane = subgroupBallotFindLSB(ballot);
-  ballot[lane / 32u] &= ~(1u << (lane % 32u));
-  return lane;
-}
+// Word w of a ballot (a component picked by a constant, not a dynamic index: llvmpipe spills a
+// dynamically indexed vector to memory).
+uint ballotWord(uvec4 ballot, uint w) { return w == 0u ? ballot.x : w == 1u ? ballot.y : w == 2u ? ballot.z : ballot.w; }
 
 void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
                                 inout vec3 diffuse, inout vec3 specularSum) {
@@ -110,9 +107,11 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
     for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
       uint mine = part + gl_SubgroupInvocationID;
       uvec4 reach = subgroupBallot(mine < batch && sphereReachesPointBox(sLightSphere[mine], box));
-      while (reach != uvec4(0u)) {
-        uint j = part + takeLowestLane(reach);
-        if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+      for (uint w = 0u; w * 32u < gl_SubgroupSize; ++w) {
+        for (uint bits = ballotWord(reach, w); bits != 0u; bits &= bits - 1u) {
+          uint j = part + w * 32u + uint(findLSB(bits));
+          if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+        }
       }
     }
     barrier();
@@ -133,10 +132,10 @@ void accumulateTileLightsLanes(uint count, uint base, bool covered, vec3 P, Surf
     GpuPointLight mine =
         loadLightOfKinds(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)], kListLightKinds);
     uint batch = min(lanes, count - first);
-    uvec4 reach = subgroupBallot(gl_SubgroupInvocationID < batch && sphereReachesPointBox(mine.positionRange, box));
-    while (reach != uvec4(0u)) {
-      uint j = takeLowestLane(reach);
-      accumulateListLightAt(broadcastListLight(mine, j), P, surface, diffuse, specularSum);
+    // lanes <= UL_MAX_SHADE_LANES (16): the ballot's first word holds them all.
+    uint reach = subgroupBallot(gl_SubgroupInvocationID < batch && sphereReachesPointBox(mine.positionRange, box)).x;
+    for (; reach != 0u; reach &= reach - 1u) {
+      accumulateListLightAt(broadcastListLight(mine, uint(findLSB(reach))), P, surface, diffuse, specularSum);
     }
   }
 }
