@@ -64,6 +64,17 @@ GpuPointLight broadcastListLight(GpuPointLight l, uint j) {
 }
 
 
+// This invocation's pixel of the workgroup's 16x16 tile, laid out so that a subgroup's pixels are
+// a compact block (4x2 for 8 lanes, 8x4 for 32, 8x8 for 64), not a row: the subgroup's point box
+// below is then smaller, and fewer lights reach it. Invocation index bits 0-1, 3 and 5 are x;
+// bits 2, 4, 6 and 7 are y.
+uvec2 tilePixel() {
+  uint i = gl_LocalInvocationIndex;
+  uint x = (i & 3u) | (((i >> 3u) & 1u) << 2u) | (((i >> 5u) & 1u) << 3u);
+  uint y = ((i >> 2u) & 1u) | (((i >> 4u) & 1u) << 1u) | ((i >> 6u) << 2u);
+  return gl_WorkGroupID.xy * uint(UL_TILE_SIZE) + uvec2(x, y);
+}
+
 // The subgroup's covered surface points as a box, so that a light whose sphere misses the box is
 // skipped by the whole subgroup: lanes evaluate only the list's lights that reach one of them.
 // A list is culled against the tile's box (16x16 pixels and their depth bounds); a subgroup's

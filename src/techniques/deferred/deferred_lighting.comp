@@ -22,7 +22,7 @@ layout(set = UL_DEFERRED_SET, binding = UL_BINDING_GBUFFER_EMISSIVE) uniform sam
 layout(set = UL_DEFERRED_SET, binding = UL_BINDING_HDR_OUT, rgba16f) uniform writeonly image2D hdrOut;
 
 void main() {
-  uvec2 pixel = gl_GlobalInvocationID.xy;
+  uvec2 pixel = tilePixel();
   bool inside = pixel.x < uint(frame.viewport.x) && pixel.y < uint(frame.viewport.y);
   float d = inside ? texelFetch(depthImage, ivec2(pixel), 0).r : 0.0;
   bool covered = d > 0.0;

@@ -42,7 +42,7 @@ vec2 barycentricsAt(vec2 pixel, vec3 p0, vec3 e1, vec3 e2) {
 }
 
 void main() {
-  uvec2 pixel = gl_GlobalInvocationID.xy;
+  uvec2 pixel = tilePixel();
   bool inside = pixel.x < uint(frame.viewport.x) && pixel.y < uint(frame.viewport.y);
   uint vis = 0u;
   if (inside)
