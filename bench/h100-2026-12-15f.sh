@@ -25,13 +25,12 @@ bench() { # binary technique counts mode
 }
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
+# Radius 5.37 at 1k and 0.54 at 1M: bench's constant coverage (64 lights a point) at those counts.
 for c in "visibility-compute 1000 1.16" "visibility-compute 100000 1.16" "visibility-compute 1000000 1.16" \
-         "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "deferred 100000 1.16" "deferred 1000000 1.16"; do
+         "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "deferred 1000000 1.16"; do
   for b in $bins; do render $b $c; done
 done
 bench $new visibility-compute 100000,1000000 fixed
-bench $new visibility-compute 1000,1000000 coverage
-bench $new deferred 100000,1000000 fixed
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
 if [ -f build-device/suite.tar.gz ]; then
