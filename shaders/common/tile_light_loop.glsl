@@ -12,6 +12,8 @@
 //    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
 //  The lights' kinds are the pipeline's UL_SPEC_LIGHT_KINDS (lighting.glsl): a list never holds a
 //  directional light, and the kinds a set lacks compile away.
+// Either way each subgroup evaluates only the lights whose sphere meets the box of its covered
+// surface points (subgroupPointBox below): the others add nothing at any of its pixels.
 // The shading model is lighting.glsl's shadingModel() (a specialization constant where the
 // technique knows it): llvmpipe runs both sides of every branch, so a specular term switched off
 // by a uniform still cost its pow per evaluation.

@@ -14,8 +14,10 @@
 //     same lights), writing its lights from K on straight into place.
 // The lists are packed end to end (memory is the frame's entries, not lists x the longest list),
 // each list contiguous and in light order; which list comes first in the buffer varies.
-// K is what the culler's scratch budget allows (culler_internal.h: 1/128 of the device-local heap
-// within 64..512 MiB, at most 8192 a list), so the longest lists decide how many cull twice.
+// K is what the culler's scratch budget allows (culler_internal.h: at first 1/128 of the
+// device-local heap within 64..512 MiB, at most 8192 a list; after a frame whose longest list
+// passed K, the next power of two above it, within 1/64 of the heap), so lists cull twice only
+// until the scratch has grown.
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
