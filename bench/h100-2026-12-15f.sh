@@ -6,7 +6,7 @@
 # process: one cheap culling test repeated 40 times, as is and with the NVIDIA ICD preloaded (so the
 # loader's dlclose at each instance's end cannot unload it).
 # Carry .gl, .devpkg and build-device (tests/device/run-gpu-suite.sh pack build).
-#   BINS="unilight-3b1970a unilight-<new>" bench/h100-2026-12-15f.sh
+#   BINS="unilight-3b1970a unilight-<new>" bench/h100-2026-12-15f.sh   (BENCH=0: no bench call; PROBE=0: no probe)
 set -u
 for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
 export LD_LIBRARY_PATH=$PWD/.devpkg/lib
@@ -30,10 +30,10 @@ for c in "visibility-compute 1000 1.16" "visibility-compute 100000 1.16" "visibi
          "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "deferred 1000000 1.16"; do
   for b in $bins; do render $b $c; done
 done
-bench $new visibility-compute 100000,1000000 fixed
+[ "${BENCH:-1}" = 1 ] && bench $new visibility-compute 100000,1000000 fixed
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
-if [ -f build-device/suite.tar.gz ]; then
+if [ "${PROBE:-1}" = 1 ] && [ -f build-device/suite.tar.gz ]; then
   root=$(mktemp -d); tar -C "$root" -xzf build-device/suite.tar.gz
   export LD_LIBRARY_PATH="$root/suite/lib:$LD_LIBRARY_PATH" VK_LAYER_PATH="$root/suite/layer"
   export UNILIGHT_ASSETS_DIR="$PWD/tests/data"
