@@ -512,10 +512,9 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
   }
 }
 
-// The fine pass reads its coarse tile's segments in chunks of one workgroup of segments (a
-// prefix sum over their counts, then steps across segment ends): with one subgroup a workgroup
-// and more segments than its lanes, lists span two chunks and segments that are empty in a tile.
-TEST_P(CullingListsTest, SegmentsPastOneWorkgroupAreReadInChunks) {
+// More coarse segments than a one-subgroup workgroup has lanes, many of them empty in a tile:
+// lists hold lights from segments past the first subgroup's worth, in order.
+TEST_P(CullingListsTest, MoreSegmentsThanAWorkgroupHasLanes) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const uint32_t s = detail::EngineAccess::device(engine()).subgroupSize();  // the fixture's device
   const uint32_t count = (s + 2u) * uint32_t(UL_COARSE_SEGMENT) + 100u;
@@ -523,7 +522,7 @@ TEST_P(CullingListsTest, SegmentsPastOneWorkgroupAreReadInChunks) {
                                                scene.bounds.max);
   const Capture c = renderAndCapture(scene, *scene.camera, lights, {.cullGroup = int32_t(s)});
   expectListsMatchReference(c);
-  size_t lastChunk = 0;  // lists holding a light of the second chunk's segments
+  size_t lastChunk = 0;  // lists holding a light of a segment past the first s
   for (const auto& list : c.culling.lists)
     lastChunk += !list.empty() && list.back() >= s * uint32_t(UL_COARSE_SEGMENT);
   EXPECT_GT(lastChunk, 0u);

@@ -39,44 +39,25 @@ struct ListRegion {
   uint coarse;
 };
 
-// The segments' list ends within a chunk of up to one workgroup of segments: an inclusive
-// prefix sum of their counts, so that a step takes a whole workgroup of entries across segments.
-shared uint sSegmentEnd[UL_CULL_WORKGROUP];
-
 // Steps 1 and 4: the coarse tile's segments in order, so the list stays sorted by light index.
-// The segments of a chunk are read as one list, each invocation finding its entry's segment in
-// sSegmentEnd: a step tests a whole workgroup of lights, where a step a segment left most lanes
-// idle at the segment's end (25 segments at 100k lights, 245 at 1M).
+// (Reading a chunk of segments as one list, a binary search a lane finding each entry's segment,
+// cost lavapipe 20% more culling at 10k courtyard lights, 6b44aa2: reverted; a segment holds about
+// one step of lights in the courtyard at 100k and 1M, so a GPU would gain little.)
 // The lights that pass get slots 0, 1, ... in light order; toScratch: slots below `kept` go to the
 // scratch at scratchBase; else slots from `kept` up to `room` go to lightLists at firstEntry.
 void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, uint firstEntry, uint room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
-  uint group = gl_NumSubgroups * gl_SubgroupSize;
   bool empty = region.z0 > region.z1;
-  for (uint chunk = 0u; chunk < segments && !empty; chunk += group) {
-    uint chunkSegments = min(group, segments - chunk);
-    uint own = chunk + stepLane();
-    uint ownCount = own < segments ? coarseData[region.coarse * segments + own] : 0u;
-    uint total;
-    uint ownEnd = workgroupExclusiveAdd(ownCount, total) + ownCount;
-    sSegmentEnd[stepLane()] = ownEnd;
-    barrier();
-    for (uint first = 0u; first < total; first += group) {
+  for (uint segment = 0u; segment < segments && !empty; ++segment) {
+    uint coarseList = region.coarse * segments + segment;
+    uint coarseCount = coarseData[coarseList];
+    uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
+    for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize) {
       uint k = first + stepLane();
-      uint i = 0u;
+      uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
       bool passes = false;
-      if (k < total) {
-        // The first segment of the chunk whose list ends past entry k (empty ones end where the
-        // one before does, so they are never picked).
-        uint lo = 0u, hi = chunkSegments - 1u;
-        while (lo < hi) {
-          uint mid = (lo + hi) / 2u;
-          if (sSegmentEnd[mid] > k) hi = mid; else lo = mid + 1u;
-        }
-        uint start = lo == 0u ? 0u : sSegmentEnd[lo - 1u];
-        uint coarseList = region.coarse * segments + chunk + lo;
-        i = coarseData[coarseTiles * segments + coarseList * frame.cullCapacity.x + (k - start)];
+      if (k < coarseCount) {
         vec4 s = viewSpheres[i];
         passes = sphereTouchesBox(s, region.box);
         if (passes && kCullMode == 0u)
@@ -89,7 +70,6 @@ void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, ui
         if (passes && slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
       }
     }
-    barrier();  // every search of this chunk is done before the next chunk's ends are written
   }
 }
 
