@@ -9,38 +9,44 @@ layout(set = UL_SCENE_TEXTURES_SET, binding = UL_SCENE_TEXTURES_BINDING) uniform
 
 // Texture i of the scene. A switch over constant indices rather than sceneTextures[i]: Mesa
 // 22.3's lavapipe fails to compile a variable index into a sampler array (LLVM 'Cannot emit
-// physreg copy'); i is uniform across the workgroup, so the switch costs one branch.
+// physreg copy'), with or without nonuniformEXT; i is uniform across the workgroup, so on GPUs the
+// switch costs one branch. llvmpipe runs every case of it for every pixel (its branches are
+// masks), so the cases past the scene's own textures (kSceneTextures, set by the pipeline's
+// creator) compile away: the floor-four-boxes scene (2 textures) shaded 2.7 s a frame at
+// 1280x720 with all 24 cases, five samples a pixel each.
+layout(constant_id = UL_SPEC_SCENE_TEXTURES) const uint kSceneTextures = UL_VIS_MAX_TEXTURES;
 #if UL_VIS_MAX_TEXTURES != 24
 #error "sampleSceneTexture has one case per texture slot: update it with UL_VIS_MAX_TEXTURES"
 #endif
 vec4 sampleSceneTexture(uint i, vec2 uv, vec2 dx, vec2 dy) {
   switch (i) {
-    case 0u: return textureGrad(sceneTextures[0], uv, dx, dy);
-    case 1u: return textureGrad(sceneTextures[1], uv, dx, dy);
-    case 2u: return textureGrad(sceneTextures[2], uv, dx, dy);
-    case 3u: return textureGrad(sceneTextures[3], uv, dx, dy);
-    case 4u: return textureGrad(sceneTextures[4], uv, dx, dy);
-    case 5u: return textureGrad(sceneTextures[5], uv, dx, dy);
-    case 6u: return textureGrad(sceneTextures[6], uv, dx, dy);
-    case 7u: return textureGrad(sceneTextures[7], uv, dx, dy);
-    case 8u: return textureGrad(sceneTextures[8], uv, dx, dy);
-    case 9u: return textureGrad(sceneTextures[9], uv, dx, dy);
-    case 10u: return textureGrad(sceneTextures[10], uv, dx, dy);
-    case 11u: return textureGrad(sceneTextures[11], uv, dx, dy);
-    case 12u: return textureGrad(sceneTextures[12], uv, dx, dy);
-    case 13u: return textureGrad(sceneTextures[13], uv, dx, dy);
-    case 14u: return textureGrad(sceneTextures[14], uv, dx, dy);
-    case 15u: return textureGrad(sceneTextures[15], uv, dx, dy);
-    case 16u: return textureGrad(sceneTextures[16], uv, dx, dy);
-    case 17u: return textureGrad(sceneTextures[17], uv, dx, dy);
-    case 18u: return textureGrad(sceneTextures[18], uv, dx, dy);
-    case 19u: return textureGrad(sceneTextures[19], uv, dx, dy);
-    case 20u: return textureGrad(sceneTextures[20], uv, dx, dy);
-    case 21u: return textureGrad(sceneTextures[21], uv, dx, dy);
-    case 22u: return textureGrad(sceneTextures[22], uv, dx, dy);
-    case 23u: return textureGrad(sceneTextures[23], uv, dx, dy);
-    default: return vec4(1.0);
+    case 0u: if (0u < kSceneTextures) return textureGrad(sceneTextures[0], uv, dx, dy); break;
+    case 1u: if (1u < kSceneTextures) return textureGrad(sceneTextures[1], uv, dx, dy); break;
+    case 2u: if (2u < kSceneTextures) return textureGrad(sceneTextures[2], uv, dx, dy); break;
+    case 3u: if (3u < kSceneTextures) return textureGrad(sceneTextures[3], uv, dx, dy); break;
+    case 4u: if (4u < kSceneTextures) return textureGrad(sceneTextures[4], uv, dx, dy); break;
+    case 5u: if (5u < kSceneTextures) return textureGrad(sceneTextures[5], uv, dx, dy); break;
+    case 6u: if (6u < kSceneTextures) return textureGrad(sceneTextures[6], uv, dx, dy); break;
+    case 7u: if (7u < kSceneTextures) return textureGrad(sceneTextures[7], uv, dx, dy); break;
+    case 8u: if (8u < kSceneTextures) return textureGrad(sceneTextures[8], uv, dx, dy); break;
+    case 9u: if (9u < kSceneTextures) return textureGrad(sceneTextures[9], uv, dx, dy); break;
+    case 10u: if (10u < kSceneTextures) return textureGrad(sceneTextures[10], uv, dx, dy); break;
+    case 11u: if (11u < kSceneTextures) return textureGrad(sceneTextures[11], uv, dx, dy); break;
+    case 12u: if (12u < kSceneTextures) return textureGrad(sceneTextures[12], uv, dx, dy); break;
+    case 13u: if (13u < kSceneTextures) return textureGrad(sceneTextures[13], uv, dx, dy); break;
+    case 14u: if (14u < kSceneTextures) return textureGrad(sceneTextures[14], uv, dx, dy); break;
+    case 15u: if (15u < kSceneTextures) return textureGrad(sceneTextures[15], uv, dx, dy); break;
+    case 16u: if (16u < kSceneTextures) return textureGrad(sceneTextures[16], uv, dx, dy); break;
+    case 17u: if (17u < kSceneTextures) return textureGrad(sceneTextures[17], uv, dx, dy); break;
+    case 18u: if (18u < kSceneTextures) return textureGrad(sceneTextures[18], uv, dx, dy); break;
+    case 19u: if (19u < kSceneTextures) return textureGrad(sceneTextures[19], uv, dx, dy); break;
+    case 20u: if (20u < kSceneTextures) return textureGrad(sceneTextures[20], uv, dx, dy); break;
+    case 21u: if (21u < kSceneTextures) return textureGrad(sceneTextures[21], uv, dx, dy); break;
+    case 22u: if (22u < kSceneTextures) return textureGrad(sceneTextures[22], uv, dx, dy); break;
+    case 23u: if (23u < kSceneTextures) return textureGrad(sceneTextures[23], uv, dx, dy); break;
+    default: break;
   }
+  return vec4(1.0);
 }
 
 // Barycentrics (b1, b2) where the ray from the eye along world direction dir meets the plane of the

@@ -109,6 +109,7 @@ class VisibilityTechnique final : public LightingTechnique {
     culler_.create(ctx, CullMode::TilesWithDepth, set_, computeRaster_ ? &rasterizer_.visibility() : nullptr);
     shade_ = KindsPipeline(TechniqueCuller::tileShadingSpecialization(ctx),
                            [&ctx, this](std::vector<gpu::SpecializationValue> spec) {
+                             spec.push_back(sceneTexturesSpecialization(ctx));
                              return gpu::Pipeline(*ctx.device,
                                                   computeRaster_ ? shaders::visibility_shade_buffer_comp
                                                                  : shaders::visibility_shade_comp,

@@ -13,4 +13,10 @@ namespace unilight::techniques {
 // graphics pipeline.
 std::unique_ptr<LightingTechnique> createVisibilityBufferTechnique(bool computeRaster);
 
+// scene_textures.glsl's kSceneTextures for the pipelines that sample the scene's texture array:
+// the slots this scene fills (its creator has checked that they fit UL_VIS_MAX_TEXTURES).
+inline gpu::SpecializationValue sceneTexturesSpecialization(const RenderContext& ctx) {
+  return {UL_SPEC_SCENE_TEXTURES, uint32_t(ctx.textures->size())};
+}
+
 }  // namespace unilight::techniques

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "embedded_shaders.h"
+#include "techniques/visibility/visibility_technique.h"
 
 namespace unilight::techniques {
 namespace {
@@ -84,7 +85,8 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   setupPipeline_ = gpu::Pipeline(device, shaders::raster_setup_comp, sets, sizeof(uint32_t));
   // One push-constant range for all three, so their layouts stay compatible across binds.
   argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
-  blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t));
+  blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t),
+                                  {sceneTexturesSpecialization(ctx)});
   // Most triangles stay one piece of a few blocks; the first frame that wants more grows these.
   // RendererTestingOptions::initialListCapacity (tests) sets the block capacity, as it sets the light
   // lists': pieces keep theirs, so a test sees the block list overflow on its own.
