@@ -56,5 +56,5 @@ if [ "${PROBE:-1}" = 1 ] && [ -f build-device/suite.tar.gz ]; then
 fi
 # SUITE=1: also the GPU suite's visibility tests (validation on), for 437a953's specialization.
 if [ "${SUITE:-0}" = 1 ]; then
-  GTEST_FILTER='*isibility*' timeout 240 tests/device/run-gpu-suite.sh run 2>&1 | tail -40 | tee -a "$OUT/summary.txt"
+  mkdir -p "$OUT/suite"; OUT="$OUT/suite" GTEST_FILTER='*isibility*' timeout 240 tests/device/run-gpu-suite.sh run 2>&1 | tail -40 | tee -a "$OUT/summary.txt"
 fi
