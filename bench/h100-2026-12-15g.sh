@@ -8,7 +8,7 @@
 #   e0958c7  the chunked segments reverted, a subgroup's pixels an 8x4 block (6f3d20b)
 #   437a953  visibility's texture switch compiled for the scene's own slots
 # Then why an Engine from about the 30th of a process gets no instance: the suite's
-# EngineLifetime.FortyEnginesInTurnEachGetTheirDevice as is and with the NVIDIA ICD preloaded (so
+# EngineLifetime.FortyEnginesInTurnEachGetTheirDevice (validation on and off) as is and with the NVIDIA ICD preloaded (so
 # the loader's dlclose at each instance's end cannot unload it).
 # Carry .gl, .devpkg and build-device (tests/device/run-gpu-suite.sh pack build, at 48cb76a or later).
 #   bench/h100-2026-12-15g.sh   (BINS="unilight-<a> unilight-<b>" to choose; BENCH=0: no bench call; PROBE=0: no probe)
@@ -49,9 +49,9 @@ if [ "${PROBE:-1}" = 1 ] && [ -f build-device/suite.tar.gz ]; then
   t=$root/suite/bin/test_library_api
   for mode in plain preload; do
     pre=""; [ $mode = preload ] && pre="$lib"
-    (cd /tmp && LD_PRELOAD="$pre" timeout 200 "$t" --gtest_filter='EngineLifetime.*' > "$OUT/engines-$mode.log" 2>&1)
+    (cd /tmp && LD_PRELOAD="$pre" timeout 200 "$t" --gtest_filter='*EngineLifetime*' > "$OUT/engines-$mode.log" 2>&1)
     echo "$mode: exit $?" | tee -a "$OUT/summary.txt"
-    grep -m3 -i "engine [0-9]* of 40\|could not\|vkCreateInstance\|PASSED\|FAILED" "$OUT/engines-$mode.log" | cut -c1-300 | tee -a "$OUT/summary.txt"
+    grep -m6 -i "engine [0-9]* of 40\|       OK\|could not\|vkCreateInstance\|PASSED\|FAILED" "$OUT/engines-$mode.log" | cut -c1-300 | tee -a "$OUT/summary.txt"
   done
 fi
 # SUITE=1: also the GPU suite's visibility tests (validation on), for 437a953's specialization.
