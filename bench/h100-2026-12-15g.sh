@@ -11,7 +11,8 @@
 # EngineLifetime.FortyEnginesInTurnEachGetTheirDevice (validation on and off) as is and with the NVIDIA ICD preloaded (so
 # the loader's dlclose at each instance's end cannot unload it).
 # Carry .gl, .devpkg and build-device (tests/device/run-gpu-suite.sh pack build, at 48cb76a or later).
-#   bench/h100-2026-12-15g.sh   (BINS="unilight-<a> unilight-<b>" to choose; BENCH=0: no bench call; PROBE=0: no probe)
+#   bench/h100-2026-12-15g.sh   (BINS="unilight-<a> unilight-<b>" to choose; BENCH=0: no bench call; PROBE=0: no probe;
+#   OTHERS=0: not the other techniques; SUITE=1: the suite's visibility tests too)
 set -u
 for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
 export LD_LIBRARY_PATH=$PWD/.devpkg/lib
@@ -35,6 +36,14 @@ for c in "visibility-compute 1000 1.16" "visibility-compute 100000 1.16" "visibi
          "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "deferred 1000000 1.16"; do
   for b in $bins; do render $b $c; done
 done
+# Issue 9's "nothing slower" for the other techniques: the landed binary against the newest, 10k
+# lights (unified at 1k: 60 ms a frame), one process each, interleaved.
+if [ "${OTHERS:-1}" = 1 ]; then
+  first=${bins%% *}
+  for c in "unified 1000 1.16" "tiled 10000 1.16" "clustered 10000 1.16" "deferred 10000 1.16" "visibility 10000 1.16"; do
+    for b in $first $new; do render $b $c; done
+  done
+fi
 [ "${BENCH:-1}" = 1 ] && bench $new visibility-compute 100000,1000000 fixed
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
