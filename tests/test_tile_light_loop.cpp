@@ -2,7 +2,8 @@
 // the tile's pixels either through shared memory or through subgroup lanes, picked per device.
 // Both must give the same image, bit for bit (the same lights summed in the same order), for every
 // technique that shades with it, with specular on and off, and with lists longer than one step of
-// lanes and not a multiple of it; the device's own pick must equal brute force (unified).
+// lanes and not a multiple of it; the device's own pick must equal brute force (unified). The
+// subgroup skip on or off, too.
 #include "gpu_test_util.h"
 #include "techniques/testing.h"
 
@@ -13,8 +14,10 @@ constexpr uint32_t kW = 96, kH = 64;
 
 class TileLightLoopTest : public GpuTest {
  protected:
-  Image renderWith(const Scene& scene, RendererOptions o, const LightSet& lights, int32_t shadeLanes) {
-    auto r = techniques::createRendererForTesting(engine(), scene, o, {.shadeLanes = shadeLanes});
+  Image renderWith(const Scene& scene, RendererOptions o, const LightSet& lights, int32_t shadeLanes,
+                   int32_t subgroupSkip = -1) {
+    auto r = techniques::createRendererForTesting(engine(), scene, o,
+                                                  {.shadeLanes = shadeLanes, .subgroupSkip = subgroupSkip});
     r->renderFrame(*scene.camera, lights, 0.0);
     return r->readback();
   }
@@ -43,6 +46,27 @@ TEST_F(TileLightLoopTest, SharedMemoryAndSubgroupLanesGiveTheSameImage) {
         const Image img = renderWith(scene, o, lights, lanes);
         EXPECT_EQ(pixelsOver(shared, img, 0), 0u) << lanes << " lanes differ from shared memory";
       }
+    }
+  }
+}
+
+// The subgroup skip (CPU devices' pick; GPUs walk every list light) leaves out only lights that
+// no pixel of the subgroup is in range of: the same sums in the same order, so the same pixels, on
+// both ways of handing out the lights. Lights of 2.5 m: most of a list misses most subgroups.
+TEST_F(TileLightLoopTest, TheSubgroupSkipLeavesTheImageUnchanged) {
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  const LightSet lights =
+      LightSet::procedural({.count = 300, .seed = 7, .radius = 2.5f}, scene.bounds.min, scene.bounds.max);
+  RendererOptions o{.width = kW, .height = kH, .specular = true};
+  for (const char* t : {"deferred", "visibility-compute"}) {
+    if (engine().unsupportedReason(tech(t))) continue;
+    o.technique = tech(t);
+    for (int32_t lanes : {0, 8}) {
+      SCOPED_TRACE(::testing::Message() << t << ", " << lanes << " lanes");
+      const Image walked = renderWith(scene, o, lights, lanes, 0);
+      EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, walked, 10), size_t(kW) * kH / 8)
+          << "the lights must light a part of the view (else the test shows nothing)";
+      EXPECT_EQ(pixelsOver(walked, renderWith(scene, o, lights, lanes, 1), 0), 0u) << "the skip changed pixels";
     }
   }
 }

@@ -167,6 +167,7 @@ using uint = uint32_t;
 #define UL_SPEC_RESOLVE_TO_IMAGE 13 // resolve: 1 stores into the display image (GPUs), 0 writes the words the copy moves there (CPU devices)
 #define UL_SPEC_SRGB_TABLE_STORAGE 14 // resolve: 1 reads the sRGB table as a storage buffer (GPUs: with UL_SPEC_RESOLVE_TO_IMAGE), 0 as a uniform buffer (CPU devices)
 #define UL_SPEC_SCENE_TEXTURES 15   // visibility's texture array: the slots the scene fills (sampleSceneTexture's cases past it compile away)
+#define UL_SPEC_SUBGROUP_SKIP 16    // tile light loop: 1 each subgroup skips the list lights its points' box misses (CPU devices), 0 it walks them all (GPUs)
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector

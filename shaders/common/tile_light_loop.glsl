@@ -12,8 +12,10 @@
 //    broadcast is one extract (docs/benchmarks.md, lavapipe 2026-12-15).
 //  The lights' kinds are the pipeline's UL_SPEC_LIGHT_KINDS (lighting.glsl): a list never holds a
 //  directional light, and the kinds a set lacks compile away.
-// Either way each subgroup evaluates only the lights whose sphere meets the box of its covered
-// surface points (subgroupPointBox below): the others add nothing at any of its pixels.
+// Either way, on CPU devices (kSubgroupSkip), each subgroup evaluates only the lights whose sphere
+// meets the box of its covered surface points (subgroupPointBox below): the others add nothing at
+// any of its pixels. GPUs walk every list light: there the ballot cost more than it skipped (H200,
+// 2026-12-15: lighting 3-8% slower with it, deferred and visibility-compute, 1k to 1M lights).
 // The shading model is lighting.glsl's shadingModel() (a specialization constant where the
 // technique knows it): llvmpipe runs both sides of every branch, so a specular term switched off
 // by a uniform still cost its pow per evaluation.
@@ -30,6 +32,7 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
 layout(constant_id = UL_SPEC_SHADE_LANES) const uint kShadeLanes = 0u;
+layout(constant_id = UL_SPEC_SUBGROUP_SKIP) const uint kSubgroupSkip = 1u;
 
 // The staged lights, a part an array: a pipeline stores and reads only the parts its light kinds
 // need (lighting.glsl's kindsNeed*), 48 bytes a light for point lights of one falloff.
@@ -117,13 +120,18 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
     if (k < count) stageListLight(gl_LocalInvocationIndex, loadLightOfKinds(lightLists[base + k], kListLightKinds));
     barrier();
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
-    for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
-      uint mine = part + gl_SubgroupInvocationID;
-      uvec4 reach = subgroupBallot(mine < batch && sphereReachesPointBox(sLightSphere[mine], box));
-      for (uint w = 0u; w * 32u < gl_SubgroupSize; ++w) {
-        for (uint bits = ballotWord(reach, w); bits != 0u; bits &= bits - 1u) {
-          uint j = part + w * 32u + uint(findLSB(bits));
-          if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+    if (kSubgroupSkip == 0u) {
+      for (uint j = 0u; j < batch; ++j)
+        if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+    } else {
+      for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
+        uint mine = part + gl_SubgroupInvocationID;
+        uvec4 reach = subgroupBallot(mine < batch && sphereReachesPointBox(sLightSphere[mine], box));
+        for (uint w = 0u; w * 32u < gl_SubgroupSize; ++w) {
+          for (uint bits = ballotWord(reach, w); bits != 0u; bits &= bits - 1u) {
+            uint j = part + w * 32u + uint(findLSB(bits));
+            if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+          }
         }
       }
     }
@@ -145,6 +153,11 @@ void accumulateTileLightsLanes(uint count, uint base, bool covered, vec3 P, Surf
     GpuPointLight mine =
         loadLightOfKinds(lightLists[base + min(first + gl_SubgroupInvocationID, count - 1u)], kListLightKinds);
     uint batch = min(lanes, count - first);
+    if (kSubgroupSkip == 0u) {
+      for (uint j = 0u; j < batch; ++j)
+        accumulateListLightAt(broadcastListLight(mine, j), P, surface, diffuse, specularSum);
+      continue;
+    }
     // lanes <= UL_MAX_SHADE_LANES (16): the ballot's first word holds them all.
     uint reach = subgroupBallot(gl_SubgroupInvocationID < batch && sphereReachesPointBox(mine.positionRange, box)).x;
     for (; reach != 0u; reach &= reach - 1u) {

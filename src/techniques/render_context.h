@@ -27,6 +27,7 @@ struct RenderContext {
   RendererOptions options;
   uint64_t initialListCapacity = 0;  // tests (testing.h): light-list and compute-raster capacity; 0 = automatic
   int32_t shadeLanes = -1;           // tests (testing.h): tile light loop path; -1 = the device's pick
+  int32_t subgroupSkip = -1;         // tests (testing.h): the tile light loop's subgroup skip; -1 = the device's pick
   int32_t cullGroup = -1;            // tests (testing.h): culling workgroup size; -1 = the device's pick
   uint32_t cullScratchEntries = 0;   // tests (testing.h): fine culling's scratch a list; 0 = automatic
 

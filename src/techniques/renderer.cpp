@@ -124,6 +124,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.options = options_;
   ctx_.initialListCapacity = testing.initialListCapacity;
   ctx_.shadeLanes = testing.shadeLanes;
+  ctx_.subgroupSkip = testing.subgroupSkip;
   ctx_.cullGroup = testing.cullGroup;
   ctx_.cullScratchEntries = testing.cullScratchEntries;
   ctx_.vertices = &vertices_;

@@ -11,7 +11,7 @@ std::vector<gpu::DescriptorBinding> TechniqueCuller::outputBindings(VkShaderStag
 }
 
 TileShading TechniqueCuller::tileShading(const RenderContext& ctx) {
-  return {ctx.shadeLanes, int32_t(ctx.shadingSpecialization())};
+  return {ctx.shadeLanes, int32_t(ctx.shadingSpecialization()), ctx.subgroupSkip};
 }
 
 std::vector<gpu::SpecializationValue> TechniqueCuller::tileShadingSpecialization(const RenderContext& ctx) {

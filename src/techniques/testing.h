@@ -15,6 +15,9 @@ struct RendererTestingOptions {
   // Techniques shading with tile_light_loop.glsl: how a light reaches the tile's pixels (0: shared
   // memory, n: n subgroup lanes), so a test can compare the paths; -1 = the device's pick.
   int32_t shadeLanes = -1;
+  // The same loop: 1 each subgroup skips the lights its points' box misses, 0 it walks them all,
+  // so a test can hold the two to the same image on one device; -1 = the device's pick.
+  int32_t subgroupSkip = -1;
   // GPU culling's workgroups (coarse, fine, tile depth): 0 the wide ones of GPUs, n: n invocations
   // (CPU devices: one subgroup), so a test can check both on one device; -1 = the device's pick.
   int32_t cullGroup = -1;
