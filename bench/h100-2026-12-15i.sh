@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The second follow-up (2026-12-15, 16:00 UTC), one process per case and binary, 1920x1080,
+# courtyard, lights moving, 20 frames:
+#  1. unified at 1,000 lights inside the span bench/h100-2026-12-15h.sh found (6c22ad3 60 ms,
+#     a287c00 252 ms): main's first-parent 6c22ad3, 2ef26f2 (lights animated on the GPU), 9691ae3,
+#     fbd60f6 (the merge of spot and directional lights), a287c00.
+#  2. b711811 (the subgroup skip off on GPUs) beside the build without the skip (unilight-noskip,
+#     bench/h100-2026-12-15h.sh) and 437a953 (the skip on).
+# Carry .gl and .devpkg (stripped Release builds of those commits).
+set -u
+for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
+export LD_LIBRARY_PATH=$PWD/.devpkg/lib
+render() { # binary technique lights radius
+  printf "%s %s %s r%s | " $1 $2 $3 $4
+  timeout 60 .devpkg/$1 render --technique $2 --lights $3 --radius $4 --size 1920x1080 --frames 20 --verbose \
+    --out /tmp/r.png 2>&1 | grep -E "median|passes|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
+}
+{
+nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
+for b in 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00; do render unilight-$b unified 1000 1.16; done
+for c in "deferred 1000000 1.16" "visibility-compute 1000000 1.16" "visibility-compute 100000 1.16" \
+         "visibility-compute 1000 5.37"; do
+  for b in unilight-437a953 unilight-noskip unilight-b711811; do render $b $c; done
+done
+nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
+} 2>&1 | tee "$OUT/summary.txt"
