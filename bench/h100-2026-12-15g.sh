@@ -14,21 +14,9 @@
 #   bench/h100-2026-12-15g.sh   (BINS="unilight-<a> unilight-<b>" to choose; BENCH=0: no bench call; PROBE=0: no probe;
 #   OTHERS=0: not the other techniques; SUITE=1: the suite's visibility tests too)
 set -u
-for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
-export LD_LIBRARY_PATH=$PWD/.devpkg/lib
+. bench/h100-lib.sh  # the loader, render and bench
 bins=${BINS:-unilight-3b1970a unilight-d73a778 unilight-e0958c7 unilight-437a953}; new=${bins##* }
-# render: GPU-timestamp medians of frames 2..20, one process per case and binary, the binaries
-# interleaved case by case; then bench (the exact ideal) for the newest.
-render() { # binary technique lights radius
-  printf "%s %s %s r%s | " $1 $2 $3 $4
-  timeout 60 .devpkg/$1 render --technique $2 --lights $3 --radius $4 --size 1920x1080 --frames 20 --verbose \
-    --out /tmp/r.png 2>&1 | grep -E "median|passes|steps|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
-}
-bench() { # binary technique counts mode
-  printf "%s %s %s " $1 $2 $4
-  timeout 120 .devpkg/$1 bench --modes $4 --techniques $2 --light-counts $3 --sizes 1920x1080 --frames 20 \
-    --warmup 3 --out-dir "/tmp/bench/$2-$1-$4-$3" 2>&1 | grep -E "^(fixed|coverage) |rror" | tr -s ' ' | tr '\n' '|'; echo
-}
+# The binaries interleaved case by case; then bench (the exact ideal) for the newest.
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 # Radius 5.37 at 1k and 0.54 at 1M: bench's constant coverage (64 lights a point) at those counts.

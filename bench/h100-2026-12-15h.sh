@@ -10,13 +10,7 @@
 #     `for (uint j = 0u; j < batch; ++j)` in place of each ballot and its loop).
 # Carry .gl and .devpkg (stripped binaries of those builds).
 set -u
-for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
-export LD_LIBRARY_PATH=$PWD/.devpkg/lib
-render() { # binary technique lights radius
-  printf "%s %s %s r%s | " $1 $2 $3 $4
-  timeout 60 .devpkg/$1 render --technique $2 --lights $3 --radius $4 --size 1920x1080 --frames 20 --verbose \
-    --out /tmp/r.png 2>&1 | grep -E "median|passes|steps|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
-}
+. bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 for b in 3b1970a 6c22ad3 a287c00 bd83825 d600743 68ba23e e0958c7 437a953; do render unilight-$b unified 1000 1.16; done

@@ -8,13 +8,7 @@
 #     bench/h100-2026-12-15h.sh) and 437a953 (the skip on).
 # Carry .gl and .devpkg (stripped Release builds of those commits).
 set -u
-for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
-export LD_LIBRARY_PATH=$PWD/.devpkg/lib
-render() { # binary technique lights radius
-  printf "%s %s %s r%s | " $1 $2 $3 $4
-  timeout 60 .devpkg/$1 render --technique $2 --lights $3 --radius $4 --size 1920x1080 --frames 20 --verbose \
-    --out /tmp/r.png 2>&1 | grep -E "median|passes|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
-}
+. bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 for b in 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00; do render unilight-$b unified 1000 1.16; done
