@@ -10,10 +10,11 @@ layout(set = UL_SCENE_TEXTURES_SET, binding = UL_SCENE_TEXTURES_BINDING) uniform
 // Texture i of the scene. A switch over constant indices rather than sceneTextures[i]: Mesa
 // 22.3's lavapipe fails to compile a variable index into a sampler array (LLVM 'Cannot emit
 // physreg copy'), with or without nonuniformEXT; i is uniform across the workgroup, so on GPUs the
-// switch costs one branch. llvmpipe runs every case of it for every pixel (its branches are
-// masks), so the cases past the scene's own textures (kSceneTextures, set by the pipeline's
-// creator) compile away: the floor-four-boxes scene (2 textures) shaded 2.7 s a frame at
-// 1280x720 with all 24 cases, five samples a pixel each.
+// switch is one branch. llvmpipe runs every case of it for every pixel (its branches are masks),
+// so the cases past the scene's own textures (kSceneTextures, set by the pipeline's creator)
+// compile away: the floor-four-boxes scene (2 textures) shaded 2.7 s a frame at 1280x720 with all
+// 24 cases, five samples a pixel each, 0.37 s without. The H100 gained too (visibility-compute's
+// lighting 0.519 -> 0.439 ms at 100k courtyard lights; docs/benchmarks.md, 2026-12-15).
 layout(constant_id = UL_SPEC_SCENE_TEXTURES) const uint kSceneTextures = UL_VIS_MAX_TEXTURES;
 #if UL_VIS_MAX_TEXTURES != 24
 #error "sampleSceneTexture has one case per texture slot: update it with UL_VIS_MAX_TEXTURES"
