@@ -52,8 +52,8 @@ class GpuLights {
   void setTime(double timeSeconds);
   // Records the copies of what was staged (transfer), then the animation pass that writes
   // positions() at the time set (compute), each behind a barrier; it ends with a barrier from both
-  // to vertex, fragment and compute shader reads. The previous upload must have completed (one
-  // frame in flight).
+  // to vertex, fragment and compute shader storage and uniform reads. The previous upload must
+  // have completed (one frame in flight).
   void recordUpload(VkCommandBuffer cmd);
   // After the submission holding recordUpload completed: what it copied is on the GPU.
   void uploadCompleted();
@@ -61,8 +61,8 @@ class GpuLights {
   uint32_t count() const;          // lights staged
   uint64_t revision() const;       // LightSet::revision() of the lights on the GPU; 0: none yet
   uint64_t uploadedBytes() const;  // host-to-device bytes the last recordUpload sent (copies + time)
-  VkBuffer positions() const;      // storage buffer: vec4 a light, written by recordUpload's animation
-  VkBuffer params() const;         // storage buffer: GpuLightParams a light
+  VkBuffer positions() const;      // storage (and uniform) buffer: vec4 a light, written by recordUpload's animation
+  VkBuffer params() const;         // storage (and uniform) buffer: GpuLightParams a light
   VkBuffer motion() const;         // storage buffer: GpuLightMotion a light
 
   // Library-internal (the renderer holds its lights through the implementation).

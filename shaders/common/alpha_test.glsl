@@ -6,7 +6,7 @@
 #include "material.glsl"
 
 void alphaTest() {
-  GpuMaterial m = materials[draw.materialIndex];
+  GpuMaterial m = draw.material;
   if (m.modes.x == UL_ALPHA_MASK && maskedOut(m, sampleBaseColor(m, vUv).a)) discard;
 }
 #endif

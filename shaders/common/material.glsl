@@ -23,17 +23,35 @@ layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_METALLIC_ROUGHNESS) 
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_OCCLUSION) uniform sampler2D occlusionTexture;
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_EMISSIVE) uniform sampler2D emissiveTexture;
 
+// The slots some material of the scene fills with a texture of its own (UL_SPEC_MATERIAL_TEXTURES,
+// set by scene_pass.cpp's makeScenePipeline). Where every material leaves a slot at its 1x1
+// default (scene.h: white; the normal map's (128, 128, 255)), that texel is read as a constant:
+// llvmpipe spent about 2 ms a sample at 1280x720 on those 1x1 textures.
+layout(constant_id = UL_SPEC_MATERIAL_TEXTURES) const uint kMaterialTextures = UL_MATERIAL_TEXTURES_ALL;
+bool materialSlotSampled(uint binding) { return (kMaterialTextures & (1u << binding)) != 0u; }
+const vec4 kDefaultTexel = vec4(1.0);
+const vec3 kDefaultNormalTexel = vec3(128.0 / 255.0, 128.0 / 255.0, 1.0);
+
 vec4 sampleBaseColor(GpuMaterial m, vec2 uv) {
-  return texture(baseColorTexture, uv) * m.baseColorFactor;
+  vec4 texel = materialSlotSampled(UL_MATERIAL_BINDING_BASE_COLOR) ? texture(baseColorTexture, uv) : kDefaultTexel;
+  return texel * m.baseColorFactor;
 }
 
 vec3 sampleTangentNormal(GpuMaterial m, vec2 uv) {
-  return decodeNormalTexel(texture(normalTexture, uv).rgb, m.params.x);
+  vec3 texel = materialSlotSampled(UL_MATERIAL_BINDING_NORMAL) ? texture(normalTexture, uv).rgb : kDefaultNormalTexel;
+  return decodeNormalTexel(texel, m.params.x);
 }
 
-vec2 sampleMetallicRoughness(GpuMaterial m, vec2 uv) { return metallicRoughnessOf(m, texture(metallicRoughnessTexture, uv)); }
-float sampleOcclusion(GpuMaterial m, vec2 uv) { return occlusionOf(m, texture(occlusionTexture, uv)); }
-vec3 sampleEmissive(GpuMaterial m, vec2 uv) { return emissiveOf(m, texture(emissiveTexture, uv)); }
+vec2 sampleMetallicRoughness(GpuMaterial m, vec2 uv) {
+  bool sampled = materialSlotSampled(UL_MATERIAL_BINDING_METALLIC_ROUGHNESS);
+  return metallicRoughnessOf(m, sampled ? texture(metallicRoughnessTexture, uv) : kDefaultTexel);
+}
+float sampleOcclusion(GpuMaterial m, vec2 uv) {
+  return occlusionOf(m, materialSlotSampled(UL_MATERIAL_BINDING_OCCLUSION) ? texture(occlusionTexture, uv) : kDefaultTexel);
+}
+vec3 sampleEmissive(GpuMaterial m, vec2 uv) {
+  return emissiveOf(m, materialSlotSampled(UL_MATERIAL_BINDING_EMISSIVE) ? texture(emissiveTexture, uv) : kDefaultTexel);
+}
 #endif
 
 #endif

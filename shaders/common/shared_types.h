@@ -25,6 +25,9 @@ using uint = uint32_t;
 #define UL_BINDING_MATERIALS 2      // readonly buffer GpuMaterial[]
 #define UL_BINDING_LIGHT_PARAMS 3   // readonly buffer GpuLightParams[]: uploaded only when the light set changes
 #define UL_BINDING_LIGHT_COUNT 13   // buffer uint[] per pixel: lights evaluated (light-count view; the resolve reads it)
+#define UL_BINDING_FIRST_LIGHTS 20   // uniform vec4[UL_MAX_UNROLLED_LIGHTS]: UL_BINDING_LIGHTS' first entries (unified's unrolled loop)
+#define UL_BINDING_FIRST_LIGHT_PARAMS 21 // uniform GpuLightParams[UL_MAX_UNROLLED_LIGHTS]: UL_BINDING_LIGHT_PARAMS' first entries
+#define UL_MAX_UNROLLED_LIGHTS 16   // unified on CPU devices: light counts up to this run an unrolled loop (UL_SPEC_UNROLLED_LIGHTS)
 #define UL_BINDING_LIGHT_MOTION 17  // readonly buffer GpuLightMotion[]: base position, range and motion; uploaded only where the light set changed
 
 // ---- Descriptor set 2: each technique's own set, created, written and bound by the technique --
@@ -168,6 +171,10 @@ using uint = uint32_t;
 #define UL_SPEC_SRGB_TABLE_STORAGE 14 // resolve: 1 reads the sRGB table as a storage buffer (GPUs: with UL_SPEC_RESOLVE_TO_IMAGE), 0 as a uniform buffer (CPU devices)
 #define UL_SPEC_SCENE_TEXTURES 15   // visibility's texture array: the slots the scene fills (sampleSceneTexture's cases past it compile away)
 #define UL_SPEC_SUBGROUP_SKIP 16    // tile light loop: 1 each subgroup skips the list lights its points' box misses (CPU devices), 0 it walks them all (GPUs)
+#define UL_SPEC_ALPHA_MASK 17       // forward and G-buffer fragment shaders: 1 the scene has an alphaMode MASK material (the shader may discard), 0 none (the depth test may run early)
+#define UL_SPEC_MATERIAL_TEXTURES 18 // raster passes' material sampling: bit UL_MATERIAL_BINDING_k set where some material of the scene has a texture of its own in slot k (material.glsl: a clear bit reads the slot's 1x1 default as a constant)
+#define UL_MATERIAL_TEXTURES_ALL 31u
+#define UL_SPEC_UNROLLED_LIGHTS 19  // unified: n > 0 its loop is unrolled for exactly the frame's n lights, read from uniform buffers at constant offsets (CPU devices); 0 the loop over the frame's count
 
 #define UL_DEFAULT_LIGHTS_PER_PASS 4
 #define UL_MAX_LIGHTS_PER_PASS 8    // interpolator budget: 8 x vec3 + uv + view vector
@@ -294,8 +301,12 @@ struct ExposureState {
   float exposure;       // key / averageLuminance
 };
 
-// Per-draw push constants (shared by every raster pass).
+// Per-draw push constants (shared by every raster pass): 116 bytes, within the 128 every device
+// has. The draw's material rides along: the raster passes read its factors from here, at constant
+// offsets, rather than from the materials buffer, which Mesa 22.3's llvmpipe read one lane at a
+// time for each of its 24 words (7 of the small scene's 51 ms a frame at 1280x720, unified).
 struct DrawConstants {
+  GpuMaterial material; // the materials buffer's entry materialIndex
   uint materialIndex;
   uint firstLight;      // normalmap: first light of this pass; unified-culled: offset into the chunk lists
   uint lightCount;      // normalmap: lights in this pass; unified-culled: lights in this chunk's list

@@ -8,11 +8,16 @@
 #include "material.glsl"
 #include "surface_point.glsl"
 
+// A fragment shader that may discard keeps its depth test late (after the shader ran), so the
+// cut-out is compiled in only for a scene with an alphaMode MASK material (scene_pass.cpp's
+// makeScenePipeline sets it): in any other scene an occluded fragment is rejected before shading.
+layout(constant_id = UL_SPEC_ALPHA_MASK) const uint kAlphaMask = 1u;
+
 SurfacePoint surfacePoint(out float coverage) {
-  GpuMaterial m = materials[draw.materialIndex];
+  GpuMaterial m = draw.material;
   SurfacePoint s;
   vec4 base = sampleBaseColor(m, vUv);
-  if (maskedOut(m, base.a)) discard;
+  if (kAlphaMask != 0u && maskedOut(m, base.a)) discard;
   coverage = coverageOf(m, base.a);
   s.P = vWorldPosition;
   vec3 N = normalize(vNormal);

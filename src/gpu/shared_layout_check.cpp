@@ -40,7 +40,8 @@ static_assert(offsetof(FrameUniforms, viewFromClip) == 2 * 64);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 256);
 static_assert(offsetof(FrameUniforms, counts) == 256 + 5 * 16);
 static_assert(offsetof(FrameUniforms, flags) == 256 + 6 * 16);
-static_assert(sizeof(DrawConstants) == 20);
+static_assert(sizeof(DrawConstants) == 116);  // push constants: within the 128 bytes every device has
+static_assert(offsetof(DrawConstants, materialIndex) == 96);
 static_assert(sizeof(Vertex) == UL_VERTEX_FLOATS * 4);
 static_assert(sizeof(ListState) == 32);
 static_assert(sizeof(ResolveConstants) == 48);  // push constants: within the 128 bytes every device has

@@ -25,6 +25,8 @@ namespace gs = unilight::gpu_shared;
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+// Positions and params are also read as uniform buffers (the renderer's unrolled unified loop).
+constexpr VkBufferUsageFlags kStorageAndUniform = kStorage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
 constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 }  // namespace
@@ -43,13 +45,13 @@ GpuLights::Impl::Impl(gpu::Device& d, size_t initialCapacity) : device(d) {
 bool GpuLights::Impl::ensureCapacity(size_t lightCount) {
   if (lightCount <= capacity && positions) return false;
   const size_t newCapacity = gpu::capacityToFit(capacity, lightCount, 1024);
-  gpu::growBuffer(device, positions, newCapacity * sizeof(glm::vec4), kStorage, gpu::MemoryUse::DeviceLocal,
+  gpu::growBuffer(device, positions, newCapacity * sizeof(glm::vec4), kStorageAndUniform, gpu::MemoryUse::DeviceLocal,
                   "light positions (animated on the GPU)");
   gpu::growBuffer(device, motion, newCapacity * sizeof(gs::GpuLightMotion), kStorage, gpu::MemoryUse::DeviceLocal,
                   "light motion");
   gpu::growBuffer(device, motionStaging, newCapacity * sizeof(gs::GpuLightMotion), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                   gpu::MemoryUse::Upload, "light motion staging");
-  gpu::growBuffer(device, params, newCapacity * sizeof(gs::GpuLightParams), kStorage, gpu::MemoryUse::DeviceLocal,
+  gpu::growBuffer(device, params, newCapacity * sizeof(gs::GpuLightParams), kStorageAndUniform, gpu::MemoryUse::DeviceLocal,
                   "light colours and attenuation");
   gpu::growBuffer(device, paramsStaging, newCapacity * sizeof(gs::GpuLightParams), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                   gpu::MemoryUse::Upload, "light colours and attenuation staging");
@@ -212,7 +214,7 @@ void GpuLights::recordUpload(VkCommandBuffer cmd) {
                      VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT);
 }
 
 void GpuLights::uploadCompleted() { impl_->uploadCompleted(); }

@@ -7,8 +7,8 @@
 // (docs/benchmarks.md, 2026-12-15).
 #pragma once
 
-#include <array>
 #include <functional>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -32,23 +32,26 @@ class KindsPipeline {
       : specialization_(std::move(specialization)), make_(std::move(make)) {}
 
   // The pipeline for lights of `kinds` (UL_LIGHT_KINDS_* bits; made now if it is the first use).
+  // unrolledLights > 0 (unified on CPU devices, at most UL_MAX_UNROLLED_LIGHTS): a pipeline made
+  // for exactly that many lights (UL_SPEC_UNROLLED_LIGHTS), one per count met.
   // An empty pipeline when `make` gives none (a blended pipeline of a scene with no BLEND draw).
-  const gpu::Pipeline& get(uint32_t kinds) {
+  const gpu::Pipeline& get(uint32_t kinds, uint32_t unrolledLights = 0) {
     kinds &= UL_LIGHT_KINDS_ALL;
-    if (!made_[kinds]) {
+    const uint32_t key = kinds | unrolledLights << 4u;
+    auto it = pipelines_.find(key);
+    if (it == pipelines_.end()) {
       std::vector<gpu::SpecializationValue> spec = specialization_;
       spec.push_back({UL_SPEC_LIGHT_KINDS, kinds});
-      pipelines_[kinds] = make_(std::move(spec));
-      made_[kinds] = true;
+      if (unrolledLights > 0) spec.push_back({UL_SPEC_UNROLLED_LIGHTS, unrolledLights});
+      it = pipelines_.emplace(key, make_(std::move(spec))).first;
     }
-    return pipelines_[kinds];
+    return it->second;
   }
 
  private:
   std::vector<gpu::SpecializationValue> specialization_;
   Make make_;
-  std::array<gpu::Pipeline, UL_LIGHT_KINDS_ALL + 1> pipelines_;
-  std::array<bool, UL_LIGHT_KINDS_ALL + 1> made_{};
+  std::map<uint32_t, gpu::Pipeline> pipelines_;  // by kinds | unrolledLights << 4
 };
 
 }  // namespace unilight::techniques

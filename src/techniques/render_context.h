@@ -29,6 +29,7 @@ struct RenderContext {
   int32_t shadeLanes = -1;           // tests (testing.h): tile light loop path; -1 = the device's pick
   int32_t subgroupSkip = -1;         // tests (testing.h): the tile light loop's subgroup skip; -1 = the device's pick
   int32_t cullGroup = -1;            // tests (testing.h): culling workgroup size; -1 = the device's pick
+  int32_t unrollLights = -1;         // tests (testing.h): unified's unrolled loop at small counts; -1 = the device's pick
   uint32_t cullScratchEntries = 0;   // tests (testing.h): fine culling's scratch a list; 0 = automatic
 
   // Scene
@@ -53,6 +54,9 @@ struct RenderContext {
   gpu::DescriptorSet* frameSet = nullptr;
   // Set 1, one per material: its base-colour and normal textures.
   const std::vector<gpu::DescriptorSet>* materialSets = nullptr;
+  // The materials buffer's entries (UL_BINDING_MATERIALS), which the raster passes' draws push
+  // (DrawConstants.material).
+  const std::vector<gs::GpuMaterial>* gpuMaterials = nullptr;
   // Set 2, the technique's own set (UL_TECHNIQUE_SET): created and written by the technique, which
   // points this at it in create() before it makes pipelines; null for techniques without one.
   gpu::DescriptorSet* techniqueSet = nullptr;

@@ -126,6 +126,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.shadeLanes = testing.shadeLanes;
   ctx_.subgroupSkip = testing.subgroupSkip;
   ctx_.cullGroup = testing.cullGroup;
+  ctx_.unrollLights = testing.unrollLights;
   ctx_.cullScratchEntries = testing.cullScratchEntries;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
@@ -139,6 +140,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.depth = &depth_;
   ctx_.frameSet = &frameSet_;
   ctx_.materialSets = &materialSets_;
+  ctx_.gpuMaterials = &gpuMaterials_;
   ctx_.lightCountBuffer = &lightCount_;
   ctx_.recorder = recorder_.get();
   technique_->create(ctx_);
@@ -178,6 +180,10 @@ void TechniqueRenderer::createTargets(int32_t resolveToImage) {
       {UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
+      // The first UL_MAX_UNROLLED_LIGHTS of LIGHTS and LIGHT_PARAMS again, as uniform buffers
+      // (unified's unrolled loop on CPU devices, unified.frag).
+      {UL_BINDING_FIRST_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      {UL_BINDING_FIRST_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
   };
   frameSet_ = gpu::DescriptorSet(device_, frame);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -212,6 +218,10 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
   if (frameSet_.set()) {
     frameSet_.writeBuffer(UL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->positions.handle());
     frameSet_.writeBuffer(UL_BINDING_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights_->params.handle());
+    frameSet_.writeBuffer(UL_BINDING_FIRST_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, lights_->positions.handle(), 0,
+                          UL_MAX_UNROLLED_LIGHTS * sizeof(glm::vec4));
+    frameSet_.writeBuffer(UL_BINDING_FIRST_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, lights_->params.handle(), 0,
+                          UL_MAX_UNROLLED_LIGHTS * sizeof(gs::GpuLightParams));
   }
 }
 

@@ -75,6 +75,7 @@ class TechniqueRenderer : public Renderer {
   uint64_t lightKindsRevision_ = 0;  // the LightSet revision ctx_.lightKinds was computed from
   gpu::DescriptorSet frameSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
+  std::vector<gs::GpuMaterial> gpuMaterials_;  // the materials buffer's contents, pushed per draw
   std::unique_ptr<DisplayPass> display_;  // auto exposure and the resolve; owns the display image
   std::unique_ptr<gpu::FrameRecorder> recorder_;
   bool haveFrame_ = false;

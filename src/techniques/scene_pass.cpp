@@ -20,6 +20,35 @@ bool sceneHasAlphaMask(const Scene& scene) {
 
 namespace {
 
+// Whether texture `index` is a 1x1 texture of the texel the shaders take for its slot's default
+// (material.glsl's kDefaultTexel, or kDefaultNormalTexel for the normal map, a linear texture).
+bool isDefaultTexel(const Scene& scene, uint32_t index, uint32_t binding) {
+  if (index >= scene.textures.size()) return false;
+  const Texture& t = scene.textures[index];
+  if (t.width != 1 || t.height != 1 || t.mips.empty() || t.mips[0].size() < 4) return false;
+  const std::vector<uint8_t>& texel = t.mips[0];
+  if (binding == UL_MATERIAL_BINDING_NORMAL) return !t.srgb && texel[0] == 128 && texel[1] == 128 && texel[2] == 255;
+  return texel[0] == 255 && texel[1] == 255 && texel[2] == 255 && texel[3] == 255;
+}
+
+}  // namespace
+
+uint32_t sceneMaterialTextures(const Scene& scene) {
+  uint32_t sampled = 0;
+  for (const Material& m : scene.materials) {
+    const std::pair<uint32_t, uint32_t> slots[] = {{m.baseColorTexture, UL_MATERIAL_BINDING_BASE_COLOR},
+                                                   {m.normalTexture, UL_MATERIAL_BINDING_NORMAL},
+                                                   {m.metallicRoughnessTexture, UL_MATERIAL_BINDING_METALLIC_ROUGHNESS},
+                                                   {m.occlusionTexture, UL_MATERIAL_BINDING_OCCLUSION},
+                                                   {m.emissiveTexture, UL_MATERIAL_BINDING_EMISSIVE}};
+    for (auto [texture, binding] : slots)
+      if (!isDefaultTexel(scene, texture, binding)) sampled |= 1u << binding;
+  }
+  return sampled;
+}
+
+namespace {
+
 bool isBlended(const Scene& scene, const DrawChunk& d) {
   return scene.materials[d.material].alphaMode == AlphaMode::Blend;
 }
@@ -81,6 +110,7 @@ void drawSceneChunkList(VkCommandBuffer cmd, const RenderContext& ctx, VkPipelin
       boundMaterial = d.material;
     }
     gs::DrawConstants pc = base;
+    pc.material = (*ctx.gpuMaterials)[d.material];
     pc.materialIndex = d.material;
     pc.firstTriangle = d.firstIndex / 3;
     if (!perDrawLights.empty()) {
@@ -203,6 +233,8 @@ gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32
   desc.vertexShader = vertexShader;
   desc.fragmentShader = fragmentShader;
   desc.specialization = std::move(specialization);
+  desc.specialization.push_back({UL_SPEC_ALPHA_MASK, sceneHasAlphaMask(*ctx.scene) ? 1u : 0u});
+  desc.specialization.push_back({UL_SPEC_MATERIAL_TEXTURES, sceneMaterialTextures(*ctx.scene)});
   desc.colorFormats = std::move(colorFormats);
   desc.depthFormat = ctx.depthFormat;
   desc.depthWrite = depthWrite;

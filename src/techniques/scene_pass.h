@@ -15,6 +15,10 @@ namespace unilight::techniques {
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 // Whether any material is alphaMode MASK (passes that lay down depth only then alpha-test).
 bool sceneHasAlphaMask(const Scene& scene);
+// The material texture slots (bit UL_MATERIAL_BINDING_k) that some material fills with a texture
+// other than the slot's 1x1 default (scene.h): the raster passes sample only those
+// (UL_SPEC_MATERIAL_TEXTURES, material.glsl).
+uint32_t sceneMaterialTextures(const Scene& scene);
 // Whether any draw's material is alphaMode BLEND (the forward techniques then make a blended pipeline).
 bool sceneHasAlphaBlend(const Scene& scene);
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx);

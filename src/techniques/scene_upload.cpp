@@ -18,7 +18,8 @@ void TechniqueRenderer::uploadScene() {
                                        VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                        "indices");
 
-  std::vector<gs::GpuMaterial> materials;
+  std::vector<gs::GpuMaterial>& materials = gpuMaterials_;
+  materials.clear();
   for (const Material& m : scene_.materials) {
     // glTF's doubleSided lights a back face with the normal reversed; the built-in scenes (no
     // physical materials) keep the seed's way, both faces lit with the front's normal.

@@ -18,6 +18,10 @@ struct RendererTestingOptions {
   // The same loop: 1 each subgroup skips the lights its points' box misses, 0 it walks them all,
   // so a test can hold the two to the same image on one device; -1 = the device's pick.
   int32_t subgroupSkip = -1;
+  // unified: 1 small light counts (up to UL_MAX_UNROLLED_LIGHTS) run a loop unrolled for the
+  // count, reading the lights from uniform buffers (CPU devices' way), 0 the one loop (GPUs'), so
+  // a test can hold the two to the same image on one device; -1 = the device's pick.
+  int32_t unrollLights = -1;
   // GPU culling's workgroups (coarse, fine, tile depth): 0 the wide ones of GPUs, n: n invocations
   // (CPU devices: one subgroup), so a test can check both on one device; -1 = the device's pick.
   int32_t cullGroup = -1;

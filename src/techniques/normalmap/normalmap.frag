@@ -12,7 +12,7 @@ layout(location = 2 + UL_MAX_LIGHTS_PER_PASS) in vec3 vTangentFrame[3];
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  GpuMaterial m = materials[draw.materialIndex];
+  GpuMaterial m = draw.material;
   vec4 base = sampleBaseColor(m, vUv);
   if (maskedOut(m, base.a)) discard;
   vec3 n = sampleTangentNormal(m, vUv);   // stays in tangent space: the lights came to it

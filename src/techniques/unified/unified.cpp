@@ -5,14 +5,42 @@
 #include "techniques/scene_pass.h"
 
 namespace unilight::techniques {
+namespace {
+
+class UnifiedTechnique final : public LightingTechnique {
+ public:
+  void create(RenderContext& ctx) override {
+    // CPU devices unroll the loop at small counts (unified.frag): one pipeline per count met, up
+    // to UL_MAX_UNROLLED_LIGHTS. GPUs read a uniform index from a storage buffer once a subgroup
+    // anyway, so they keep the one loop.
+    const bool unroll = ctx.unrollLights >= 0 ? ctx.unrollLights != 0 : ctx.device->isCpu();
+    maxUnrolled_ = unroll ? UL_MAX_UNROLLED_LIGHTS : 0u;
+    pipeline_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::unified_frag, {}, {ctx.hdrFormat}, true,
+                                     VK_COMPARE_OP_GREATER);
+    blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+  }
+
+  void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
+    const uint32_t unrolled = ctx.lightCount <= maxUnrolled_ ? ctx.lightCount : 0u;
+    // One pass: raster and lighting are the same draw.
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds, unrolled),
+                    blended_.get(ctx.lightKinds, unrolled), true);
+  }
+
+  bool evaluatesAllLights() const override { return true; }
+
+ private:
+  uint32_t maxUnrolled_ = 0;
+  KindsPipeline pipeline_, blended_;
+};
+
+}  // namespace
 
 TechniqueInfo describeUnified() {
   return {.name = "unified",
           .description = "the article's unified per-pixel loop over every light in one pass (brute force)",
           .culled = false,
-          .create = []() -> std::unique_ptr<LightingTechnique> {
-            return std::make_unique<SinglePassTechnique>(shaders::surface_vert, shaders::unified_frag);
-          }};
+          .create = []() -> std::unique_ptr<LightingTechnique> { return std::make_unique<UnifiedTechnique>(); }};
 }
 
 }  // namespace unilight::techniques

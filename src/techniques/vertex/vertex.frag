@@ -9,7 +9,7 @@ layout(location = 2) in vec2 vUv;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  GpuMaterial m = materials[draw.materialIndex];
+  GpuMaterial m = draw.material;
   vec4 base = sampleBaseColor(m, vUv);
   if (maskedOut(m, base.a)) discard;
   float metallic = sampleMetallicRoughness(m, vUv).x;

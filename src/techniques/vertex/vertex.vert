@@ -11,7 +11,7 @@ layout(location = 1) out vec3 vSpecular;
 layout(location = 2) out vec2 vUv;
 
 void main() {
-  GpuMaterial m = materials[draw.materialIndex];
+  GpuMaterial m = draw.material;
   vec3 N = normalize(inNormal);
   vec3 V = normalize(frame.cameraPosition.xyz - inPosition);
   // glTF doubleSided: a vertex seen from behind is lit on that side (per vertex, as the rest).
