@@ -12,6 +12,9 @@ float occlusionOf(GpuMaterial m, vec4 texel) { return 1.0 + m.pbr.z * (texel.r -
 vec3 emissiveOf(GpuMaterial m, vec4 texel) { return texel.rgb * m.emissive.rgb; }
 // alphaMode MASK: the fragment is cut out below alphaCutoff.
 bool maskedOut(GpuMaterial m, float alpha) { return m.modes.x == UL_ALPHA_MASK && alpha < m.params.w; }
+// 0 where the scene has no alphaMode MASK material (UL_SPEC_ALPHA_MASK, set by scene_pass.cpp's
+// makeScenePipeline and the compute raster): the passes then compile their cut-out test away.
+layout(constant_id = UL_SPEC_ALPHA_MASK) const uint kAlphaMask = 1u;
 // The alpha a forward pass writes: alphaMode BLEND's base-colour alpha, which its blended pipeline
 // uses as coverage (scene_pass.h); 1 for OPAQUE and MASK (glTF: their alpha is ignored).
 float coverageOf(GpuMaterial m, float alpha) { return m.modes.x == UL_ALPHA_BLEND ? alpha : 1.0; }

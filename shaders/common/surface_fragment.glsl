@@ -9,10 +9,8 @@
 #include "surface_point.glsl"
 
 // A fragment shader that may discard keeps its depth test late (after the shader ran), so the
-// cut-out is compiled in only for a scene with an alphaMode MASK material (scene_pass.cpp's
-// makeScenePipeline sets it): in any other scene an occluded fragment is rejected before shading.
-layout(constant_id = UL_SPEC_ALPHA_MASK) const uint kAlphaMask = 1u;
-
+// cut-out is compiled in only for a scene with an alphaMode MASK material (kAlphaMask,
+// material.glsl): in any other scene an occluded fragment is rejected before shading.
 SurfacePoint surfacePoint(out float coverage) {
   GpuMaterial m = draw.material;
   SurfacePoint s;

@@ -67,7 +67,7 @@ void main() {
   float depth = (float(w0) * t.depth.x + float(w1) * t.depth.y + float(w2) * t.depth.z) * t.depth.w;
   depth = min(depth, 1.0);          // the near plane, up to rounding of the clipped vertices
   if (!(depth > 0.0)) return;       // at or beyond the far plane (0 is the clear value), or NaN
-  if (t.info.z != 0u && maskedOutAt(t.info.x - 1u, uvec2(pixel))) return;
+  if (kAlphaMask != 0u && t.info.z != 0u && maskedOutAt(t.info.x - 1u, uvec2(pixel))) return;
   uint64_t value = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(t.info.x);
   atomicMax(visibility[uint(pixel.y) * uint(frame.viewport.x) + uint(pixel.x)], value);
 }
