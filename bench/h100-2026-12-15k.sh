@@ -6,9 +6,10 @@
 #     fbd60f6 (the merge of spot and directional lights), a287c00; then b711811 beside three
 #     builds of it: unilight-nodiscard (surface_fragment.glsl without alphaMode MASK's discard),
 #     unilight-oldloop (unified.frag's loop body as 3b1970a's), unilight-alphamask (the discard
-#     compiled out where the scene has no MASK material, as d2b7414 has it), and d2b7414.
-#  2. d2b7414 (material in push constants, the MASK discard and unused texture slots compiled
-#     out; unified's unrolled loop is CPU-only) beside b711811 at the counts docs/benchmarks.md quotes.
+#     compiled out where the scene has no MASK material, as d2b7414 has it), and d0607cb.
+#  2. d0607cb beside b711811 at the counts docs/benchmarks.md quotes. d0607cb holds d2b7414 (a
+#     draw's material in its push constants; the MASK discard and the unused texture slots compiled
+#     out; unified's unrolled loop, CPU-only) and the compute raster's MASK test compiled out.
 #  3. The GPU suite's test_library_api (EngineLifetime: keepDriversLoaded, 3e1b79c) from build-lite
 #     (test_library_api and the CLI of f20aed0, packed by tests/device/run-gpu-suite.sh pack).
 # Carry .gl, .devpkg and build-lite.
@@ -16,12 +17,12 @@ set -u
 . bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
-for b in 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00 b711811 nodiscard oldloop alphamask d2b7414 b711811; do
+for b in 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00 b711811 nodiscard oldloop alphamask d0607cb b711811; do
   render unilight-$b unified 1000 1.16
 done
 for c in "visibility-compute 100000 1.16" "visibility-compute 1000000 1.16" "deferred 1000000 1.16" \
          "visibility-compute 1000 5.37" "deferred 1000 1.16" "tiled 10000 1.16" "visibility 10000 1.16"; do
-  for b in b711811 d2b7414; do render unilight-$b $c; done
+  for b in b711811 d0607cb; do render unilight-$b $c; done
 done
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
