@@ -12,6 +12,8 @@
 
 #include "core/mesh_builder.h"
 #include "gpu_test_util.h"
+#include "shared_types.h"
+#include "techniques/scene_pass.h"
 #include "independent_camera.h"
 
 namespace unilight::test {
@@ -131,8 +133,64 @@ TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
   }
 }
 
+// The raster passes sample only the texture slots some material fills with more than the slot's
+// 1x1 default (UL_SPEC_MATERIAL_TEXTURES): a 1x1 texture of another colour is a texture, and the
+// quad shows its red through a white factor.
+TEST_P(MaterialModesTest, AOneTexelTextureOfAnotherColourIsSampled) {
+  Camera camera;
+  camera.position = {0.3f, 5.0f, 3.5f};
+  camera.target = {0.0f, 0.5f, 0.0f};
+  const IndependentCamera cam(camera, kW, kH);
+  Material quad;
+  quad.normalScale = 0.0f;
+  Scene scene = floorAndQuad(quad);
+  scene.materials[1].baseColorTexture = uint32_t(scene.textures.size());
+  scene.textures.push_back(core::solidTexture({255, 0, 0, 255}, true));
+  const Image image = render(scene, camera, LightSet(), 0.5f);
+  int quadPixels = 0, wrong = 0;
+  for (uint32_t y = 0; y < kH; ++y)
+    for (uint32_t x = 0; x < kW; ++x) {
+      const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
+      if (!P || std::fabs(P->x) > kQuadHalf - 0.2 || std::fabs(P->z) > kQuadHalf - 0.2) continue;
+      ++quadPixels;
+      const glm::u8vec4 p = pixelAt(image, x, y);
+      if (!(p.r > 100 && p.g < 10)) ++wrong;
+    }
+  EXPECT_GT(quadPixels, 80);
+  EXPECT_EQ(wrong, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Techniques, MaterialModesTest, ::testing::ValuesIn(techniqueNames()),
                          [](const auto& info) { return testName(info.param); });
+
+// Which slots count as filled: anything but a 1x1 texture of the slot's default texel (white; the
+// normal map's (128, 128, 255), linear).
+TEST(SceneMaterialTextures, OnlyTheOneTexelDefaultsLeaveASlotOut) {
+  Scene scene;
+  core::addDefaultTexturesAndMaterial(scene);  // texture 0 white, 1 the flat normal
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 0u);
+  Material m;
+  m.normalTexture = 0;  // white is not a flat normal
+  scene.materials.push_back(m);
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 1u << UL_MATERIAL_BINDING_NORMAL);
+  scene.materials.back().normalTexture = 1;
+  scene.textures.push_back(core::solidTexture({255, 255, 254, 255}, true));  // almost white
+  scene.materials.back().emissiveTexture = 2;
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 1u << UL_MATERIAL_BINDING_EMISSIVE);
+  Texture twoByTwo;
+  twoByTwo.width = twoByTwo.height = 2;
+  twoByTwo.mips = {std::vector<uint8_t>(16, 255)};
+  scene.textures.push_back(twoByTwo);
+  scene.materials.back().emissiveTexture = 0;
+  scene.materials.back().occlusionTexture = 3;
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 1u << UL_MATERIAL_BINDING_OCCLUSION);
+  scene.materials.back().occlusionTexture = 0;
+  scene.materials.back().metallicRoughnessTexture = 1;  // the flat normal is not white
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 1u << UL_MATERIAL_BINDING_METALLIC_ROUGHNESS);
+  scene.materials.back().metallicRoughnessTexture = 0;
+  scene.materials.back().baseColorTexture = 99;  // out of range: taken as a texture
+  EXPECT_EQ(techniques::sceneMaterialTextures(scene), 1u << UL_MATERIAL_BINDING_BASE_COLOR);
+}
 
 }  // namespace
 }  // namespace unilight::test
