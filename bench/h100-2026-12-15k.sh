@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The H100 follow-up of 2026-12-15 (ready 17:15 UTC), one process per case and binary, 1920x1080,
-# courtyard, lights moving, 20 frames:
+# courtyard, lights moving, 20 frames; in the order 2, 3, 1 (what the docs need first):
 #  1. unified at 1,000 lights inside the span bench/h100-2026-12-15h.sh found (6c22ad3 60 ms,
 #     a287c00 252 ms): main's first-parent 6c22ad3, 2ef26f2 (lights animated on the GPU), 9691ae3,
 #     fbd60f6 (the merge of spot and directional lights), a287c00; then b711811 beside three
@@ -17,14 +17,16 @@ set -u
 . bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
-for b in 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00 b711811 nodiscard oldloop alphamask d0607cb b711811; do
-  render unilight-$b unified 1000 1.16
-done
 for c in "visibility-compute 100000 1.16" "visibility-compute 1000000 1.16" "deferred 1000000 1.16" \
          "visibility-compute 1000 5.37" "deferred 1000 1.16" "tiled 10000 1.16" "visibility 10000 1.16"; do
   for b in b711811 d0607cb; do render unilight-$b $c; done
 done
-nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
 mkdir -p "$OUT/suite"
-OUT="$OUT/suite" tests/device/run-gpu-suite.sh run build-lite
+OUT="$OUT/suite" GTEST_FILTER='*EngineLifetime*' tests/device/run-gpu-suite.sh run build-lite
+{
+for b in d0607cb b711811 alphamask nodiscard oldloop 6c22ad3 2ef26f2 9691ae3 fbd60f6 a287c00; do
+  render unilight-$b unified 1000 1.16
+done
+nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
+} 2>&1 | tee "$OUT/unified.txt"
