@@ -43,11 +43,13 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   //   1920x1080 courtyard, binary 3b1970a: 1k to 1M lights; issue 13's table).
   // - CPU devices (lavapipe, 2 cores, 1280x720, lights moving, CPU ms a frame, binary of commit
   //   3c26299; docs/benchmarks.md "lavapipe, 2026-12-15 (branch cpu3)"):
-  //   - unified for 1 to kCpuUnifiedUpTo lights on a scene of at most kCpuUnifiedMaxDraws draws:
-  //     brute force has no depth pre-pass, culling or tile depth to pay for (floor-four-boxes, 2
-  //     draws, with its floor drawn since 58c03f6, wall clock at 186c2a4: 47.5 against tiled's 69.2
-  //     at 1 light, 70.3 against 83.6 at 8, 187 against 86 at 32), but it shades every layer of
-  //     overdraw (the courtyard, 143 draws: 191 against 150 CPU ms at 1 light);
+  //   - unified for 1 to kCpuUnifiedUpTo lights, the counts its loop is unrolled for on CPU devices
+  //     (unified.frag): brute force has no depth pre-pass, culling or tile depth to pay for. Wall
+  //     clock at d0607cb, 2026-12-15 (docs/benchmarks.md, "lavapipe, 2026-12-15 16:40-17:35 UTC"):
+  //     floor-four-boxes 45.3 against tiled's 62.3 at 12 lights, 55.5 against 60.8 at 16, 85.3
+  //     against 63.3 at 17 (the loop no longer unrolled); the courtyard (143 draws) 58.3 against
+  //     100.3 at 8, 107.2 against 135.7 at 16; the hotel room 116.1 against 148.2 at 16; the
+  //     2CylinderEngine (29 meshes, much overdraw) 77.6 against 92.2 at 8, 117.0 against 117.0 at 16;
   //   - tiled below kCpuTiledBelow lights (courtyard, radius 1.16 m: 172 against deferred's 188 at
   //     512; 259 against 220 at 2,048; floor-four-boxes: tiled ahead at every count to 10,000);
   //   - deferred from there (courtyard: 259 against 407 at 4,096, 404 against 734 at 10,000;
@@ -57,13 +59,12 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   // A count of 0 (unknown) never picks unified, which refuses counts past its evaluation limit, nor
   // does the light-count view, which is for culled techniques.
   // A device or scene the pick cannot take gets deferred, which runs everywhere unilight runs.
-  constexpr uint64_t kCpuUnifiedUpTo = 8;
-  constexpr size_t kCpuUnifiedMaxDraws = 16;
+  constexpr uint64_t kCpuUnifiedUpTo = UL_MAX_UNROLLED_LIGHTS;
   constexpr uint64_t kCpuTiledBelow = 4096;
   const bool cpu = impl_->device.isCpu();
-  const bool fewDraws = scene && scene->draws.size() <= kCpuUnifiedMaxDraws && view != ViewMode::LightCount;
+  const bool litView = view != ViewMode::LightCount;
   const Technique pick = !cpu                                                    ? Technique::VisibilityCompute
-                         : lightCount >= 1 && lightCount <= kCpuUnifiedUpTo && fewDraws ? Technique::Unified
+                         : lightCount >= 1 && lightCount <= kCpuUnifiedUpTo && litView ? Technique::Unified
                          : lightCount < kCpuTiledBelow                            ? Technique::Tiled
                                                                                   : Technique::Deferred;
   return unsupportedReason(pick, scene) ? Technique::Deferred : pick;

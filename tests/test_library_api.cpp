@@ -43,9 +43,10 @@ class LibraryApiTest : public GpuTest {};
 TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   const Scene scene = makeCourtyardScene({.textureSize = 32});
   const bool cpu = engine().device().type == "CPU";
-  // docs/library.md's table: on CPU devices unified for 1 to 8 lights on a scene of at most 16
-  // draws, tiled below 4,096 lights, deferred from there.
-  EXPECT_EQ(engine().resolveAuto(8, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);  // 143 draws
+  // docs/library.md's table: on CPU devices unified for 1 to 16 lights (the counts its loop is
+  // unrolled for), tiled below 4,096 lights, deferred from there.
+  EXPECT_EQ(engine().resolveAuto(16, &scene), cpu ? Technique::Unified : Technique::VisibilityCompute);  // 143 draws
+  EXPECT_EQ(engine().resolveAuto(17, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(4095, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(4096, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
@@ -53,9 +54,10 @@ TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   ASSERT_LE(floor.draws.size(), 16u);
   EXPECT_EQ(engine().resolveAuto(1, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(8, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(9, &floor), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(16, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(17, &floor), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(0, &floor), cpu ? Technique::Tiled : Technique::VisibilityCompute);  // unknown
-  EXPECT_EQ(engine().resolveAuto(8, nullptr), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(8, nullptr), cpu ? Technique::Unified : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(8, &floor, ViewMode::LightCount), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().unsupportedReason(Technique::Auto, &scene), std::nullopt);
   EXPECT_EQ(engine().unsupportedReason(Technique::Deferred, &scene), std::nullopt);
