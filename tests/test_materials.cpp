@@ -6,6 +6,7 @@
 // Scenes: a white floor (y = 0) and above it, at y = 1, a 4 m red quad facing +y. Lambert shading
 // with ambient only (no light) makes the two tell apart by colour alone: the quad is (a, 0, 0),
 // the floor (a, a, a). Which plane a pixel sees is worked out with the independent camera.
+#include <functional>
 #include <string>
 
 #include <fmt/format.h>
@@ -34,6 +35,27 @@ Scene floorAndQuad(const Material& quadMaterial) {
              glm::vec3(0, 0, -2 * kQuadHalf), 1, 1, glm::vec2(1.0f / (2 * kQuadHalf)), 1);
   core::finishScene(scene);
   return scene;
+}
+
+// The pixels that see the raised quad away from its edges (0.2 m in): how many, and how many fail
+// `ok`, the first few of those listed.
+struct QuadCheck {
+  int pixels = 0, wrong = 0;
+  std::string firstWrong;
+};
+QuadCheck checkQuadInterior(const Image& image, const IndependentCamera& cam,
+                            const std::function<bool(glm::u8vec4)>& ok) {
+  QuadCheck check;
+  for (uint32_t y = 0; y < kH; ++y)
+    for (uint32_t x = 0; x < kW; ++x) {
+      const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
+      if (!P || std::fabs(P->x) > kQuadHalf - 0.2 || std::fabs(P->z) > kQuadHalf - 0.2) continue;
+      ++check.pixels;
+      const glm::u8vec4 p = pixelAt(image, x, y);
+      if (ok(p)) continue;
+      if (check.wrong++ < 4) check.firstWrong += fmt::format("  ({}, {}): {} {} {}\n", x, y, p.r, p.g, p.b);
+    }
+  return check;
 }
 
 class MaterialModesTest : public GpuTest, public ::testing::WithParamInterface<std::string> {
@@ -115,21 +137,12 @@ TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
     scene.physicalMaterials = true;          // glTF's meaning of doubleSided (built-in scenes keep the seed's)
     core::finishScene(scene);
     const Image image = render(scene, camera, lights, 0.0f);
-    int pixels = 0, wrong = 0;
-    std::string firstWrong;
-    for (uint32_t y = 0; y < kH; ++y)
-      for (uint32_t x = 0; x < kW; ++x) {
-        const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
-        if (!P || std::fabs(P->x) > kQuadHalf - 0.2 || std::fabs(P->z) > kQuadHalf - 0.2) continue;
-        ++pixels;
-        // Lit from below: 1.5 / d (A1) x N.L is at least 0.25 over this quad (red > 120 encoded; the
-        // vertex technique interpolates it across the two triangles, so > 100 is asked).
-        const glm::u8vec4 p = pixelAt(image, x, y);
-        if (doubleSided ? p.r > 100 : p.r == 0) continue;
-        if (wrong++ < 4) firstWrong += fmt::format("  ({}, {}): {} {} {}\n", x, y, p.r, p.g, p.b);
-      }
-    EXPECT_GT(pixels, 200);
-    EXPECT_EQ(wrong, 0) << firstWrong;
+    // Lit from below: 1.5 / d (A1) x N.L is at least 0.25 over this quad (red > 120 encoded; the
+    // vertex technique interpolates it across the two triangles, so > 100 is asked).
+    const QuadCheck check =
+        checkQuadInterior(image, cam, [&](glm::u8vec4 p) { return doubleSided ? p.r > 100 : p.r == 0; });
+    EXPECT_GT(check.pixels, 200);
+    EXPECT_EQ(check.wrong, 0) << check.firstWrong;
   }
 }
 
@@ -147,17 +160,9 @@ TEST_P(MaterialModesTest, AOneTexelTextureOfAnotherColourIsSampled) {
   scene.materials[1].baseColorTexture = uint32_t(scene.textures.size());
   scene.textures.push_back(core::solidTexture({255, 0, 0, 255}, true));
   const Image image = render(scene, camera, LightSet(), 0.5f);
-  int quadPixels = 0, wrong = 0;
-  for (uint32_t y = 0; y < kH; ++y)
-    for (uint32_t x = 0; x < kW; ++x) {
-      const std::optional<glm::dvec3> P = cam.pixelOnPlane(x, y, glm::dvec3(0, 1, 0), kQuadHeight);
-      if (!P || std::fabs(P->x) > kQuadHalf - 0.2 || std::fabs(P->z) > kQuadHalf - 0.2) continue;
-      ++quadPixels;
-      const glm::u8vec4 p = pixelAt(image, x, y);
-      if (!(p.r > 100 && p.g < 10)) ++wrong;
-    }
-  EXPECT_GT(quadPixels, 80);
-  EXPECT_EQ(wrong, 0);
+  const QuadCheck check = checkQuadInterior(image, cam, [](glm::u8vec4 p) { return p.r > 100 && p.g < 10; });
+  EXPECT_GT(check.pixels, 80);
+  EXPECT_EQ(check.wrong, 0) << check.firstWrong;
 }
 
 INSTANTIATE_TEST_SUITE_P(Techniques, MaterialModesTest, ::testing::ValuesIn(techniqueNames()),
