@@ -28,15 +28,21 @@ bool kindsNeedDirection(uint kinds) { return UL_KINDS_NEED_DIRECTION(kinds) != 0
 bool kindsNeedCone(uint kinds) { return UL_KINDS_NEED_CONE(kinds) != 0u; }
 bool kindsNeedKind(uint kinds) { return UL_KINDS_NEED_KIND(kinds) != 0u; }
 
-// Light i as lights of `kinds` are evaluated: the parts they never read are zero, not loaded.
+// Assembles l from entry i of a positions array (vec4) and a params array (GpuLightParams) as lights
+// of `kinds` are evaluated: the parts they never read are zero, not loaded. A macro, so that any
+// pair of arrays (the storage buffers here, unified.frag's uniform views of them) shares it.
+#define UL_ASSEMBLE_LIGHT(l, positions, params, i, kinds)                            \
+  l.positionRange = positions[i];                                                    \
+  l.color = params[i].color;                                                         \
+  l.attenuation = params[i].attenuation;                                             \
+  l.direction = kindsNeedDirection(kinds) ? params[i].direction : vec4(0.0);         \
+  l.cone = kindsNeedCone(kinds) ? params[i].cone : vec4(0.0);                        \
+  l.kind = kindsNeedKind(kinds) ? params[i].kind : uvec4(0u)
+
+// Light i as lights of `kinds` are evaluated.
 GpuPointLight loadLightOfKinds(uint i, uint kinds) {
   GpuPointLight l;
-  l.positionRange = lightPositions[i];
-  l.color = lightParams[i].color;
-  l.attenuation = lightParams[i].attenuation;
-  l.direction = kindsNeedDirection(kinds) ? lightParams[i].direction : vec4(0.0);
-  l.cone = kindsNeedCone(kinds) ? lightParams[i].cone : vec4(0.0);
-  l.kind = kindsNeedKind(kinds) ? lightParams[i].kind : uvec4(0u);
+  UL_ASSEMBLE_LIGHT(l, lightPositions, lightParams, i, kinds);
   return l;
 }
 GpuPointLight loadLight(uint i) { return loadLightOfKinds(i, kLightKinds); }

@@ -25,12 +25,7 @@ layout(std140, set = 0, binding = UL_BINDING_FIRST_LIGHT_PARAMS) uniform FirstLi
 // Light k (< UL_MAX_UNROLLED_LIGHTS) as loadLight(k) reads it, from the uniform views.
 GpuPointLight loadFirstLight(uint k) {
   GpuPointLight l;
-  l.positionRange = firstLightPositions[k];
-  l.color = firstLightParams[k].color;
-  l.attenuation = firstLightParams[k].attenuation;
-  l.direction = kindsNeedDirection(kLightKinds) ? firstLightParams[k].direction : vec4(0.0);
-  l.cone = kindsNeedCone(kLightKinds) ? firstLightParams[k].cone : vec4(0.0);
-  l.kind = kindsNeedKind(kLightKinds) ? firstLightParams[k].kind : uvec4(0u);
+  UL_ASSEMBLE_LIGHT(l, firstLightPositions, firstLightParams, k, kLightKinds);
   return l;
 }
 
