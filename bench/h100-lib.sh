@@ -1,4 +1,4 @@
-# Shared by the H100 run scripts (bench/h100-2026-12-15g.sh, -h, -k): source it from the repo
+# Shared by the H100 run scripts (bench/h100-2026-12-15g.sh, -h, -k, -l): source it from the repo
 # root on the device machine, with .gl and .devpkg carried.
 # The Vulkan loader packages into / and the carried binaries' shared libraries on the path.
 for f in .gl/*.deb; do dpkg -x "$f" /; done; ldconfig >/dev/null 2>&1
