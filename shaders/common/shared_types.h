@@ -302,9 +302,10 @@ struct ExposureState {
 };
 
 // Per-draw push constants (shared by every raster pass): 116 bytes, within the 128 every device
-// has. The draw's material rides along: the raster passes read its factors from here, at constant
-// offsets, rather than from the materials buffer, which Mesa 22.3's llvmpipe read one lane at a
-// time for each of its 24 words (7 of the small scene's 51 ms a frame at 1280x720, unified).
+// has. The draw's material rides along: the raster passes read its factors from here rather than
+// from the materials buffer, which Mesa 22.3's llvmpipe reads in a loop over the lanes with a
+// branch per lane and word (about 2 of the small scene's 44 ms of unified raster+lighting at
+// 1280x720, 8 lights; docs/benchmarks.md, 2026-12-15 16:40 UTC).
 struct DrawConstants {
   GpuMaterial material; // the materials buffer's entry materialIndex
   uint materialIndex;

@@ -11,9 +11,10 @@ layout(location = 0) out vec4 outColor;
 
 // CPU devices, at up to UL_MAX_UNROLLED_LIGHTS lights: the pipeline is made for the frame's exact
 // count (unified.cpp) and the loop unrolled, so each light's words are read from the uniform views
-// of the light buffers at constant offsets. Mesa 22.3's llvmpipe reads a storage buffer one lane
-// at a time even at a uniform index, and a uniform buffer at a varying one by a gather; at a
-// constant offset it loads each word once for all lanes. Same lights, same order, same sums.
+// of the light buffers at constant offsets, with no loop to mask. Mesa 22.3's llvmpipe reads a
+// storage buffer in a loop over the lanes with a branch per lane and word, even at a uniform
+// index; a uniform buffer in a fragment shader by a gather of the lanes' words, without branches
+// (seen in the JIT code). Same lights, same order, same sums.
 layout(constant_id = UL_SPEC_UNROLLED_LIGHTS) const uint kUnrolledLights = 0u;
 layout(std140, set = 0, binding = UL_BINDING_FIRST_LIGHTS) uniform FirstLightsBlock {
   vec4 firstLightPositions[UL_MAX_UNROLLED_LIGHTS];
