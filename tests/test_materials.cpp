@@ -146,9 +146,9 @@ TEST_P(MaterialModesTest, DoubleSidedLightsTheBackFace) {
   }
 }
 
-// The raster passes sample only the texture slots some material fills with more than the slot's
-// 1x1 default (UL_SPEC_MATERIAL_TEXTURES): a 1x1 texture of another colour is a texture, and the
-// quad shows its red through a white factor.
+// Every technique samples only the texture slots some material fills with more than the slot's
+// 1x1 default (UL_SPEC_MATERIAL_TEXTURES: the raster passes and visibility's shading pass): a 1x1
+// texture of another colour is a texture, and the quad shows its red through a white factor.
 TEST_P(MaterialModesTest, AOneTexelTextureOfAnotherColourIsSampled) {
   Camera camera;
   camera.position = {0.3f, 5.0f, 3.5f};

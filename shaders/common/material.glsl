@@ -19,21 +19,21 @@ layout(constant_id = UL_SPEC_ALPHA_MASK) const uint kAlphaMask = 1u;
 // uses as coverage (scene_pass.h); 1 for OPAQUE and MASK (glTF: their alpha is ignored).
 float coverageOf(GpuMaterial m, float alpha) { return m.modes.x == UL_ALPHA_BLEND ? alpha : 1.0; }
 
+// The slots some material of the scene fills with a texture of its own (UL_SPEC_MATERIAL_TEXTURES,
+// set by scene_pass.cpp's makeScenePipeline and for visibility's shading pass). Where every material leaves a slot at its 1x1
+// default (scene.h: white; the normal map's (128, 128, 255)), that texel is read as a constant (binding: UL_MATERIAL_BINDING_*, the slot):
+// llvmpipe spent about 2 ms a sample at 1280x720 on those 1x1 textures.
+layout(constant_id = UL_SPEC_MATERIAL_TEXTURES) const uint kMaterialTextures = UL_MATERIAL_TEXTURES_ALL;
+bool materialSlotSampled(uint binding) { return (kMaterialTextures & (1u << binding)) != 0u; }
+const vec4 kDefaultTexel = vec4(1.0);
+const vec3 kDefaultNormalTexel = vec3(128.0 / 255.0, 128.0 / 255.0, 1.0);
+
 #ifndef UL_MATERIAL_TEXELS_ONLY
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_METALLIC_ROUGHNESS) uniform sampler2D metallicRoughnessTexture;
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_OCCLUSION) uniform sampler2D occlusionTexture;
 layout(set = UL_MATERIAL_SET, binding = UL_MATERIAL_BINDING_EMISSIVE) uniform sampler2D emissiveTexture;
-
-// The slots some material of the scene fills with a texture of its own (UL_SPEC_MATERIAL_TEXTURES,
-// set by scene_pass.cpp's makeScenePipeline). Where every material leaves a slot at its 1x1
-// default (scene.h: white; the normal map's (128, 128, 255)), that texel is read as a constant:
-// llvmpipe spent about 2 ms a sample at 1280x720 on those 1x1 textures.
-layout(constant_id = UL_SPEC_MATERIAL_TEXTURES) const uint kMaterialTextures = UL_MATERIAL_TEXTURES_ALL;
-bool materialSlotSampled(uint binding) { return (kMaterialTextures & (1u << binding)) != 0u; }
-const vec4 kDefaultTexel = vec4(1.0);
-const vec3 kDefaultNormalTexel = vec3(128.0 / 255.0, 128.0 / 255.0, 1.0);
 
 vec4 sampleBaseColor(GpuMaterial m, vec2 uv) {
   vec4 texel = materialSlotSampled(UL_MATERIAL_BINDING_BASE_COLOR) ? texture(baseColorTexture, uv) : kDefaultTexel;

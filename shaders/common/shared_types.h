@@ -172,7 +172,7 @@ using uint = uint32_t;
 #define UL_SPEC_SCENE_TEXTURES 15   // visibility's texture array: the slots the scene fills (sampleSceneTexture's cases past it compile away)
 #define UL_SPEC_SUBGROUP_SKIP 16    // tile light loop: 1 each subgroup skips the list lights its points' box misses (CPU devices), 0 it walks them all (GPUs)
 #define UL_SPEC_ALPHA_MASK 17       // forward and G-buffer fragment shaders, the compute raster's blocks: 1 the scene has an alphaMode MASK material (the shader may discard), 0 none (the depth test may run early; the cut-out test compiles away)
-#define UL_SPEC_MATERIAL_TEXTURES 18 // raster passes' material sampling: bit UL_MATERIAL_BINDING_k set where some material of the scene has a texture of its own in slot k (material.glsl: a clear bit reads the slot's 1x1 default as a constant)
+#define UL_SPEC_MATERIAL_TEXTURES 18 // the raster passes' and visibility's shading pass's material sampling: bit UL_MATERIAL_BINDING_k set where some material of the scene has a texture of its own in slot k (material.glsl: a clear bit reads the slot's 1x1 default as a constant)
 #define UL_MATERIAL_TEXTURES_ALL 31u
 #define UL_SPEC_UNROLLED_LIGHTS 19  // unified: n > 0 its loop is unrolled for exactly the frame's n lights, read from uniform buffers at constant offsets (CPU devices); 0 the loop over the frame's count
 

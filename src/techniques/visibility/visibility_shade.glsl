@@ -99,15 +99,20 @@ void main() {
       bits &= bits - 1u;
       if (covered && material == m) {
         GpuMaterial gm = materials[m];
-        s.albedo = (sampleSceneTexture(gm.textures.x, uv, uvDx, uvDy) * gm.baseColorFactor).rgb;
-        vec3 nt = decodeNormalTexel(sampleSceneTexture(gm.textures.y, uv, uvDx, uvDy).rgb, gm.params.x);
+        // A slot no material of the scene fills reads its default texel (material.glsl).
+#define UL_SCENE_TEXEL(slot, texture) \
+  (materialSlotSampled(slot) ? sampleSceneTexture(texture, uv, uvDx, uvDy) : kDefaultTexel)
+        s.albedo = (UL_SCENE_TEXEL(UL_MATERIAL_BINDING_BASE_COLOR, gm.textures.x) * gm.baseColorFactor).rgb;
+        vec3 nt = materialSlotSampled(UL_MATERIAL_BINDING_NORMAL) ? sampleSceneTexture(gm.textures.y, uv, uvDx, uvDy).rgb
+                                                                   : kDefaultNormalTexel;
+        nt = decodeNormalTexel(nt, gm.params.x);
         s.N = tangentToWorld(nt, N, vec4(T, tangentSign));
         if (backFace && gm.modes.y != 0u) s.N = -s.N;  // glTF doubleSided
-        vec2 mr = metallicRoughnessOf(gm, sampleSceneTexture(gm.textures.z, uv, uvDx, uvDy));
+        vec2 mr = metallicRoughnessOf(gm, UL_SCENE_TEXEL(UL_MATERIAL_BINDING_METALLIC_ROUGHNESS, gm.textures.z));
         s.metallic = mr.x;
         s.roughness = mr.y;
-        s.occlusion = occlusionOf(gm, sampleSceneTexture(gm.textures.w, uv, uvDx, uvDy));
-        s.emissive = emissiveOf(gm, sampleSceneTexture(gm.modes.z, uv, uvDx, uvDy));
+        s.occlusion = occlusionOf(gm, UL_SCENE_TEXEL(UL_MATERIAL_BINDING_OCCLUSION, gm.textures.w));
+        s.emissive = emissiveOf(gm, UL_SCENE_TEXEL(UL_MATERIAL_BINDING_EMISSIVE, gm.modes.z));
         s.shininess = gm.params.y;
         s.specularStrength = gm.params.z;
       }
