@@ -45,7 +45,7 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   //   3c26299; docs/benchmarks.md "lavapipe, 2026-12-15 (branch cpu3)"):
   //   - unified for 1 to kCpuUnifiedUpTo lights, the counts its loop is unrolled for on CPU devices
   //     (unified.frag): brute force has no depth pre-pass, culling or tile depth to pay for. Wall
-  //     clock at d0607cb, 2026-12-15 (docs/benchmarks.md, "lavapipe, 2026-12-15 16:40-17:35 UTC"):
+  //     clock at d0607cb, 2026-12-15 (docs/benchmarks.md, "lavapipe, 2026-12-15 16:40-18:20 UTC"):
   //     floor-four-boxes 45.3 against tiled's 62.3 at 12 lights, 55.5 against 60.8 at 16, 85.3
   //     against 63.3 at 17 (the loop no longer unrolled); the courtyard (143 draws) 58.3 against
   //     100.3 at 8, 107.2 against 135.7 at 16; the hotel room 116.1 against 148.2 at 16; the
