@@ -47,6 +47,14 @@ uint32_t sceneMaterialTextures(const Scene& scene) {
   return sampled;
 }
 
+gpu::SpecializationValue materialTexturesSpecialization(const Scene& scene) {
+  return {UL_SPEC_MATERIAL_TEXTURES, sceneMaterialTextures(scene)};
+}
+
+gpu::SpecializationValue alphaMaskSpecialization(const Scene& scene) {
+  return {UL_SPEC_ALPHA_MASK, sceneHasAlphaMask(scene) ? 1u : 0u};
+}
+
 namespace {
 
 bool isBlended(const Scene& scene, const DrawChunk& d) {
@@ -233,8 +241,8 @@ gpu::Pipeline makeScenePipeline(const RenderContext& ctx, std::span<const uint32
   desc.vertexShader = vertexShader;
   desc.fragmentShader = fragmentShader;
   desc.specialization = std::move(specialization);
-  desc.specialization.push_back({UL_SPEC_ALPHA_MASK, sceneHasAlphaMask(*ctx.scene) ? 1u : 0u});
-  desc.specialization.push_back({UL_SPEC_MATERIAL_TEXTURES, sceneMaterialTextures(*ctx.scene)});
+  desc.specialization.push_back(alphaMaskSpecialization(*ctx.scene));
+  desc.specialization.push_back(materialTexturesSpecialization(*ctx.scene));
   desc.colorFormats = std::move(colorFormats);
   desc.depthFormat = ctx.depthFormat;
   desc.depthWrite = depthWrite;

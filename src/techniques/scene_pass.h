@@ -19,6 +19,10 @@ bool sceneHasAlphaMask(const Scene& scene);
 // other than the slot's 1x1 default (scene.h): the raster passes sample only those
 // (UL_SPEC_MATERIAL_TEXTURES, material.glsl).
 uint32_t sceneMaterialTextures(const Scene& scene);
+// The scene's UL_SPEC_MATERIAL_TEXTURES (sceneMaterialTextures) and UL_SPEC_ALPHA_MASK (1 where
+// some material is alphaMode MASK) values, for every pipeline that samples materials.
+gpu::SpecializationValue materialTexturesSpecialization(const Scene& scene);
+gpu::SpecializationValue alphaMaskSpecialization(const Scene& scene);
 // Whether any draw's material is alphaMode BLEND (the forward techniques then make a blended pipeline).
 bool sceneHasAlphaBlend(const Scene& scene);
 void bindSceneGeometry(VkCommandBuffer cmd, const RenderContext& ctx);

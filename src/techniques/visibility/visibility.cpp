@@ -110,7 +110,7 @@ class VisibilityTechnique final : public LightingTechnique {
     shade_ = KindsPipeline(TechniqueCuller::tileShadingSpecialization(ctx),
                            [&ctx, this](std::vector<gpu::SpecializationValue> spec) {
                              spec.push_back(sceneTexturesSpecialization(ctx));
-                             spec.push_back({UL_SPEC_MATERIAL_TEXTURES, sceneMaterialTextures(*ctx.scene)});
+                             spec.push_back(materialTexturesSpecialization(*ctx.scene));
                              return gpu::Pipeline(*ctx.device,
                                                   computeRaster_ ? shaders::visibility_shade_buffer_comp
                                                                  : shaders::visibility_shade_comp,

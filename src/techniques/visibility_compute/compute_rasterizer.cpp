@@ -87,7 +87,7 @@ void ComputeRasterizer::create(RenderContext& ctx) {
   // One push-constant range for all three, so their layouts stay compatible across binds.
   argsPipeline_ = gpu::Pipeline(device, shaders::raster_args_comp, sets, sizeof(uint32_t));
   blocksPipeline_ = gpu::Pipeline(device, shaders::raster_blocks_comp, sets, sizeof(uint32_t),
-                                  {sceneTexturesSpecialization(ctx), {UL_SPEC_ALPHA_MASK, sceneHasAlphaMask(*ctx.scene) ? 1u : 0u}});
+                                  {sceneTexturesSpecialization(ctx), alphaMaskSpecialization(*ctx.scene)});
   // Most triangles stay one piece of a few blocks; the first frame that wants more grows these.
   // RendererTestingOptions::initialListCapacity (tests) sets the block capacity, as it sets the light
   // lists': pieces keep theirs, so a test sees the block list overflow on its own.
