@@ -10,6 +10,14 @@
 layout(local_size_x = UL_SWR_SETUP_WORKGROUP) in;
 layout(push_constant) uniform SetupConstants { uint triangleCount; } pc;
 
+// A piece's block entries are written by its own invocation when there are few; a larger piece's
+// are queued here and written by the whole workgroup after the barrier, so that one big triangle
+// (a floor: thousands of blocks) does not hold its workgroup, and the pass, for as many serial
+// stores. A triangle makes at most 6 pieces.
+const uint kSerialBlocks = 8u;
+shared uvec3 sharedBigPieces[UL_SWR_SETUP_WORKGROUP * 6];  // (piece, first block entry, block count)
+shared uint sharedBigPieceCount;
+
 // Clip planes as dot(plane, clip) >= 0: near (reverse-Z: z <= w), then the guard band in x, y.
 vec4 clipPlane(int i, vec2 guard) {
   if (i == 0) return vec4(0.0, 0.0, -1.0, 1.0);
@@ -66,10 +74,14 @@ void emitPiece(vec4 c0, vec4 c1, vec4 c2, uint triangle, bool masked) {
   t.depth = vec4(z, 1.0 / float(area));
   t.info = uvec4(triangle + 1u, blocks.x, masked ? 1u : 0u, 0u);
   pieces[piece] = t;
-  for (uint k = 0u; k < blockCount; ++k) rasterBlocks[first + k] = uvec2(piece, k);
+  if (blockCount <= kSerialBlocks) {
+    for (uint k = 0u; k < blockCount; ++k) rasterBlocks[first + k] = uvec2(piece, k);
+  } else {
+    sharedBigPieces[atomicAdd(sharedBigPieceCount, 1u)] = uvec3(piece, first, blockCount);
+  }
 }
 
-void main() {
+void setupTriangle() {
   // A 2D grid of workgroups (rows of UL_SWR_DISPATCH_WIDTH), within every device's dispatch limit.
   uint group = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
   uint tri = group * uint(UL_SWR_SETUP_WORKGROUP) + gl_LocalInvocationIndex;
@@ -115,4 +127,16 @@ void main() {
     for (int k = 0; k < n; ++k) poly[k] = next[k];
   }
   for (int k = 1; k + 1 < n; ++k) emitPiece(poly[0], poly[k], poly[k + 1], tri, masked);
+}
+
+void main() {
+  if (gl_LocalInvocationIndex == 0u) sharedBigPieceCount = 0u;
+  barrier();
+  setupTriangle();
+  barrier();
+  for (uint i = 0u; i < sharedBigPieceCount; ++i) {
+    uvec3 big = sharedBigPieces[i];
+    for (uint k = gl_LocalInvocationIndex; k < big.z; k += uint(UL_SWR_SETUP_WORKGROUP))
+      rasterBlocks[big.y + k] = uvec2(big.x, k);
+  }
 }
