@@ -36,7 +36,8 @@ void ComputeRasterizer::create(RenderContext& ctx) {
     throw Error(ErrorKind::Unsupported, "the compute rasterizer packs pixel boxes in 16 bits: at most 32767 pixels a side");
   triangles_ = uint32_t(ctx.scene->indices.size() / 3);
   const uint64_t pixels = uint64_t(ctx.options.width) * ctx.options.height;
-  visibility_ = gpu::Buffer(device, pixels * 8, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
+  // Whole pairs of 64-bit words: setup clears it a uvec4 at a time (visibilityPairCount).
+  visibility_ = gpu::Buffer(device, (pixels + 1) / 2 * 16, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
   state_ = gpu::Buffer(device, sizeof(gs::RasterState), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                        gpu::MemoryUse::DeviceLocal, "compute raster state");
   stateReadback_ = gpu::Buffer(device, sizeof(gs::RasterState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -118,11 +119,14 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   initial.pieceCapacity = uint32_t(pieceCapacity_);
   initial.blockCapacity = uint32_t(blockCapacity_);
   vkCmdUpdateBuffer(cmd, state_.handle(), 0, sizeof(initial), &initial);
-  vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
   computeBarrier(cmd);
   ctx.mark(cmd, "clear");
   // The three pipelines share one layout: the sets and push constants bound here serve all three.
-  const uint32_t groups = std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP);
+  // Setup's workgroups: the triangles', then those that clear the visibility buffer (two pixels an
+  // invocation, raster_setup.comp).
+  const uint64_t pairs = (uint64_t(ctx.options.width) * ctx.options.height + 1) / 2;
+  const uint32_t groups = (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP +
+                          uint32_t((pairs + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP);
   gpu::dispatchCompute(cmd, setupPipeline_, {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_SWR_SET, set_.set()}},
                        std::min<uint32_t>(groups, UL_SWR_DISPATCH_WIDTH),
                        (groups + UL_SWR_DISPATCH_WIDTH - 1) / UL_SWR_DISPATCH_WIDTH, 1, &triangles_, sizeof(uint32_t));
