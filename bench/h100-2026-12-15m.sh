@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# H100, 2026-12-15 (ready 19:00 UTC), one process per case and binary, 1920x1080, courtyard,
+# lights moving, 20 frames:
+#  1. visibility-compute: b65802e beside 6e14627 (setup's big pieces written by the workgroup) and
+#     a1d0925 (setup also clears the visibility buffer, no fill), at 100k twice in turn, 1M and
+#     1k of constant coverage (r 5.37).
+#  2. deferred at 1M along main's first parent 3b1970a..b65802e: where its lighting pass went from
+#     2.933 ms (3b1970a) to 3.56.
+#  3. What the driver compiled for deferred and visibility-compute at b65802e (registers, spills).
+# Carry .gl and .devpkg.
+set -u
+. bench/h100-lib.sh  # the loader, render and bench
+{
+nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
+for round in 1 2; do
+  for b in b65802e 6e14627 a1d0925; do render unilight-$b visibility-compute 100000 1.16; done
+done
+for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37"; do
+  for b in b65802e a1d0925; do render unilight-$b $c; done
+done
+} 2>&1 | tee "$OUT/summary.txt"
+{
+for b in 3b1970a 6c22ad3 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 d73a778 \
+         6f3d20b 437a953 b711811 b65802e 3b1970a; do
+  render unilight-$b deferred 1000000 1.16
+done
+} 2>&1 | tee "$OUT/deferred.txt"
+BIN=unilight-b65802e TECHNIQUES="deferred visibility-compute" LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | tee "$OUT/stats.txt"
+nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
