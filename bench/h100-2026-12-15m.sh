@@ -6,6 +6,8 @@
 #     1k of constant coverage (r 5.37).
 #  2. deferred at 1M along main's first parent 3b1970a..b65802e: where its lighting pass went from
 #     2.933 ms (3b1970a) to 3.56.
+#     6b44aa2 (fine culling reads its coarse tile's segments as one list; reverted in e0958c7
+#     after lavapipe) is the one build off main's line: its cull.lists against 7064b71's.
 #  3. What the driver compiled for deferred and visibility-compute at b65802e (registers, spills).
 # Carry .gl and .devpkg.
 set -u
@@ -20,10 +22,11 @@ for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37"; do
 done
 } 2>&1 | tee "$OUT/summary.txt"
 {
-for b in 3b1970a 6c22ad3 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 d73a778 \
-         6f3d20b 437a953 b711811 b65802e 3b1970a; do
+for b in 3b1970a 6c22ad3 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 6b44aa2 d73a778 \
+         6f3d20b 437a953 b65802e 3b1970a; do
   render unilight-$b deferred 1000000 1.16
 done
+for b in 7064b71 6b44aa2 7064b71 6b44aa2; do render unilight-$b visibility-compute 100000 1.16; done
 } 2>&1 | tee "$OUT/deferred.txt"
 BIN=unilight-b65802e TECHNIQUES="deferred visibility-compute" LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | tee "$OUT/stats.txt"
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
