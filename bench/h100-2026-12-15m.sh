@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # H100, 2026-12-15 (ready 19:00 UTC), one process per case and binary, 1920x1080, courtyard,
 # lights moving, 20 frames:
-#  1. visibility-compute: b65802e beside 6e14627 (setup's big pieces written by the workgroup) and
-#     a1d0925 (setup also clears the visibility buffer, no fill), at 100k twice in turn, 1M and
-#     1k of constant coverage (r 5.37).
+#  1. b65802e beside a1d0925 (visibility-compute's setup: big pieces' block entries written by the
+#     workgroup, 6e14627, and the visibility buffer cleared by setup's extra workgroups, no fill)
+#     and 8633960 (coarse lists hold the lights' view spheres; fine culling reads them in order):
+#     visibility-compute at 100k twice in turn, 1M and 1k of constant coverage (r 5.37);
+#     deferred at 1M, tiled and clustered at 10k.
 #  2. deferred at 1M along main's first parent 3b1970a..b65802e: where its lighting pass went from
 #     2.933 ms (3b1970a) to 3.56.
 #     6b44aa2 (fine culling reads its coarse tile's segments as one list; reverted in e0958c7
@@ -15,10 +17,11 @@ set -u
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 for round in 1 2; do
-  for b in b65802e 6e14627 a1d0925; do render unilight-$b visibility-compute 100000 1.16; done
+  for b in b65802e a1d0925 8633960; do render unilight-$b visibility-compute 100000 1.16; done
 done
-for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37"; do
-  for b in b65802e a1d0925; do render unilight-$b $c; done
+for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37" "deferred 1000000 1.16" \
+         "tiled 10000 1.16" "clustered 10000 1.16"; do
+  for b in b65802e a1d0925 8633960; do render unilight-$b $c; done
 done
 } 2>&1 | tee "$OUT/summary.txt"
 {
