@@ -120,7 +120,7 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   initial.blockCapacity = uint32_t(blockCapacity_);
   vkCmdUpdateBuffer(cmd, state_.handle(), 0, sizeof(initial), &initial);
   computeBarrier(cmd);
-  ctx.mark(cmd, "clear");
+  ctx.mark(cmd, "clear");  // the raster state only: setup clears the visibility buffer
   // The three pipelines share one layout: the sets and push constants bound here serve all three.
   // Setup's workgroups: the triangles', then those that clear the visibility buffer (two pixels an
   // invocation, raster_setup.comp).
