@@ -10,6 +10,9 @@
 #     2.933 ms (3b1970a) to 3.56.
 #     6b44aa2 (fine culling reads its coarse tile's segments as one list; reverted in e0958c7
 #     after lavapipe) is the one build off main's line: its cull.lists against 7064b71's.
+#     unilight-noparams: 8633960 whose lights' colour and attenuation are constants, not read
+#     from the 80-byte GpuLightParams (an image probe, not a build to keep): what reading them
+#     costs deferred's and visibility-compute's lighting at 1M (3b1970a's params were 32 bytes).
 #  3. What the driver compiled for deferred and visibility-compute at b65802e (registers, spills).
 # Carry .gl and .devpkg.
 set -u
@@ -25,11 +28,14 @@ for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37" "defer
 done
 } 2>&1 | tee "$OUT/summary.txt"
 {
-for b in 3b1970a 6c22ad3 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 6b44aa2 d73a778 \
+for b in 3b1970a 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 6b44aa2 d73a778 \
          6f3d20b 437a953 b65802e 3b1970a; do
   render unilight-$b deferred 1000000 1.16
 done
 for b in 7064b71 6b44aa2 7064b71 6b44aa2; do render unilight-$b visibility-compute 100000 1.16; done
+for c in "deferred 1000000 1.16" "visibility-compute 1000000 1.16"; do
+  for b in 8633960 noparams 8633960 noparams; do render unilight-$b $c; done
+done
 } 2>&1 | tee "$OUT/deferred.txt"
 BIN=unilight-b65802e TECHNIQUES="deferred visibility-compute" LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | tee "$OUT/stats.txt"
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
