@@ -5,6 +5,7 @@
 // to 5,000 lights (two coarse segments) whose lists hold under 5% of them, and at sizes with
 // partial tiles and one-pixel-wide images.
 #include <cstdlib>
+#include <optional>
 
 #include "core/culling_reference.h"
 #include "core/mesh_builder.h"
@@ -134,6 +135,34 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   const Image ref2 = render(courtyard, o, steep, more);
   o.technique = Technique::VisibilityCompute;
   EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
+}
+
+// The compute raster's visibility buffer is cleared each frame either way: by setup's extra
+// workgroups (GPUs) or by a fill before it (CPU devices). A renderer that has drawn a view close to
+// the geometry then draws the courtyard's own view, at an odd pixel count (the clearing pairs'
+// padding): a stale word would keep the nearer surface of the first view. (Without the clear, in
+// setup, 7,021 of its 10,449 pixels differ; without the fill, 6,997.)
+TEST_F(CulledTest, ComputeRasterClearsItsBufferEveryFrameEitherWay) {
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  const LightSet lights = LightSet::procedural({.count = 60, .seed = 5, .radius = 6.0f}, scene.bounds.min,
+                                               scene.bounds.max);
+  Camera close;
+  close.position = {1.0f, 0.4f, 2.0f};
+  close.target = {1.5f, -3.0f, 1.0f};
+  RendererOptions o{.technique = Technique::VisibilityCompute, .width = kW + 1, .height = kH + 1};
+  std::optional<Image> first;
+  for (int32_t inSetup : {0, 1}) {
+    SCOPED_TRACE(::testing::Message() << "rasterClearInSetup " << inSetup);
+    auto r = techniques::createRendererForTesting(engine(), scene, o, {.rasterClearInSetup = inSetup});
+    r->renderFrame(close, lights, 0.0);
+    r->renderFrame(*scene.camera, lights, 0.0);
+    Image img = r->readback();
+    auto fresh = techniques::createRendererForTesting(engine(), scene, o, {.rasterClearInSetup = inSetup});
+    fresh->renderFrame(*scene.camera, lights, 0.0);
+    EXPECT_EQ(pixelsOver(img, fresh->readback(), 0), 0u) << "the second frame kept some of the first";
+    if (first) EXPECT_EQ(pixelsOver(img, *first, 0), 0u) << "the two ways of clearing differ";
+    first = img;
+  }
 }
 
 // ---- Cases where culling matters, per technique ------------------------------------------------
