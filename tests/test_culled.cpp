@@ -140,8 +140,8 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
 // The compute raster's visibility buffer is cleared each frame either way: by setup's extra
 // workgroups (GPUs) or by a fill before it (CPU devices). A renderer that has drawn a view close to
 // the geometry then draws the courtyard's own view, at an odd pixel count (the clearing pairs'
-// padding): a stale word would keep the nearer surface of the first view. (Without the clear, in
-// setup, 7,021 of its 10,449 pixels differ; without the fill, 6,997.)
+// padding): a stale word would keep the nearer surface of the first view. (Without setup's clear,
+// 7,021 of its 10,449 pixels differ; without the fill, 6,997.)
 TEST_F(CulledTest, ComputeRasterClearsItsBufferEveryFrameEitherWay) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
   const LightSet lights = LightSet::procedural({.count = 60, .seed = 5, .radius = 6.0f}, scene.bounds.min,
