@@ -28,14 +28,13 @@ for c in "visibility-compute 1000000 1.16" "visibility-compute 1000 5.37" "defer
 done
 } 2>&1 | tee "$OUT/summary.txt"
 {
-for b in 3b1970a 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 6b44aa2 d73a778 \
-         6f3d20b 437a953 b65802e 3b1970a; do
-  render unilight-$b deferred 1000000 1.16
-done
-for b in 7064b71 6b44aa2 7064b71 6b44aa2; do render unilight-$b visibility-compute 100000 1.16; done
 for c in "deferred 1000000 1.16" "visibility-compute 1000000 1.16"; do
   for b in 8633960 noparams 8633960 noparams; do render unilight-$b $c; done
 done
+for b in 3b1970a 2ef26f2 fbd60f6 bd83825 d600743 68ba23e 7064b71 d73a778 6f3d20b 437a953 b65802e; do
+  render unilight-$b deferred 1000000 1.16
+done
+for b in 7064b71 6b44aa2 7064b71 6b44aa2; do render unilight-$b visibility-compute 100000 1.16; done
 } 2>&1 | tee "$OUT/deferred.txt"
 BIN=unilight-b65802e TECHNIQUES="deferred visibility-compute" LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | tee "$OUT/stats.txt"
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
