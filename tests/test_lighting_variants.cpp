@@ -88,6 +88,28 @@ TEST_F(UnrolledLoopTest, LightsAsTheLoopDoesForEveryKindAndShading) {
   }
 }
 
+// Point lights of one falloff reach the unrolled fragment shader as flat varyings, up to
+// UL_MAX_VARYING_LIGHTS of them (src/techniques/unified/first_lights.glsl), and from the uniform
+// views beyond: both as the loop, bit for bit, for either falloff.
+TEST_F(UnrolledLoopTest, PointLightsAsFlatVaryingsLightAsTheLoopDoes) {
+  const Scene scene = makeCourtyardScene({.textureSize = 64});
+  RendererOptions o{.technique = Technique::Unified, .width = 96, .height = 64, .shading = Shading::Pbr};
+  for (LightFalloff falloff : {LightFalloff::Attenuation, LightFalloff::InverseSquareWindow}) {
+    for (size_t count : {size_t(UL_MAX_VARYING_LIGHTS), size_t(UL_MAX_VARYING_LIGHTS + 1)}) {
+      SCOPED_TRACE(::testing::Message() << count << " lights, falloff " << int(falloff));
+      const LightSet procedural = LightSet::procedural({.count = count, .seed = 23, .radius = 6.0f, .animate = false},
+                                                       scene.bounds.min, scene.bounds.max);
+      std::vector<PointLight> v(procedural.lights().begin(), procedural.lights().end());
+      for (PointLight& l : v) l.falloff = falloff;
+      const LightSet lights(v);
+      const Image loop = renderWith(scene, o, lights, 0);
+      ASSERT_GT(pixelsOver(renderWith(scene, o, LightSet(), 0), loop, 8), size_t(96 * 64) / 8)
+          << "the lights must light a part of the view";
+      EXPECT_EQ(pixelsOver(loop, renderWith(scene, o, lights, 1), 0), 0u) << "the unrolled loop changed pixels";
+    }
+  }
+}
+
 // One renderer, its count moving into, across and out of the unrolled range (a pipeline per
 // count, and the uniform views of the light buffers): each frame as a fresh renderer's loop.
 TEST_F(UnrolledLoopTest, ARendererFollowsItsCountAcrossTheUnrolledRange) {

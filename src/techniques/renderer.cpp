@@ -22,6 +22,7 @@ namespace {
 constexpr VkShaderStageFlags kAllStages = VK_SHADER_STAGE_VERTEX_BIT |
                                           VK_SHADER_STAGE_FRAGMENT_BIT |
                                           VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkShaderStageFlags kRasterStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
@@ -182,9 +183,10 @@ void TechniqueRenderer::createTargets(int32_t resolveToImage) {
       {UL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       {UL_BINDING_LIGHT_COUNT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllStages},
       // The first UL_MAX_UNROLLED_LIGHTS of LIGHTS and LIGHT_PARAMS again, as uniform buffers
-      // (unified's unrolled loop on CPU devices, unified.frag).
-      {UL_BINDING_FIRST_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
-      {UL_BINDING_FIRST_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+      // (unified's unrolled loop on CPU devices, src/techniques/unified/first_lights.glsl: its
+      // fragment shader reads them, or its vertex shader hands them on as flat varyings).
+      {UL_BINDING_FIRST_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kRasterStages},
+      {UL_BINDING_FIRST_LIGHT_PARAMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kRasterStages},
   };
   frameSet_ = gpu::DescriptorSet(device_, frame);
   constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;

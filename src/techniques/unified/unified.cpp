@@ -18,20 +18,40 @@ class UnifiedTechnique final : public LightingTechnique {
     pipeline_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::unified_frag, {}, {ctx.hdrFormat}, true,
                                      VK_COMPARE_OP_GREATER);
     blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
+    // Up to UL_MAX_VARYING_LIGHTS of them as flat varyings (first_lights.glsl), where the
+    // device's fragment shaders take that many more input components.
+    const uint32_t components = (UL_VARYING_LIGHTS_LOCATION + 3 * UL_MAX_VARYING_LIGHTS) * 4;
+    maxVarying_ = unroll && ctx.device->limits().maxFragmentInputComponents >= components &&
+                          ctx.device->limits().maxVertexOutputComponents >= components
+                      ? UL_MAX_VARYING_LIGHTS
+                      : 0u;
+    if (maxVarying_ > 0) {
+      varyingPipeline_ = makeLitScenePipeline(ctx, shaders::unified_lights_vert, shaders::unified_lights_frag, {},
+                                              {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
+      varyingBlended_ = makeLitBlendedPipeline(ctx, shaders::unified_lights_vert, shaders::unified_lights_frag, {});
+    }
   }
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     const uint32_t unrolled = ctx.lightCount <= maxUnrolled_ ? ctx.lightCount : 0u;
+    // Flat varyings carry a light's sphere, colour and attenuation: point lights of one falloff.
+    const bool pointsOfOneFalloff =
+        (ctx.lightKinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) == 0u &&
+        (ctx.lightKinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) !=
+            (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW);
+    const bool varying = unrolled > 0 && unrolled <= maxVarying_ && pointsOfOneFalloff;
+    KindsPipeline& pipeline = varying ? varyingPipeline_ : pipeline_;
+    KindsPipeline& blended = varying ? varyingBlended_ : blended_;
     // One pass: raster and lighting are the same draw.
-    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline_.get(ctx.lightKinds, unrolled),
-                    blended_.get(ctx.lightKinds, unrolled), true);
+    drawForwardPass(recorder.beginPass("raster+lighting"), ctx, pipeline.get(ctx.lightKinds, unrolled),
+                    blended.get(ctx.lightKinds, unrolled), true);
   }
 
   bool evaluatesAllLights() const override { return true; }
 
  private:
-  uint32_t maxUnrolled_ = 0;
-  KindsPipeline pipeline_, blended_;
+  uint32_t maxUnrolled_ = 0, maxVarying_ = 0;
+  KindsPipeline pipeline_, blended_, varyingPipeline_, varyingBlended_;
 };
 
 }  // namespace

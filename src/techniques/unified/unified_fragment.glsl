@@ -1,0 +1,47 @@
+// unified's fragment shader (unified.frag; unified_lights.frag defines UL_VARYING_LIGHTS): one
+// pass for any number of lights. The normal map's normal is taken to world space
+// here and the shader loops over every light in the lights buffer.
+#extension GL_EXT_control_flow_attributes : require
+#include "lighting.glsl"
+#include "draw_constants.glsl"
+#include "surface_varyings.glsl"
+#include "surface_fragment.glsl"
+
+layout(location = 0) out vec4 outColor;
+
+#include "first_lights.glsl"
+
+// Light k (< UL_MAX_UNROLLED_LIGHTS) as loadLight(k) reads it: from the flat varyings, or from the
+// uniform views (first_lights.glsl).
+GpuPointLight loadFirstLight(uint k) {
+  GpuPointLight l;
+#ifdef UL_VARYING_LIGHTS
+  l.positionRange = vLights[3u * k];
+  l.color = vLights[3u * k + 1u];
+  l.attenuation = vLights[3u * k + 2u];
+  l.direction = vec4(0.0);  // unified.cpp passes only lights that need none of these
+  l.cone = vec4(0.0);
+  l.kind = uvec4(0u);
+#else
+  UL_ASSEMBLE_LIGHT(l, firstLightPositions, firstLightParams, k, kLightKinds);
+#endif
+  return l;
+}
+
+#ifdef UL_VARYING_LIGHTS
+#define UL_FIRST_LIGHTS_MAX UL_MAX_VARYING_LIGHTS
+#else
+#define UL_FIRST_LIGHTS_MAX UL_MAX_UNROLLED_LIGHTS
+#endif
+
+void main() {
+  FragmentLighting f = beginFragmentLighting();
+  if (kUnrolledLights > 0u) {
+    [[unroll]] for (uint k = 0u; k < min(kUnrolledLights, uint(UL_FIRST_LIGHTS_MAX)); ++k)
+      accumulateLightAt(loadFirstLight(k), f.s.P, f.brdf, f.diffuse, f.specularSum);
+  } else {
+    uint count = frame.counts.x;
+    for (uint i = 0u; i < count; ++i) accumulateLightWorld(i, f.s.P, f.brdf, f.diffuse, f.specularSum);
+  }
+  outColor = litColor(f);
+}
