@@ -29,7 +29,10 @@ using uint = uint32_t;
 #define UL_BINDING_FIRST_LIGHT_PARAMS 21 // uniform GpuLightParams[UL_MAX_UNROLLED_LIGHTS]: UL_BINDING_LIGHT_PARAMS' first entries
 #define UL_MAX_UNROLLED_LIGHTS 16   // unified on CPU devices: light counts up to this run an unrolled loop (UL_SPEC_UNROLLED_LIGHTS)
 #define UL_MAX_VARYING_LIGHTS 8     // ... and up to this many point lights of one falloff reach its fragment shader as flat varyings
-#define UL_VARYING_LIGHTS_LOCATION 4 // their first location (3 a light: sphere, colour, attenuation), after surface_varyings.glsl's
+#define UL_VARYING_LIGHTS_LOCATION 4 // their locations, after surface_varyings.glsl's (src/techniques/unified/first_lights.glsl):
+#define UL_VARYING_TAILS_LOCATION (UL_VARYING_LIGHTS_LOCATION + 2 * UL_MAX_VARYING_LIGHTS)  // two vec4 a light, then its A1, A2
+#define UL_VARYING_MATERIAL_LOCATION (UL_VARYING_TAILS_LOCATION + UL_MAX_VARYING_LIGHTS / 2) // then the material and camera
+#define UL_VARYING_LOCATIONS_END (UL_VARYING_MATERIAL_LOCATION + 6)
 #define UL_BINDING_LIGHT_MOTION 17  // readonly buffer GpuLightMotion[]: base position, range and motion; uploaded only where the light set changed
 
 // ---- Descriptor set 2: each technique's own set, created, written and bound by the technique --

@@ -8,11 +8,20 @@
 #include "material.glsl"
 #include "surface_point.glsl"
 
+// The draw's material, the camera and the ambient term, as a fragment reads them: from the push
+// constants and the frame's uniforms, unless the shader brings them another way (unified's flat
+// varyings on CPU devices, src/techniques/unified/first_lights.glsl).
+#ifndef UL_FRAGMENT_MATERIAL
+#define UL_FRAGMENT_MATERIAL draw.material
+#define UL_FRAGMENT_CAMERA frame.cameraPosition.xyz
+#define UL_FRAGMENT_AMBIENT frame.shading.x
+#endif
+
 // A fragment shader that may discard keeps its depth test late (after the shader ran), so the
 // cut-out is compiled in only for a scene with an alphaMode MASK material (kAlphaMask,
 // material.glsl): in any other scene an occluded fragment is rejected before shading.
 SurfacePoint surfacePoint(out float coverage) {
-  GpuMaterial m = draw.material;
+  GpuMaterial m = UL_FRAGMENT_MATERIAL;
   SurfacePoint s;
   vec4 base = sampleBaseColor(m, vUv);
   if (kAlphaMask != 0u && maskedOut(m, base.a)) discard;
@@ -23,7 +32,7 @@ SurfacePoint surfacePoint(out float coverage) {
   s.N = tangentToWorld(sampleTangentNormal(m, vUv), N, T);
   // glTF doubleSided: a back face is lit with the (normal-mapped) normal reversed.
   if (!gl_FrontFacing && m.modes.y != 0u) s.N = -s.N;
-  s.V = normalize(frame.cameraPosition.xyz - s.P);
+  s.V = normalize(UL_FRAGMENT_CAMERA - s.P);
   s.albedo = base.rgb;
   vec2 mr = sampleMetallicRoughness(m, vUv);
   s.metallic = mr.x;
@@ -60,7 +69,7 @@ FragmentLighting beginFragmentLighting() {
 }
 
 vec4 litColor(FragmentLighting f) {
-  return vec4(shadeSurface(f.s, frame.shading.x, f.diffuse, f.specularSum), f.coverage);
+  return vec4(shadeSurface(f.s, UL_FRAGMENT_AMBIENT, f.diffuse, f.specularSum), f.coverage);
 }
 
 #endif

@@ -20,7 +20,7 @@ class UnifiedTechnique final : public LightingTechnique {
     blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
     // Up to UL_MAX_VARYING_LIGHTS of them as flat varyings (first_lights.glsl), where the
     // device's fragment shaders take that many more input components.
-    const uint32_t components = (UL_VARYING_LIGHTS_LOCATION + 3 * UL_MAX_VARYING_LIGHTS) * 4;
+    const uint32_t components = UL_VARYING_LOCATIONS_END * 4;
     maxVarying_ = unroll && ctx.device->limits().maxFragmentInputComponents >= components &&
                           ctx.device->limits().maxVertexOutputComponents >= components
                       ? UL_MAX_VARYING_LIGHTS

@@ -5,20 +5,20 @@
 #include "lighting.glsl"
 #include "draw_constants.glsl"
 #include "surface_varyings.glsl"
+#include "first_lights.glsl"  // before surface_fragment.glsl: with UL_VARYING_LIGHTS, its inputs
 #include "surface_fragment.glsl"
 
 layout(location = 0) out vec4 outColor;
-
-#include "first_lights.glsl"
 
 // Light k (< UL_MAX_UNROLLED_LIGHTS) as loadLight(k) reads it: from the flat varyings, or from the
 // uniform views (first_lights.glsl).
 GpuPointLight loadFirstLight(uint k) {
   GpuPointLight l;
 #ifdef UL_VARYING_LIGHTS
-  l.positionRange = vLights[3u * k];
-  l.color = vLights[3u * k + 1u];
-  l.attenuation = vLights[3u * k + 2u];
+  vec4 colorA0 = vLights[2u * k + 1u], tails = vLightTails[k / 2u];
+  l.positionRange = vLights[2u * k];
+  l.color = vec4(colorA0.rgb, 0.0);
+  l.attenuation = vec4(colorA0.a, (k & 1u) == 0u ? tails.xy : tails.zw, 0.0);
   l.direction = vec4(0.0);  // unified.cpp passes only lights that need none of these
   l.cone = vec4(0.0);
   l.kind = uvec4(0u);
