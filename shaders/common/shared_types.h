@@ -55,7 +55,6 @@ using uint = uint32_t;
 #define UL_BINDING_GBUFFER_SURFACE 17  // sampler2D: G-buffer metallic, roughness, occlusion (pbr)
 #define UL_BINDING_GBUFFER_EMISSIVE 18 // sampler2D: G-buffer emissive radiance
 #define UL_BINDING_LIST_SCRATCH 19  // buffer uint[]: the culler's own: each list's first cullSegments.z entries, before its place is known
-#define UL_BINDING_COARSE_SPHERES 22 // buffer vec4[]: the culler's own: each coarse list entry's view sphere, beside its index (src/culling/coarse_lists.glsl)
 
 // ---- Deferred lighting's own set (unilight::DeferredLighting, src/techniques/deferred/) ---------
 // Its pipeline's one set, at 0 (the frame set's index, as lighting.glsl declares the frame and

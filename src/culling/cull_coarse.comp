@@ -6,7 +6,6 @@
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
-#include "coarse_lists.glsl"
 
 layout(local_size_x = UL_COARSE_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;  // as cull_lists.comp
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
@@ -14,6 +13,7 @@ layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 void main() {
   uint coarse = gl_WorkGroupID.y * frame.cullCapacity.z + gl_WorkGroupID.x;
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uint segments = frame.cullSegments.x;
   uint segment = gl_WorkGroupID.z;
   vec2 p0 = vec2(gl_WorkGroupID.xy * uint(UL_COARSE_TILE_SIZE));
   vec2 p1 = min(p0 + float(UL_COARSE_TILE_SIZE), frame.viewport.xy);
@@ -27,8 +27,8 @@ void main() {
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
   uint capacity = frame.cullCapacity.x;
-  uint list = coarseList(coarse, segment);
-  uint listBase = coarseIndexBase(list), sphereBase = coarseSlotBase(list);
+  uint list = coarse * segments + segment;
+  uint listBase = coarseTiles * segments + list * capacity;
   uint lightCount = frame.counts.x;
   uint begin = segment * uint(UL_COARSE_SEGMENT);
   uint end = min(lightCount, begin + uint(UL_COARSE_SEGMENT));
@@ -36,18 +36,12 @@ void main() {
   for (uint first = begin; first < end && !empty; first += stepItems()) {
     uint i0 = first + stepLane() * uint(UL_CULL_ITEMS);
     uint passMask = 0u;
-    vec4 spheres[UL_CULL_ITEMS];
-    for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j) {
-      spheres[j] = i0 + j < end ? viewSpheres[i0 + j] : vec4(0.0);
-      if (i0 + j < end && sphereTouchesFrustum(spheres[j], planes, z0, z1)) passMask |= 1u << j;
-    }
+    for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
+      if (i0 + j < end && sphereTouchesFrustum(viewSpheres[i0 + j], planes, z0, z1)) passMask |= 1u << j;
     uint slot = orderedAppend(bitCount(passMask));
     for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
       if ((passMask & (1u << j)) != 0u) {
-        if (slot < capacity) {
-          coarseData[listBase + slot] = i0 + j;
-          coarseSpheres[sphereBase + slot] = spheres[j];
-        }
+        if (slot < capacity) coarseData[listBase + slot] = i0 + j;
         ++slot;
       }
   }

@@ -21,7 +21,6 @@
 #include "lighting.glsl"
 #include "culling.glsl"
 #include "ordered_append.glsl"
-#include "coarse_lists.glsl"
 
 // On CPU devices one subgroup (the culler picks): a workgroup's barriers cost llvmpipe a switch
 // between its subgroups each, and one subgroup has none to switch to.
@@ -47,22 +46,23 @@ struct ListRegion {
 // The lights that pass get slots 0, 1, ... in light order; toScratch: slots below `kept` go to the
 // scratch at scratchBase; else slots from `kept` up to `room` go to lightLists at firstEntry.
 void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, uint firstEntry, uint room) {
+  uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   bool empty = region.z0 > region.z1;
   for (uint segment = 0u; segment < segments && !empty; ++segment) {
-    uint list = coarseList(region.coarse, segment);
-    uint coarseCount = coarseData[list];
-    uint indexBase = coarseIndexBase(list), sphereBase = coarseSlotBase(list);
+    uint coarseList = region.coarse * segments + segment;
+    uint coarseCount = coarseData[coarseList];
+    uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
     for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize) {
       uint k = first + stepLane();
+      uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
       bool passes = false;
       if (k < coarseCount) {
-        vec4 s = coarseSpheres[sphereBase + k];
+        vec4 s = viewSpheres[i];
         passes = sphereTouchesBox(s, region.box);
         if (passes && kCullMode == 0u)
           passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
       }
-      uint i = passes ? coarseData[indexBase + k] : 0u;
       uint slot = orderedAppend(passes ? 1u : 0u);
       if (toScratch) {
         if (passes && slot < kept) listScratch[scratchBase + slot] = i;

@@ -100,7 +100,7 @@ struct LightCuller::Impl {
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;
   uint32_t lightCount_ = 0;
-  gpu::Buffer uniforms_, viewSpheres_, coarseData_, coarseSpheres_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
+  gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
       placeholder_, listScratch_;
   gpu::Image placeholderDepth_;  // VisibilityBuffer: what the unused depth-image binding names
   gpu::Sampler depthSampler_;

@@ -4,8 +4,7 @@
 // dispatch that also packs them: each workgroup culls its list into a scratch, takes its place
 // with an atomic on a frame counter and copies it there (cull_lists.comp). The fine lists are
 // packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
-// lists have a fixed capacity per (coarse tile, segment) and hold each light's view sphere beside its
-// index (coarse_lists.glsl). Every list is ordered by light index.
+// lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index.
 // More entries than a buffer holds is reported, the buffer grows to fit, and the frame runs
 // again, so no light is ever dropped (growth is bounded by the device's memory and buffer limits).
 #include <algorithm>
@@ -70,7 +69,6 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
       {UL_BINDING_LIGHT_GRID, kBuf, 1, kCompute},
       {UL_BINDING_LIST_STATE, kBuf, 1, kCompute},
       {UL_BINDING_COARSE_LISTS, kBuf, 1, kCompute},
-      {UL_BINDING_COARSE_SPHERES, kBuf, 1, kCompute},
       {UL_BINDING_VIEW_SPHERES, kBuf, 1, kCompute},
       {UL_BINDING_TILE_DEPTH, kBuf, 1, kCompute},
       {UL_BINDING_LIST_SCRATCH, kBuf, 1, kCompute},
@@ -166,24 +164,19 @@ void LightCuller::Impl::allocate(uint64_t coarseCapacity, uint64_t entryCapacity
   const uint64_t coarseTiles = uint64_t(coarseX_) * coarseY_;
   const uint64_t coarseLists = coarseTiles * segments_;
   const uint64_t coarseBytes = (coarseLists + coarseLists * coarseCapacity) * 4;
-  const uint64_t coarseSphereBytes = coarseLists * coarseCapacity * 16;  // coarse_lists.glsl
   const uint64_t listBytes = entryCapacity * 4;
   const uint64_t limit = device.limits().maxStorageBufferRange;
   // The entries' count and offsets are uints in the shaders: below 2^32 whatever the device allows.
-  if (coarseBytes > limit || coarseSphereBytes > limit || listBytes > limit || entryCapacity > 0xFFFFFFFFull ||
-      coarseBytes + coarseSphereBytes + listBytes > device.deviceLocalHeapBytes() / 2)
+  if (coarseBytes > limit || listBytes > limit || entryCapacity > 0xFFFFFFFFull ||
+      coarseBytes + listBytes > device.deviceLocalHeapBytes() / 2)
     throw Error(ErrorKind::OutOfMemory,
                 fmt::format("light lists would need {} MiB ({} coarse lists x {} lights, {} list entries); the "
                             "device allows {} MiB per buffer: use fewer lights or smaller radii",
-                            (coarseBytes + coarseSphereBytes + listBytes) >> 20, coarseLists, coarseCapacity,
-                            entryCapacity,
+                            (coarseBytes + listBytes) >> 20, coarseLists, coarseCapacity, entryCapacity,
                             limit >> 20));
   gpu::growBuffer(device, coarseData_, coarseBytes, kStorage, gpu::MemoryUse::DeviceLocal, "coarse light lists");
   coarseCapacity_ = coarseCapacity;
   set_.writeBuffer(UL_BINDING_COARSE_LISTS, kBuf, coarseData_.handle());
-  gpu::growBuffer(device, coarseSpheres_, coarseSphereBytes, kStorage, gpu::MemoryUse::DeviceLocal,
-                  "coarse light list spheres");
-  set_.writeBuffer(UL_BINDING_COARSE_SPHERES, kBuf, coarseSpheres_.handle());
   // The lists the caller binds change only when they grow (finishFrame), not with the light count.
   if (entryCapacity == entryCapacity_ && lightLists_) return;
   gpu::growBuffer(device, lightLists_, listBytes, kStorage, gpu::MemoryUse::DeviceLocal, "light lists");
@@ -378,7 +371,7 @@ techniques::CullingSnapshot LightCuller::Impl::snapshot(gpu::Device& d) const {
 
 std::vector<std::pair<std::string, uint64_t>> LightCuller::Impl::memoryUsage() const {
   return {{fmt::format("coarse light lists ({} per coarse tile x segment, {} segments)", coarseCapacity_, segments_),
-           coarseData_.size() + coarseSpheres_.size()},
+           coarseData_.size()},
           {"view-space light spheres", viewSpheres_.size()},
           {fmt::format("light lists ({} entries over every {}, packed)", entryCapacity_,
                        mode == CullMode::Clusters ? "cluster" : "tile"),
