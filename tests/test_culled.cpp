@@ -5,7 +5,6 @@
 // to 5,000 lights (two coarse segments) whose lists hold under 5% of them, and at sizes with
 // partial tiles and one-pixel-wide images.
 #include <cstdlib>
-#include <optional>
 
 #include "core/culling_reference.h"
 #include "core/mesh_builder.h"
@@ -137,12 +136,11 @@ TEST_F(CulledTest, ComputeRasterClipsAtTheNearPlaneAndGuardBand) {
   EXPECT_TRUE(matchesUnified("visibility-compute", ref2, render(courtyard, o, steep, more))) << "steep view";
 }
 
-// The compute raster's visibility buffer is cleared each frame either way: by setup's extra
-// workgroups (GPUs) or by a fill before it (CPU devices). A renderer that has drawn a view close to
-// the geometry then draws the courtyard's own view, at an odd pixel count (the clearing pairs'
-// padding): a stale word would keep the nearer surface of the first view. (Without setup's clear,
-// 7,021 of its 10,449 pixels differ; without the fill, 6,997.)
-TEST_F(CulledTest, ComputeRasterClearsItsBufferEveryFrameEitherWay) {
+// The compute raster's visibility buffer is cleared every frame: a renderer that has drawn a view
+// close to the geometry then draws the courtyard's own view, at an odd pixel count; a stale word
+// would keep the nearer surface of the first view. (Without the clear, 6,997 of its 10,449 pixels
+// differ.)
+TEST_F(CulledTest, ComputeRasterClearsItsBufferEveryFrame) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
   const LightSet lights = LightSet::procedural({.count = 60, .seed = 5, .radius = 6.0f}, scene.bounds.min,
                                                scene.bounds.max);
@@ -150,19 +148,12 @@ TEST_F(CulledTest, ComputeRasterClearsItsBufferEveryFrameEitherWay) {
   close.position = {1.0f, 0.4f, 2.0f};
   close.target = {1.5f, -3.0f, 1.0f};
   RendererOptions o{.technique = Technique::VisibilityCompute, .width = kW + 1, .height = kH + 1};
-  std::optional<Image> first;
-  for (int32_t inSetup : {0, 1}) {
-    SCOPED_TRACE(::testing::Message() << "rasterClearInSetup " << inSetup);
-    auto r = techniques::createRendererForTesting(engine(), scene, o, {.rasterClearInSetup = inSetup});
-    r->renderFrame(close, lights, 0.0);
-    r->renderFrame(*scene.camera, lights, 0.0);
-    Image img = r->readback();
-    auto fresh = techniques::createRendererForTesting(engine(), scene, o, {.rasterClearInSetup = inSetup});
-    fresh->renderFrame(*scene.camera, lights, 0.0);
-    EXPECT_EQ(pixelsOver(img, fresh->readback(), 0), 0u) << "the second frame kept some of the first";
-    if (first) EXPECT_EQ(pixelsOver(img, *first, 0), 0u) << "the two ways of clearing differ";
-    first = img;
-  }
+  auto r = engine().createRenderer(scene, o);
+  r->renderFrame(close, lights, 0.0);
+  r->renderFrame(*scene.camera, lights, 0.0);
+  auto fresh = engine().createRenderer(scene, o);
+  fresh->renderFrame(*scene.camera, lights, 0.0);
+  EXPECT_EQ(pixelsOver(r->readback(), fresh->readback(), 0), 0u) << "the second frame kept some of the first";
 }
 
 // ---- Cases where culling matters, per technique ------------------------------------------------

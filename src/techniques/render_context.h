@@ -30,7 +30,6 @@ struct RenderContext {
   int32_t subgroupSkip = -1;         // tests (testing.h): the tile light loop's subgroup skip; -1 = the device's pick
   int32_t cullGroup = -1;            // tests (testing.h): culling workgroup size; -1 = the device's pick
   int32_t unrollLights = -1;         // tests (testing.h): unified's unrolled loop at small counts; -1 = the device's pick
-  int32_t rasterClearInSetup = -1;   // tests (testing.h): the compute raster's clear in its setup pass; -1 = the device's pick
   uint32_t cullScratchEntries = 0;   // tests (testing.h): fine culling's scratch a list; 0 = automatic
 
   // Scene

@@ -128,7 +128,6 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.subgroupSkip = testing.subgroupSkip;
   ctx_.cullGroup = testing.cullGroup;
   ctx_.unrollLights = testing.unrollLights;
-  ctx_.rasterClearInSetup = testing.rasterClearInSetup;
   ctx_.cullScratchEntries = testing.cullScratchEntries;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;

@@ -31,10 +31,6 @@ struct RendererTestingOptions {
   // The resolve: 1 stores the display image (GPUs' way), 0 writes words and copies them (CPU
   // devices'), so a test can hold the two to the same image on one device; -1 = the device's pick.
   int32_t resolveToImage = -1;
-  // visibility-compute: 1 setup's extra workgroups clear the visibility buffer (GPUs' way), 0 a
-  // fill before it (CPU devices'), so a test can hold the two to the same image on one device;
-  // -1 = the device's pick.
-  int32_t rasterClearInSetup = -1;
 };
 
 // Engine::createRenderer with the knobs above.

@@ -36,8 +36,7 @@ void ComputeRasterizer::create(RenderContext& ctx) {
     throw Error(ErrorKind::Unsupported, "the compute rasterizer packs pixel boxes in 16 bits: at most 32767 pixels a side");
   triangles_ = uint32_t(ctx.scene->indices.size() / 3);
   const uint64_t pixels = uint64_t(ctx.options.width) * ctx.options.height;
-  // Whole pairs of 64-bit words: setup clears it a uvec4 at a time (visibilityPairCount).
-  visibility_ = gpu::Buffer(device, (pixels + 1) / 2 * 16, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
+  visibility_ = gpu::Buffer(device, pixels * 8, kStorage, gpu::MemoryUse::DeviceLocal, "visibility buffer (64-bit)");
   state_ = gpu::Buffer(device, sizeof(gs::RasterState), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                        gpu::MemoryUse::DeviceLocal, "compute raster state");
   stateReadback_ = gpu::Buffer(device, sizeof(gs::RasterState), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -119,18 +118,11 @@ void ComputeRasterizer::record(VkCommandBuffer cmd, RenderContext& ctx) {
   initial.pieceCapacity = uint32_t(pieceCapacity_);
   initial.blockCapacity = uint32_t(blockCapacity_);
   vkCmdUpdateBuffer(cmd, state_.handle(), 0, sizeof(initial), &initial);
-  // GPUs clear the visibility buffer in setup's own dispatch (below); on CPU devices a fill is a
-  // memset, and lavapipe's raster took 35-40 ms longer at 1280x720 with setup's clearing groups.
-  const bool clearInSetup = ctx.rasterClearInSetup >= 0 ? ctx.rasterClearInSetup == 1 : !ctx.device->isCpu();
-  if (!clearInSetup) vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
+  vkCmdFillBuffer(cmd, visibility_.handle(), 0, VK_WHOLE_SIZE, 0);  // depth 0 (far), no triangle
   computeBarrier(cmd);
   ctx.mark(cmd, "clear");
   // The three pipelines share one layout: the sets and push constants bound here serve all three.
-  // Setup's workgroups: the triangles', then (GPUs) those that clear the visibility buffer, two
-  // pixels an invocation (raster_setup.comp).
-  const uint64_t pairs = clearInSetup ? (uint64_t(ctx.options.width) * ctx.options.height + 1) / 2 : 0;
-  const uint32_t groups = std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP +
-                                          uint32_t((pairs + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP));
+  const uint32_t groups = std::max(1u, (triangles_ + UL_SWR_SETUP_WORKGROUP - 1) / UL_SWR_SETUP_WORKGROUP);
   gpu::dispatchCompute(cmd, setupPipeline_, {{UL_FRAME_SET, ctx.frameSet->set()}, {UL_SWR_SET, set_.set()}},
                        std::min<uint32_t>(groups, UL_SWR_DISPATCH_WIDTH),
                        (groups + UL_SWR_DISPATCH_WIDTH - 1) / UL_SWR_DISPATCH_WIDTH, 1, &triangles_, sizeof(uint32_t));

@@ -11,9 +11,6 @@ layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_STATE) buffer StateBlo
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_BACK_FACE_CULL) readonly buffer BackFaceCullBlock { uint backFaceCull[]; };
 layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_TRIANGLE_MATERIALS) readonly buffer TriangleMaterialBlock { uint triangleMaterials[]; };
 
-// The visibility buffer's 64-bit words in pairs (one uvec4): setup clears it a pair at a time.
-uint visibilityPairCount() { return (uint(frame.viewport.x) * uint(frame.viewport.y) + 1u) / 2u; }
-
 vec3 vertexPosition(uint v) {
   uint b = v * UL_VERTEX_FLOATS;
   return vec3(vertexFloats[b], vertexFloats[b + 1u], vertexFloats[b + 2u]);

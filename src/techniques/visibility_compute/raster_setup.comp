@@ -129,19 +129,7 @@ void setupTriangle() {
   for (int k = 1; k + 1 < n; ++k) emitPiece(poly[0], poly[k], poly[k + 1], tri, masked);
 }
 
-// The workgroups after the triangles' clear the visibility buffer (depth 0, the far plane, and no
-// triangle) for the blocks pass, two pixels an invocation, beside setup's own work: no fill and
-// no barrier of its own (compute_rasterizer.cpp sizes the buffer to whole pairs).
-layout(std430, set = UL_SWR_SET, binding = UL_SWR_BINDING_VISIBILITY) writeonly buffer VisibilityPairs { uvec4 visibilityPairs[]; };
-
 void main() {
-  uint group = gl_WorkGroupID.y * uint(UL_SWR_DISPATCH_WIDTH) + gl_WorkGroupID.x;
-  uint triangleGroups = (pc.triangleCount + uint(UL_SWR_SETUP_WORKGROUP) - 1u) / uint(UL_SWR_SETUP_WORKGROUP);
-  if (group >= triangleGroups) {
-    uint pair = (group - triangleGroups) * uint(UL_SWR_SETUP_WORKGROUP) + gl_LocalInvocationIndex;
-    if (pair < visibilityPairCount()) visibilityPairs[pair] = uvec4(0u);
-    return;
-  }
   if (gl_LocalInvocationIndex == 0u) sharedBigPieceCount = 0u;
   barrier();
   setupTriangle();
