@@ -6,10 +6,4 @@
 #include "scene_vertex.glsl"
 #include "surface_varyings.glsl"
 
-void main() {
-  vWorldPosition = inPosition;
-  vNormal = inNormal;
-  vTangent = inTangent;
-  vUv = inUv;
-  gl_Position = clipPosition(frame.clipFromWorld, inPosition);
-}
+void main() { emitSurfaceVertex(); }

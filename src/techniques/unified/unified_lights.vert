@@ -13,11 +13,7 @@
 #include "first_lights.glsl"
 
 void main() {
-  vWorldPosition = inPosition;
-  vNormal = inNormal;
-  vTangent = inTangent;
-  vUv = inUv;
-  gl_Position = clipPosition(frame.clipFromWorld, inPosition);
+  emitSurfaceVertex();
   [[unroll]] for (uint k = 0u; k < min(kUnrolledLights, uint(UL_MAX_VARYING_LIGHTS)); ++k) {
     GpuLightParams p = firstLightParams[k];
     vLights[2u * k] = firstLightPositions[k];
