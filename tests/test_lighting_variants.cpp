@@ -88,14 +88,14 @@ TEST_F(UnrolledLoopTest, LightsAsTheLoopDoesForEveryKindAndShading) {
   }
 }
 
-// Point lights of one falloff reach the unrolled fragment shader as flat varyings, up to
-// UL_MAX_VARYING_LIGHTS of them (src/techniques/unified/first_lights.glsl), and from the uniform
-// views beyond: both as the loop, bit for bit, for either falloff.
+// Point lights of one falloff reach the unrolled fragment shader as flat varyings, the first
+// UL_MAX_VARYING_LIGHTS of them (src/techniques/unified/first_lights.glsl), the rest from the
+// uniform views: as the loop, bit for bit, for either falloff, with and without the rest.
 TEST_F(UnrolledLoopTest, PointLightsAsFlatVaryingsLightAsTheLoopDoes) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
   RendererOptions o{.technique = Technique::Unified, .width = 96, .height = 64, .shading = Shading::Pbr};
   for (LightFalloff falloff : {LightFalloff::Attenuation, LightFalloff::InverseSquareWindow}) {
-    for (size_t count : {size_t(UL_MAX_VARYING_LIGHTS), size_t(UL_MAX_VARYING_LIGHTS + 1)}) {
+    for (size_t count : {size_t(UL_MAX_VARYING_LIGHTS), size_t(UL_MAX_VARYING_LIGHTS + 1), size_t(UL_MAX_UNROLLED_LIGHTS)}) {
       SCOPED_TRACE(::testing::Message() << count << " lights, falloff " << int(falloff));
       const LightSet procedural = LightSet::procedural({.count = count, .seed = 23, .radius = 6.0f, .animate = false},
                                                        scene.bounds.min, scene.bounds.max);

@@ -28,7 +28,7 @@ using uint = uint32_t;
 #define UL_BINDING_FIRST_LIGHTS 20   // uniform vec4[UL_MAX_UNROLLED_LIGHTS]: UL_BINDING_LIGHTS' first entries (unified's unrolled loop)
 #define UL_BINDING_FIRST_LIGHT_PARAMS 21 // uniform GpuLightParams[UL_MAX_UNROLLED_LIGHTS]: UL_BINDING_LIGHT_PARAMS' first entries
 #define UL_MAX_UNROLLED_LIGHTS 16   // unified on CPU devices: light counts up to this run an unrolled loop (UL_SPEC_UNROLLED_LIGHTS)
-#define UL_MAX_VARYING_LIGHTS 8     // ... and up to this many point lights of one falloff reach its fragment shader as flat varyings
+#define UL_MAX_VARYING_LIGHTS 8     // ... and the first this many, when they are point lights of one falloff, reach its fragment shader as flat varyings
 #define UL_VARYING_LIGHTS_LOCATION 4 // their locations, after surface_varyings.glsl's (src/techniques/unified/first_lights.glsl):
 #define UL_VARYING_TAILS_LOCATION (UL_VARYING_LIGHTS_LOCATION + 2 * UL_MAX_VARYING_LIGHTS)  // two vec4 a light, then its A1, A2
 #define UL_VARYING_MATERIAL_LOCATION (UL_VARYING_TAILS_LOCATION + UL_MAX_VARYING_LIGHTS / 2) // then the material and camera

@@ -5,11 +5,11 @@
 // lane and word, even at a uniform index; a uniform buffer (push constants too) in a fragment
 // shader by a gather of the lanes' words (a fragment shader never takes its scalar path:
 // invocation_0_must_be_active in gallivm's lp_bld_nir_soa.c is false for that stage); a flat
-// varying by one broadcast load. So for up to UL_MAX_VARYING_LIGHTS point lights of one falloff
-// the vertex shader, where a uniform load outside control flow is scalar, reads the lights, the
-// draw's material, the camera and the ambient term, and hands them to the fragment shader as flat
-// varyings (unified_lights.vert, unified_lights.frag, UL_VARYING_LIGHTS). Same words, same order,
-// same sums.
+// varying by one broadcast load. So the vertex shader, where a uniform load outside control flow
+// is scalar, reads the draw's material, the camera and the ambient term, and, where the lights are
+// points of one falloff, the first UL_MAX_VARYING_LIGHTS of them, and hands them to the fragment
+// shader as flat varyings (unified_lights.vert, unified_lights.frag, UL_VARYING_LIGHTS); the
+// fragment shader reads the other lights from the uniform views. Same words, same order, same sums.
 #ifndef UNILIGHT_FIRST_LIGHTS_GLSL
 #define UNILIGHT_FIRST_LIGHTS_GLSL
 layout(constant_id = UL_SPEC_UNROLLED_LIGHTS) const uint kUnrolledLights = 0u;
@@ -21,6 +21,10 @@ layout(std140, set = 0, binding = UL_BINDING_FIRST_LIGHT_PARAMS) uniform FirstLi
 };
 
 #ifdef UL_VARYING_LIGHTS
+// 1 where this pipeline's lights fit the varyings (sphere, colour, attenuation: point lights of one
+// falloff, which need no direction, cone or kind), else 0.
+const uint kLightsInVaryings = (1u - UL_KINDS_NEED_DIRECTION(kLightKinds)) * (1u - UL_KINDS_NEED_CONE(kLightKinds)) *
+                               (1u - UL_KINDS_NEED_KIND(kLightKinds));
 // Light k: vLights[2k] its sphere, vLights[2k + 1] its colour (rgb) and A0, and A1, A2 in the xy
 // (k even) or zw (k odd) of vLightTails[k / 2]. Then the material's four vec4 (baseColorFactor,
 // params, pbr, emissive), its modes and the camera position with the ambient term in w.

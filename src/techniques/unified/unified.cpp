@@ -18,14 +18,12 @@ class UnifiedTechnique final : public LightingTechnique {
     pipeline_ = makeLitScenePipeline(ctx, shaders::surface_vert, shaders::unified_frag, {}, {ctx.hdrFormat}, true,
                                      VK_COMPARE_OP_GREATER);
     blended_ = makeLitBlendedPipeline(ctx, shaders::surface_vert, shaders::unified_frag, {});
-    // Up to UL_MAX_VARYING_LIGHTS of them as flat varyings (first_lights.glsl), where the
-    // device's fragment shaders take that many more input components.
+    // The unrolled pipelines take the material, the camera and the first point lights as flat
+    // varyings (first_lights.glsl), where the device's shaders have that many input components.
     const uint32_t components = UL_VARYING_LOCATIONS_END * 4;
-    maxVarying_ = unroll && ctx.device->limits().maxFragmentInputComponents >= components &&
-                          ctx.device->limits().maxVertexOutputComponents >= components
-                      ? UL_MAX_VARYING_LIGHTS
-                      : 0u;
-    if (maxVarying_ > 0) {
+    varying_ = unroll && ctx.device->limits().maxFragmentInputComponents >= components &&
+               ctx.device->limits().maxVertexOutputComponents >= components;
+    if (varying_) {
       varyingPipeline_ = makeLitScenePipeline(ctx, shaders::unified_lights_vert, shaders::unified_lights_frag, {},
                                               {ctx.hdrFormat}, true, VK_COMPARE_OP_GREATER);
       varyingBlended_ = makeLitBlendedPipeline(ctx, shaders::unified_lights_vert, shaders::unified_lights_frag, {});
@@ -34,12 +32,14 @@ class UnifiedTechnique final : public LightingTechnique {
 
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     const uint32_t unrolled = ctx.lightCount <= maxUnrolled_ ? ctx.lightCount : 0u;
-    // Flat varyings carry a light's sphere, colour and attenuation: point lights of one falloff.
+    // Point lights of one falloff (first_lights.glsl's kLightsInVaryings): with spots or
+    // directional lights, which stay in the uniform views, the varyings measured slower on
+    // lavapipe (docs/benchmarks.md, 2026-12-15 20:20 UTC).
     const bool pointsOfOneFalloff =
         (ctx.lightKinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) == 0u &&
         (ctx.lightKinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) !=
             (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW);
-    const bool varying = unrolled > 0 && unrolled <= maxVarying_ && pointsOfOneFalloff;
+    const bool varying = unrolled > 0 && varying_ && pointsOfOneFalloff;
     KindsPipeline& pipeline = varying ? varyingPipeline_ : pipeline_;
     KindsPipeline& blended = varying ? varyingBlended_ : blended_;
     // One pass: raster and lighting are the same draw.
@@ -50,7 +50,8 @@ class UnifiedTechnique final : public LightingTechnique {
   bool evaluatesAllLights() const override { return true; }
 
  private:
-  uint32_t maxUnrolled_ = 0, maxVarying_ = 0;
+  uint32_t maxUnrolled_ = 0;
+  bool varying_ = false;
   KindsPipeline pipeline_, blended_, varyingPipeline_, varyingBlended_;
 };
 

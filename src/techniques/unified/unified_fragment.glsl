@@ -10,34 +10,31 @@
 
 layout(location = 0) out vec4 outColor;
 
-// Light k (< UL_MAX_UNROLLED_LIGHTS) as loadLight(k) reads it: from the flat varyings, or from the
-// uniform views (first_lights.glsl).
+// Light k (< UL_MAX_UNROLLED_LIGHTS) as loadLight(k) reads it: from the flat varyings where they
+// hold it, else from the uniform views (first_lights.glsl). k is a constant in the unrolled loop,
+// so one side compiles away.
 GpuPointLight loadFirstLight(uint k) {
   GpuPointLight l;
 #ifdef UL_VARYING_LIGHTS
-  vec4 colorA0 = vLights[2u * k + 1u], tails = vLightTails[k / 2u];
-  l.positionRange = vLights[2u * k];
-  l.color = vec4(colorA0.rgb, 0.0);
-  l.attenuation = vec4(colorA0.a, (k & 1u) == 0u ? tails.xy : tails.zw, 0.0);
-  l.direction = vec4(0.0);  // unified.cpp passes only lights that need none of these
-  l.cone = vec4(0.0);
-  l.kind = uvec4(0u);
-#else
-  UL_ASSEMBLE_LIGHT(l, firstLightPositions, firstLightParams, k, kLightKinds);
+  if (kLightsInVaryings != 0u && k < uint(UL_MAX_VARYING_LIGHTS)) {
+    vec4 colorA0 = vLights[2u * k + 1u], tails = vLightTails[k / 2u];
+    l.positionRange = vLights[2u * k];
+    l.color = vec4(colorA0.rgb, 0.0);
+    l.attenuation = vec4(colorA0.a, (k & 1u) == 0u ? tails.xy : tails.zw, 0.0);
+    l.direction = vec4(0.0);  // lights of these kinds read none of these (kLightsInVaryings)
+    l.cone = vec4(0.0);
+    l.kind = uvec4(0u);
+    return l;
+  }
 #endif
+  UL_ASSEMBLE_LIGHT(l, firstLightPositions, firstLightParams, k, kLightKinds);
   return l;
 }
-
-#ifdef UL_VARYING_LIGHTS
-#define UL_FIRST_LIGHTS_MAX UL_MAX_VARYING_LIGHTS
-#else
-#define UL_FIRST_LIGHTS_MAX UL_MAX_UNROLLED_LIGHTS
-#endif
 
 void main() {
   FragmentLighting f = beginFragmentLighting();
   if (kUnrolledLights > 0u) {
-    [[unroll]] for (uint k = 0u; k < min(kUnrolledLights, uint(UL_FIRST_LIGHTS_MAX)); ++k)
+    [[unroll]] for (uint k = 0u; k < min(kUnrolledLights, uint(UL_MAX_UNROLLED_LIGHTS)); ++k)
       accumulateLightAt(loadFirstLight(k), f.s.P, f.brdf, f.diffuse, f.specularSum);
   } else {
     uint count = frame.counts.x;
