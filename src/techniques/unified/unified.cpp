@@ -34,7 +34,7 @@ class UnifiedTechnique final : public LightingTechnique {
     const uint32_t unrolled = ctx.lightCount <= maxUnrolled_ ? ctx.lightCount : 0u;
     // Point lights of one falloff (first_lights.glsl's kLightsInVaryings): with spots or
     // directional lights, which stay in the uniform views, the varyings measured slower on
-    // lavapipe (docs/benchmarks.md, 2026-12-15 20:20 UTC).
+    // lavapipe (docs/benchmarks.md, "lavapipe, 2026-12-15 20:15-20:30 UTC").
     const bool pointsOfOneFalloff =
         (ctx.lightKinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) == 0u &&
         (ctx.lightKinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) !=
