@@ -14,16 +14,6 @@ layout(std430, set = 0, binding = UL_BINDING_LIGHTS) readonly buffer LightBlock 
 layout(std430, set = 0, binding = UL_BINDING_LIGHT_PARAMS) readonly buffer LightParamBlock { GpuLightParams lightParams[]; };
 layout(std430, set = 0, binding = UL_BINDING_MATERIALS) readonly buffer MaterialBlock { GpuMaterial materials[]; };
 
-// The parts of a light that lights of `kinds` need beyond position, range, colour and attenuation
-// (48 bytes): a pipeline of point lights with one falloff reads no more, which halves what the
-// culled loops load and stage per light (the H100 lighting passes ran 2x slower reading all 96).
-// 1 or 0, in integer arithmetic so that specialization-constant expressions can use them too
-// (tile_light_loop.glsl sizes its staging by them; such an expression cannot branch): SPOT is
-// bit 0, DIRECTIONAL bit 1, the two falloffs bits 2 and 3 (kinds_pipeline.h asserts it).
-#define UL_KINDS_NEED_DIRECTION(kinds) ((((kinds) & 3u) + 3u) / 4u)  // spot or directional
-#define UL_KINDS_NEED_CONE(kinds) ((kinds) & 1u)                       // spot
-#define UL_KINDS_NEED_KIND(kinds) /* spot, directional, or both falloffs */ \
-  ((UL_KINDS_NEED_DIRECTION(kinds) + (((kinds) >> 2u) & ((kinds) >> 3u) & 1u) + 1u) / 2u)
 bool kindsNeedDirection(uint kinds) { return UL_KINDS_NEED_DIRECTION(kinds) != 0u; }
 bool kindsNeedCone(uint kinds) { return UL_KINDS_NEED_CONE(kinds) != 0u; }
 bool kindsNeedKind(uint kinds) { return UL_KINDS_NEED_KIND(kinds) != 0u; }

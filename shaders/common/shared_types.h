@@ -170,6 +170,19 @@ using uint = uint32_t;
 #define UL_LIGHT_KINDS_ATTENUATION 4u   // a point or spot light with UL_FALLOFF_ATTENUATION
 #define UL_LIGHT_KINDS_WINDOW 8u        // a point or spot light with UL_FALLOFF_WINDOW
 #define UL_LIGHT_KINDS_ALL 15u
+// The parts of a light that lights of `kinds` need beyond position, range, colour and attenuation
+// (48 bytes): a pipeline of point lights with one falloff reads no more, which halves what the
+// culled loops load and stage per light (the H100 lighting passes ran 2x slower reading all 96).
+// 1 or 0, in integer arithmetic so that specialization-constant expressions can use them too
+// (tile_light_loop.glsl sizes its staging by them; such an expression cannot branch): SPOT is
+// bit 0, DIRECTIONAL bit 1, the two falloffs bits 2 and 3 (kinds_pipeline.h asserts it).
+#define UL_KINDS_NEED_DIRECTION(kinds) ((((kinds) & 3u) + 3u) / 4u)  // spot or directional
+#define UL_KINDS_NEED_CONE(kinds) ((kinds) & 1u)                       // spot
+#define UL_KINDS_NEED_KIND(kinds) /* spot, directional, or both falloffs */ \
+  ((UL_KINDS_NEED_DIRECTION(kinds) + (((kinds) >> 2u) & ((kinds) >> 3u) & 1u) + 1u) / 2u)
+// 1 where lights of `kinds` are point lights of one falloff, which need none of the three.
+#define UL_KINDS_POINTS_OF_ONE_FALLOFF(kinds) \
+  ((1u - UL_KINDS_NEED_DIRECTION(kinds)) * (1u - UL_KINDS_NEED_CONE(kinds)) * (1u - UL_KINDS_NEED_KIND(kinds)))
 #define UL_SPEC_GBUFFER_SURFACE 11  // deferred lighting: 1 reads the G-buffer's PBR channels (surface, emissive), 0 has none
 #define UL_SPEC_EXPOSURE_GROUP 12   // auto-exposure reduce: invocations of a workgroup (default UL_EXPOSURE_TILE_X; CPU devices: one subgroup)
 #define UL_SPEC_RESOLVE_TO_IMAGE 13 // resolve: 1 stores into the display image (GPUs), 0 writes the words the copy moves there (CPU devices)

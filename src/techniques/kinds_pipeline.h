@@ -17,10 +17,10 @@
 
 namespace unilight::techniques {
 
-// lighting.glsl's UL_KINDS_NEED_* read the kinds as these bits, in integer arithmetic.
+// shared_types.h's UL_KINDS_NEED_* read the kinds as these bits, in integer arithmetic.
 static_assert(UL_LIGHT_KINDS_SPOT == 1u && UL_LIGHT_KINDS_DIRECTIONAL == 2u && UL_LIGHT_KINDS_ATTENUATION == 4u &&
                   UL_LIGHT_KINDS_WINDOW == 8u,
-              "lighting.glsl's UL_KINDS_NEED_* arithmetic reads the kinds as these bits");
+              "shared_types.h's UL_KINDS_NEED_* arithmetic reads the kinds as these bits");
 
 class KindsPipeline {
  public:

@@ -23,8 +23,7 @@ layout(std140, set = 0, binding = UL_BINDING_FIRST_LIGHT_PARAMS) uniform FirstLi
 #ifdef UL_VARYING_LIGHTS
 // 1 where this pipeline's lights fit the varyings (sphere, colour, attenuation: point lights of one
 // falloff, which need no direction, cone or kind), else 0.
-const uint kLightsInVaryings = (1u - UL_KINDS_NEED_DIRECTION(kLightKinds)) * (1u - UL_KINDS_NEED_CONE(kLightKinds)) *
-                               (1u - UL_KINDS_NEED_KIND(kLightKinds));
+const uint kLightsInVaryings = UL_KINDS_POINTS_OF_ONE_FALLOFF(kLightKinds);
 // Light k: vLights[2k] its sphere, vLights[2k + 1] its colour (rgb) and A0, and A1, A2 in the xy
 // (k even) or zw (k odd) of vLightTails[k / 2]. Then the material's four vec4 (baseColorFactor,
 // params, pbr, emissive), its modes and the camera position with the ambient term in w.

@@ -33,13 +33,9 @@ class UnifiedTechnique final : public LightingTechnique {
   void record(RenderContext& ctx, gpu::FrameRecorder& recorder) override {
     const uint32_t unrolled = ctx.lightCount <= maxUnrolled_ ? ctx.lightCount : 0u;
     // Point lights of one falloff (first_lights.glsl's kLightsInVaryings): with spots or
-    // directional lights, which stay in the uniform views, the varyings measured slower on
+    // directional lights, which stay in the uniform views, the varyings measured no faster on
     // lavapipe (docs/benchmarks.md, "lavapipe, 2026-12-15 20:15-20:30 UTC").
-    const bool pointsOfOneFalloff =
-        (ctx.lightKinds & (UL_LIGHT_KINDS_SPOT | UL_LIGHT_KINDS_DIRECTIONAL)) == 0u &&
-        (ctx.lightKinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) !=
-            (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW);
-    const bool varying = unrolled > 0 && varying_ && pointsOfOneFalloff;
+    const bool varying = unrolled > 0 && varying_ && UL_KINDS_POINTS_OF_ONE_FALLOFF(ctx.lightKinds & UL_LIGHT_KINDS_ALL) != 0u;
     KindsPipeline& pipeline = varying ? varyingPipeline_ : pipeline_;
     KindsPipeline& blended = varying ? varyingBlended_ : blended_;
     // One pass: raster and lighting are the same draw.
