@@ -4,27 +4,41 @@
 # The 11:00 run had 68ba23e at 3.12; the 15:34 run 437a953 at 3.79 (3.57 without the subgroup
 # skip, which GPUs have had off since b711811). One process per case and binary, 1920x1080,
 # courtyard, lights moving, 20 frames:
-#  1. deferred 1M along main 68ba23e..437a953 (7064b71, d73a778: the skip, 6f3d20b: the tile's
-#     pixels in 8x4 blocks), main (07a17ad), and unilight-rowpix: 30b848b with the tile's pixels
-#     in rows again (a probe, not a build to keep); then 3b1970a, main and rowpix again.
-#  2. visibility-compute 1M, main and rowpix.
-#  3. 6b44aa2 (fine culling reads a coarse tile's segments as one list; reverted after lavapipe)
-#     beside its parent 7064b71: visibility-compute at 100k and 1M.
+#  1. deferred 1M at 68ba23e and 437a953 (between them d73a778's subgroup skip, off on GPUs since
+#     b711811, and 6f3d20b's tile pixels in 8x4 blocks), main (07a17ad), and probes on 30b848b:
+#     unilight-rowpix: the tile's pixels in rows again; unilight-hoist: rowpix with the covered
+#     test outside the light loop and the subgroup box only where the skip is on;
+#     unilight-oldbody: hoist whose loop for point lights of the article's falloff and Lambert
+#     shading is 3b1970a's body written out over the staged arrays (a probe).
+#     unilight-dsq: oldbody testing the squared distance against the squared range (no square
+#     root for a light out of range; a probe).
+#     unilight-nobranch: oldbody evaluating every staged light and selecting its term (no branch).
+#     (probes, not builds to keep), each twice.
+#  2. visibility-compute 1M, main and the probes; whether their images are main's (md5 of 100k).
+#  3. unilight-chunk (30b848b with 6b44aa2's cull_lists.comp applied again: fine culling reads a
+#     coarse tile's segments as one list; reverted after lavapipe, never run on a GPU; a probe)
+#     beside main: visibility-compute at 100k and 1M.
 #  4. What the driver compiled for deferred at 68ba23e and main (registers, shared memory).
 # Carry .gl and .devpkg.
 set -u
 . bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
-for b in 3b1970a 68ba23e 7064b71 d73a778 6f3d20b 437a953 07a17ad rowpix 3b1970a 07a17ad rowpix; do
+for b in 3b1970a 68ba23e 437a953 07a17ad rowpix hoist oldbody dsq nobranch 3b1970a 07a17ad rowpix hoist oldbody dsq nobranch; do
   render unilight-$b deferred 1000000 1.16
 done
-for b in 07a17ad rowpix 07a17ad rowpix; do render unilight-$b visibility-compute 1000000 1.16; done
+for b in 07a17ad rowpix hoist oldbody dsq nobranch 07a17ad rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
 for n in 100000 1000000; do
-  for b in 7064b71 6b44aa2 7064b71 6b44aa2; do render unilight-$b visibility-compute $n 1.16; done
+  for b in 07a17ad chunk 07a17ad chunk; do render unilight-$b visibility-compute $n 1.16; done
+done
+for b in 07a17ad rowpix hoist oldbody dsq nobranch chunk; do
+  for t in deferred visibility-compute; do
+    timeout 60 .devpkg/unilight-$b render --technique $t --lights 100000 --radius 1.16 --size 1920x1080 \
+      --out /tmp/img-$t-$b.png >/dev/null 2>&1; md5sum /tmp/img-$t-$b.png
+  done
 done
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
-for b in 68ba23e 07a17ad rowpix; do
+for b in 68ba23e 07a17ad rowpix hoist oldbody dsq nobranch; do
   echo "== $b"; BIN=unilight-$b TECHNIQUES=deferred LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | grep -i "deferred_lighting\|tile_depth\|cull_lists" | head -12
 done 2>&1 | tee "$OUT/stats.txt"
