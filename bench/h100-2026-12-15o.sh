@@ -18,7 +18,8 @@
 #  3. unilight-chunk (30b848b with 6b44aa2's cull_lists.comp applied again: fine culling reads a
 #     coarse tile's segments as one list; reverted after lavapipe, never run on a GPU; a probe)
 #     beside main: visibility-compute at 100k and 1M.
-#  4. What the driver compiled for deferred at 68ba23e and main (registers, shared memory).
+#  4. Issue 9's "nothing slower": the other techniques and counts, 3b1970a beside main.
+#  5. What the driver compiled for deferred at 68ba23e, main and the probes (registers, shared memory).
 # Carry .gl and .devpkg.
 set -u
 . bench/h100-lib.sh  # the loader, render and bench
@@ -30,6 +31,11 @@ done
 for b in 07a17ad rowpix hoist oldbody dsq nobranch 07a17ad rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
 for n in 100000 1000000; do
   for b in 07a17ad chunk 07a17ad chunk; do render unilight-$b visibility-compute $n 1.16; done
+done
+for c in "tiled 1000 1.16" "tiled 100000 1.16" "clustered 10000 1.16" "clustered 100000 1.16" \
+         "visibility 100000 1.16" "visibility 1000000 1.16" "deferred 100000 1.16" "visibility-compute 1000 1.16" \
+         "visibility-compute 10000 1.16" "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "unified 1000 1.16"; do
+  for b in 3b1970a 07a17ad; do render unilight-$b $c; done
 done
 for b in 07a17ad rowpix hoist oldbody dsq nobranch chunk; do
   for t in deferred visibility-compute; do
