@@ -228,15 +228,18 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 }
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
-  directionalLights_ = core::packDirectionalLights(lights.lights(), ctx_.frame);  // throws before staging
+  // The walks of the whole set (its directional lights, its kinds) only when it changed: at a
+  // million lights the directional walk alone took 5 ms of host time a frame on the H100's host.
+  const bool changed = lights.revision() != walkedRevision_;
+  if (changed) directionalLights_ = core::packDirectionalLights(lights.lights(), ctx_.frame);  // throws before staging
   // Only what changed since the last frame's set (nothing, for the same lights moving): the
   // culling spheres at t are computed on the GPU.
   lights_->stage(lights, options_.lightThreshold);
   lights_->setTime(t);
   ctx_.lightCount = uint32_t(lights.size());
-  if (lights.revision() != lightKindsRevision_) {  // a walk of the set only when it changed
+  if (changed) {
     ctx_.lightKinds = lightKindsOf(lights);
-    lightKindsRevision_ = lights.revision();
+    walkedRevision_ = lights.revision();
   }
   ctx_.lightAnimation = lights_->animationConstants();
 }

@@ -72,7 +72,7 @@ class TechniqueRenderer : public Renderer {
   gpu::Image hdr_, depth_;
   gpu::Buffer lightCount_;
   uint32_t directionalLights_ = 0;  // frame.counts.y: how many of ctx_.frame.directionalLights are set
-  uint64_t lightKindsRevision_ = 0;  // the LightSet revision ctx_.lightKinds was computed from
+  uint64_t walkedRevision_ = 0;  // the LightSet revision directionalLights_ and ctx_.lightKinds were computed from
   gpu::DescriptorSet frameSet_;
   std::vector<gpu::DescriptorSet> materialSets_;
   std::vector<gs::GpuMaterial> gpuMaterials_;  // the materials buffer's contents, pushed per draw
