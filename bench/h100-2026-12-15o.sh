@@ -5,7 +5,7 @@
 # skip, which GPUs have had off since b711811). One process per case and binary, 1920x1080,
 # courtyard, lights moving, 20 frames:
 #  1. deferred 1M at 68ba23e and 437a953 (between them d73a778's subgroup skip, off on GPUs since
-#     b711811, and 6f3d20b's tile pixels in 8x4 blocks), main (07a17ad), and probes on 30b848b:
+#     b711811, and 6f3d20b's tile pixels in 8x4 blocks), main (ad65d34: 07a17ad plus host work), and probes on 30b848b:
 #     unilight-rowpix: the tile's pixels in rows again; unilight-hoist: rowpix with the covered
 #     test outside the light loop and the subgroup box only where the skip is on;
 #     unilight-oldbody: hoist whose loop for point lights of the article's falloff and Lambert
@@ -25,19 +25,19 @@ set -u
 . bench/h100-lib.sh  # the loader, render and bench
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
-for b in 3b1970a 68ba23e 437a953 07a17ad rowpix hoist oldbody dsq nobranch 3b1970a 07a17ad rowpix hoist oldbody dsq nobranch; do
+for b in 3b1970a 68ba23e 437a953 ad65d34 rowpix hoist oldbody dsq nobranch 3b1970a ad65d34 rowpix hoist oldbody dsq nobranch; do
   render unilight-$b deferred 1000000 1.16
 done
-for b in 07a17ad rowpix hoist oldbody dsq nobranch 07a17ad rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
+for b in ad65d34 rowpix hoist oldbody dsq nobranch ad65d34 rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
 for n in 100000 1000000; do
-  for b in 07a17ad chunk 07a17ad chunk; do render unilight-$b visibility-compute $n 1.16; done
+  for b in ad65d34 chunk ad65d34 chunk; do render unilight-$b visibility-compute $n 1.16; done
 done
 for c in "tiled 1000 1.16" "tiled 100000 1.16" "clustered 10000 1.16" "clustered 100000 1.16" \
          "visibility 100000 1.16" "visibility 1000000 1.16" "deferred 100000 1.16" "visibility-compute 1000 1.16" \
          "visibility-compute 10000 1.16" "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "unified 1000 1.16"; do
-  for b in 3b1970a 07a17ad; do render unilight-$b $c; done
+  for b in 3b1970a ad65d34; do render unilight-$b $c; done
 done
-for b in 07a17ad rowpix hoist oldbody dsq nobranch chunk; do
+for b in ad65d34 rowpix hoist oldbody dsq nobranch chunk; do
   for t in deferred visibility-compute; do
     timeout 60 .devpkg/unilight-$b render --technique $t --lights 100000 --radius 1.16 --size 1920x1080 \
       --out /tmp/img-$t-$b.png >/dev/null 2>&1; md5sum /tmp/img-$t-$b.png
@@ -45,6 +45,6 @@ for b in 07a17ad rowpix hoist oldbody dsq nobranch chunk; do
 done
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
-for b in 68ba23e 07a17ad rowpix hoist oldbody dsq nobranch; do
+for b in 68ba23e ad65d34 rowpix hoist oldbody dsq nobranch; do
   echo "== $b"; BIN=unilight-$b TECHNIQUES=deferred LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | grep -i "deferred_lighting\|tile_depth\|cull_lists" | head -12
 done 2>&1 | tee "$OUT/stats.txt"

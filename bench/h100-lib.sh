@@ -7,7 +7,7 @@ export LD_LIBRARY_PATH=$PWD/.devpkg/lib
 render() { # binary technique lights radius
   printf "%s %s %s r%s | " $1 $2 $3 $4
   timeout 60 .devpkg/$1 render --technique $2 --lights $3 --radius $4 --size 1920x1080 --frames 20 --verbose \
-    --out /tmp/r.png 2>&1 | grep -E "median|passes|steps|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
+    --out /tmp/r.png 2>&1 | grep -E "median|passes|steps|host work|rror" | sed 's/  */ /g' | tr '\n' '|'; echo
 }
 # One process: `bench` with the exact ideal (after 3 frames of warm-up, 20 measured).
 bench() { # binary technique counts mode
