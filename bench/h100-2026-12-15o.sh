@@ -19,7 +19,7 @@
 #     coarse tile's segments as one list; reverted after lavapipe, never run on a GPU; a probe)
 #     beside main: visibility-compute at 100k and 1M.
 #  4. Issue 9's "nothing slower": the other techniques and counts, 3b1970a beside main.
-#  5. What the driver compiled for deferred at 68ba23e, main and the probes (registers, shared memory).
+#  5. What the driver compiled for deferred at 68ba23e, main and oldbody (registers, shared memory).
 # Carry .gl and .devpkg.
 set -u
 . bench/h100-lib.sh  # the loader, render and bench
@@ -28,7 +28,7 @@ nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 for b in 3b1970a 68ba23e 437a953 ad65d34 rowpix hoist oldbody dsq nobranch 3b1970a ad65d34 rowpix hoist oldbody dsq nobranch; do
   render unilight-$b deferred 1000000 1.16
 done
-for b in ad65d34 rowpix hoist oldbody dsq nobranch ad65d34 rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
+for b in ad65d34 rowpix hoist oldbody dsq nobranch; do render unilight-$b visibility-compute 1000000 1.16; done
 for n in 100000 1000000; do
   for b in ad65d34 chunk ad65d34 chunk; do render unilight-$b visibility-compute $n 1.16; done
 done
@@ -45,6 +45,6 @@ for b in ad65d34 rowpix hoist oldbody dsq nobranch chunk; do
 done
 nvidia-smi --query-gpu=clocks.sm,temperature.gpu --format=csv,noheader
 } 2>&1 | tee "$OUT/summary.txt"
-for b in 68ba23e ad65d34 rowpix hoist oldbody dsq nobranch; do
+for b in 68ba23e ad65d34 oldbody; do
   echo "== $b"; BIN=unilight-$b TECHNIQUES=deferred LIGHTS=1000000 bash bench/h100-pipeline-stats.sh 2>&1 | grep -i "deferred_lighting\|tile_depth\|cull_lists" | head -12
 done 2>&1 | tee "$OUT/stats.txt"
