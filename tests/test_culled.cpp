@@ -269,6 +269,31 @@ TEST_P(CullingMattersTest, EdgeSizesMatchBruteForce) {
 INSTANTIATE_TEST_SUITE_P(Culled, CullingMattersTest, ::testing::ValuesIn(culledTechniques()),
                          [](const auto& info) { return testName(info.param); });
 
+// llvmpipe ends a shader invocation's loops after 65,535 iterations in all, silently: on a CPU
+// device a frame that would shade more than 50,000 lights in one loop is refused with the reason,
+// for a brute-force technique by its light count, for a culled one by its longest list.
+TEST_F(CulledTest, CpuDevicesRefuseLoopsPastLlvmpipesBudget) {
+  if (engine().device().type != "CPU") GTEST_SKIP() << "GPUs have no loop budget";
+  const Scene scene = makeCourtyardScene({.textureSize = 32});
+  const LightSet many = LightSet::procedural({.count = 60000, .seed = 4, .radius = 100.0f}, scene.bounds.min,
+                                             scene.bounds.max);
+  for (Technique t : {Technique::Unified, Technique::Tiled}) {
+    auto r = engine().createRenderer(scene, {.technique = t, .width = 16, .height = 16});
+    try {
+      r->renderFrame(*scene.camera, many, 0.0);
+      ADD_FAILURE() << techniqueName(t) << ": 60,000 lights in one loop accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+      EXPECT_NE(std::string(e.what()).find("65,535"), std::string::npos) << e.what();
+    }
+  }
+  // 50,000 in one loop are shaded.
+  const LightSet fewer = LightSet::procedural({.count = 50000, .seed = 4, .radius = 100.0f}, scene.bounds.min,
+                                              scene.bounds.max);
+  auto r = engine().createRenderer(scene, {.technique = Technique::Tiled, .width = 16, .height = 16});
+  EXPECT_EQ(r->renderFrame(*scene.camera, fewer, 0.0).longestList, 50000u);
+}
+
 TEST(CulledInput, TooManyLightsAndBadRadiiAreErrors) {
   Aabb b;
   b.extend(glm::vec3(0));

@@ -249,6 +249,27 @@ TEST(PublicLightCuller, TheScratchGrowsToHoldTheLongestList) {
   EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
 }
 
+// llvmpipe ends a shader invocation's loops after 65,535 iterations in all (shared_types.h,
+// UL_SPEC_CULL_ONE_SUBGROUP). 300,000 lights of 100 m reach each of a 16x16 view's clusters, so
+// one fine workgroup walks a coarse list of 300,000 lights, twice (the lists outgrow the largest
+// scratch). At one light a lane and a loop over subgroups, its steps ran past the budget and the
+// lists' tails were never written (on lavapipe; GPUs have no such budget).
+TEST(PublicLightCuller, ListsOfHundredsOfThousandsOfLightsAreComplete) {
+  CullerFixture f;
+  const CourtyardLights c = courtyardLights(f, {.count = 300000, .seed = 5, .radius = 100.0f});
+  const CullView view = courtyardView(c.scene, 1.0f);
+  LightCuller culler(f.engine, {.width = 16, .height = 16, .depth = CullDepth::None});
+  const uint32_t n = uint32_t(c.positions.size());
+  Frame frame = cullOnce(f, culler, c.buffer->buffer, n, view);
+  for (int round = 0; round < 4 && frame.result.recordAgain; ++round) frame = cullOnce(f, culler, c.buffer->buffer, n, view);
+  ASSERT_FALSE(frame.result.recordAgain);
+  EXPECT_GT(frame.result.longestList, 250000u) << "most lights must reach a cluster";
+  const auto reference = referenceListsOf(culler, view, c.positions);
+  EXPECT_EQ(expectListsWithinReference(frame, reference, true), frame.result.entries);
+  const std::vector<std::string> messages = f.caller.takeMessages();
+  EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
+}
+
 // Lists longer than the scratch: the first K lights copied from it, the rest culled again straight
 // into place, in the frame that overflows (cut lists) and in the grown one (whole lists). K = 1:
 // every list that holds a light is culled twice; 5: short lists once, long ones twice.

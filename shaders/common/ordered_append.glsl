@@ -10,6 +10,9 @@
 
 shared uint sSubgroupPassCount[UL_COARSE_WORKGROUP];  // one per subgroup: enough for either pass
 shared uint sListLength;
+// 1: the workgroup is one subgroup (the culler's pick on CPU devices): its sum is the subgroup's,
+// with no loop over subgroups, which llvmpipe would count against its loop budget every step.
+layout(constant_id = UL_SPEC_CULL_ONE_SUBGROUP) const bool kOneSubgroup = false;
 
 // This invocation's place in a step (coarse culling: items stepLane() * UL_CULL_ITEMS ..
 // + UL_CULL_ITEMS - 1 of the step are its own).
@@ -21,6 +24,10 @@ uint stepItems() { return gl_NumSubgroups * gl_SubgroupSize * uint(UL_CULL_ITEMS
 uint workgroupExclusiveAdd(uint n, out uint total) {
   uint before = subgroupExclusiveAdd(n);
   uint sum = subgroupAdd(n);
+  if (kOneSubgroup) {
+    total = sum;
+    return before;
+  }
   if (subgroupElect()) sSubgroupPassCount[gl_SubgroupID] = sum;
   barrier();
   uint offset = 0u;

@@ -156,6 +156,13 @@ using uint = uint32_t;
 #define UL_SPEC_SPECULAR 5          // lighting's shading model: 0 Lambert, 1 Blinn-Phong, 3 PBR, 2 the frame's flags.y
 #define UL_MAX_SHADE_LANES 16       // tile light loop: the most subgroup lanes one step broadcasts
 #define UL_SPEC_CULL_GROUP 6        // coarse and fine culling: invocations of a workgroup (default UL_COARSE_WORKGROUP, UL_CULL_WORKGROUP)
+// llvmpipe ends a shader invocation's loops once they have run 65535 iterations in all, every loop
+// together (LP_MAX_TGSI_LOOP_ITERATIONS; a loop costs its iterations + 1, run under a false branch
+// too): a fine culling workgroup that walks a coarse list of 550k lights (1M courtyard lights)
+// met it. On CPU devices the culler compiles the loop over subgroups away and tests several
+// lights a lane per step, so a step costs one iteration for UL_SPEC_CULL_LANE_ITEMS lights.
+#define UL_SPEC_CULL_ONE_SUBGROUP 20 // coarse and fine culling: 1 the workgroup is one subgroup (CPU devices), 0 any
+#define UL_SPEC_CULL_LANE_ITEMS 21  // fine culling: lights each invocation tests per step (CPU devices 8, GPUs 1)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*

@@ -26,6 +26,10 @@
 // between its subgroups each, and one subgroup has none to switch to.
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
+// Lights an invocation tests per step, consecutive in the coarse list (at most 32: a mask's bits).
+// CPU devices test several: llvmpipe's loop budget (shared_types.h) counts steps, and at one light
+// a lane the 69k steps of a 550k-light coarse list ran past it, leaving the list's tail unwritten.
+layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
@@ -38,6 +42,15 @@ struct ListRegion {
   uint tileMask;
   uint coarse;
 };
+
+// Whether light i passes the region's test (its box; tiles: also their depth mask).
+bool lightTouchesRegion(uint i, ListRegion region) {
+  vec4 s = viewSpheres[i];
+  bool passes = sphereTouchesBox(s, region.box);
+  if (passes && kCullMode == 0u)
+    passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
+  return passes;
+}
 
 // Steps 1 and 4: the coarse tile's segments in order, so the list stays sorted by light index.
 // (Reading a chunk of segments as one list, a binary search a lane finding each entry's segment,
@@ -53,21 +66,21 @@ void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, ui
     uint coarseList = region.coarse * segments + segment;
     uint coarseCount = coarseData[coarseList];
     uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
-    for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize) {
-      uint k = first + stepLane();
-      uint i = k < coarseCount ? coarseData[coarseBase + k] : 0u;
-      bool passes = false;
-      if (k < coarseCount) {
-        vec4 s = viewSpheres[i];
-        passes = sphereTouchesBox(s, region.box);
-        if (passes && kCullMode == 0u)
-          passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
-      }
-      uint slot = orderedAppend(passes ? 1u : 0u);
-      if (toScratch) {
-        if (passes && slot < kept) listScratch[scratchBase + slot] = i;
-      } else {
-        if (passes && slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+    for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize * kLaneItems) {
+      uint k0 = first + stepLane() * kLaneItems;
+      uint passMask = 0u;
+      for (uint j = 0u; j < kLaneItems; ++j)
+        if (k0 + j < coarseCount && lightTouchesRegion(coarseData[coarseBase + k0 + j], region)) passMask |= 1u << j;
+      uint slot = orderedAppend(uint(bitCount(passMask)));
+      for (uint j = 0u; j < kLaneItems; ++j) {
+        if ((passMask & (1u << j)) == 0u) continue;
+        uint i = coarseData[coarseBase + k0 + j];
+        if (toScratch) {
+          if (slot < kept) listScratch[scratchBase + slot] = i;
+        } else {
+          if (slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+        }
+        ++slot;
       }
     }
   }

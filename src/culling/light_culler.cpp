@@ -100,6 +100,15 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
     listsSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_CULL_WORKGROUP)});
     depthSpec.push_back({UL_SPEC_CULL_GROUP, std::min<uint32_t>(group, UL_TILE_SIZE * UL_TILE_SIZE)});
   }
+  // llvmpipe's loop budget (shared_types.h, UL_SPEC_CULL_ONE_SUBGROUP): on CPU devices, whose
+  // subgroup size is fixed, a one-subgroup workgroup's sums compile without the loop over
+  // subgroups, and the fine pass tests 8 lights a lane per step.
+  if (device.isCpu()) {
+    const bool single = oneSubgroup && group <= device.subgroupSize();
+    coarseSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
+    listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
+    listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, 8u});
+  }
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);

@@ -31,6 +31,20 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
 // rather than risking a device loss. (lavapipe: ~0.36 G/s; an H100's fragment path: ~28 G/s.)
 constexpr double kMaxBruteForceEvaluationsCpu = 4e9;
 constexpr double kMaxBruteForceEvaluationsGpu = 4e11;
+// llvmpipe (Mesa 22.3) ends a shader invocation's loops once they have run 65,535 iterations in
+// all (LP_MAX_TGSI_LOOP_ITERATIONS), silently: a shading loop over more lights than that would
+// leave the rest out. The culler keeps its own loops within it (shared_types.h,
+// UL_SPEC_CULL_ONE_SUBGROUP); a shading loop takes up to 10 iterations for 8 lights (the tile
+// loop's lanes and their ballot), so CPU devices refuse a frame whose lights, or whose longest
+// list, pass this.
+constexpr size_t kMaxLoopLightsCpu = 50000;
+
+std::string cpuLoopLimit(size_t lights) {
+  return fmt::format("{} lights; on a CPU Vulkan device (llvmpipe) a shader's loops stop after 65,535 "
+                     "iterations, so at most {} lights are shaded in one loop: use fewer lights, a smaller "
+                     "radius or a GPU",
+                     lights, kMaxLoopLightsCpu);
+}
 
 bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -310,6 +324,10 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
                               techniqueName(options_.technique), lights.size(), options_.width, options_.height,
                               work, limit));
   }
+  if (technique_->evaluatesAllLights() && device_.isCpu() && lights.size() > kMaxLoopLightsCpu)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("'{}' loops over every light, and this frame has {}",
+                            techniqueName(options_.technique), cpuLoopLimit(lights.size())));
   FrameStats stats;
   auto cpu0 = std::chrono::steady_clock::now();
   ensureLightCapacity(lights.size());
@@ -332,6 +350,10 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }
   lights_->uploadCompleted();
+  if (device_.isCpu() && stats.longestList > kMaxLoopLightsCpu)
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("'{}': the longest light list holds {}", techniqueName(options_.technique),
+                            cpuLoopLimit(stats.longestList)));
   stats.lightUploadBytes = lights_->uploadBytes;
   stats.clock = recorder_->clock();
   stats.frameMs = 0.0;
