@@ -286,6 +286,7 @@ TEST_F(CulledTest, CpuDevicesRefuseLoopsPastLlvmpipesBudget) {
       EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
       EXPECT_NE(std::string(e.what()).find("65,535"), std::string::npos) << e.what();
     }
+    EXPECT_THROW(r->readback(), Error) << techniqueName(t) << ": a refused frame must not be read back";
   }
   // 50,000 in one loop are shaded.
   const LightSet fewer = LightSet::procedural({.count = 50000, .seed = 4, .radius = 100.0f}, scene.bounds.min,

@@ -243,7 +243,8 @@ void TechniqueRenderer::ensureLightCapacity(size_t count) {
 
 void TechniqueRenderer::packLights(const LightSet& lights, double t) {
   // The walks of the whole set (its directional lights, its kinds) only when it changed: at a
-  // million lights the directional walk alone took 5 ms of host time a frame on the H100's host.
+  // million lights a frame's host work was 5 ms on the H100's host and 13 ms on lavapipe's, nearly
+  // all of it the directional walk (docs/benchmarks.md, 2026-12-15 21:30 UTC).
   const bool changed = lights.revision() != walkedRevision_;
   if (changed) directionalLights_ = core::packDirectionalLights(lights.lights(), ctx_.frame);  // throws before staging
   // Only what changed since the last frame's set (nothing, for the same lights moving): the
@@ -350,10 +351,12 @@ FrameStats TechniqueRenderer::renderFrame(const Camera& camera, const LightSet& 
     std::memcpy(frameUniforms_.mapped(), &ctx_.frame, sizeof(ctx_.frame));
   }
   lights_->uploadCompleted();
-  if (device_.isCpu() && stats.longestList > kMaxLoopLightsCpu)
+  if (device_.isCpu() && stats.longestList > kMaxLoopLightsCpu) {
+    haveFrame_ = false;  // the frame's image is cut short: no readback shows it
     throw Error(ErrorKind::InvalidArgument,
                 fmt::format("'{}': the longest light list holds {}", techniqueName(options_.technique),
                             cpuLoopLimit(stats.longestList)));
+  }
   stats.lightUploadBytes = lights_->uploadBytes;
   stats.clock = recorder_->clock();
   stats.frameMs = 0.0;
