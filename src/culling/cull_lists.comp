@@ -26,7 +26,7 @@
 // between its subgroups each, and one subgroup has none to switch to.
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
-// Lights an invocation tests per step, consecutive in the coarse list (at most 32: a mask's bits).
+// Lights an invocation tests per step, consecutive in the coarse list (at most UL_MAX_CULL_LANE_ITEMS).
 // CPU devices test several: llvmpipe's loop budget (shared_types.h) counts steps, and at one light
 // a lane the 69k steps of a 550k-light coarse list ran past it, leaving the list's tail unwritten.
 layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
@@ -68,13 +68,18 @@ void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, ui
     uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
     for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize * kLaneItems) {
       uint k0 = first + stepLane() * kLaneItems;
+      // Each light index is read once (loops of a constant bound, unrolled: the array stays in registers).
+      uint lights[UL_MAX_CULL_LANE_ITEMS];
       uint passMask = 0u;
-      for (uint j = 0u; j < kLaneItems; ++j)
-        if (k0 + j < coarseCount && lightTouchesRegion(coarseData[coarseBase + k0 + j], region)) passMask |= 1u << j;
+      for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
+        if (j >= kLaneItems || k0 + j >= coarseCount) continue;
+        lights[j] = coarseData[coarseBase + k0 + j];
+        if (lightTouchesRegion(lights[j], region)) passMask |= 1u << j;
+      }
       uint slot = orderedAppend(uint(bitCount(passMask)));
-      for (uint j = 0u; j < kLaneItems; ++j) {
-        if ((passMask & (1u << j)) == 0u) continue;
-        uint i = coarseData[coarseBase + k0 + j];
+      for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
+        if (j >= kLaneItems || (passMask & (1u << j)) == 0u) continue;
+        uint i = lights[j];
         if (toScratch) {
           if (slot < kept) listScratch[scratchBase + slot] = i;
         } else {

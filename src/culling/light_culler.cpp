@@ -102,12 +102,12 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   }
   // llvmpipe's loop budget (shared_types.h, UL_SPEC_CULL_ONE_SUBGROUP): on CPU devices, whose
   // subgroup size is fixed, a one-subgroup workgroup's sums compile without the loop over
-  // subgroups, and the fine pass tests 8 lights a lane per step.
+  // subgroups, and the fine pass tests UL_MAX_CULL_LANE_ITEMS lights a lane per step.
   if (device.isCpu()) {
     const bool single = oneSubgroup && group <= device.subgroupSize();
     coarseSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
     listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
-    listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, 8u});
+    listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, UL_MAX_CULL_LANE_ITEMS});
   }
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
