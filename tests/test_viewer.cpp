@@ -243,6 +243,45 @@ TEST_F(Viewer, CloseEscapeAndKeys) {
   EXPECT_EQ(loadPng(dir / "unilight-view-0001.png").width, 64);
 }
 
+// A frame the renderer refuses leaves the viewer running: the window shows why over a grey screen
+// (llvmpipe shades at most 50,000 lights in one loop, so 60,000 brute-force lights are refused on
+// CPU devices), the scene comes back once the count is lowered, and the scripted run still ends
+// with exit 2 naming the refusal.
+TEST_F(Viewer, ARefusedFrameKeepsTheViewerRunning) {
+  if (runCli({"devices"}).out.find("llvmpipe") == std::string::npos)
+    GTEST_SKIP() << "the refusal is llvmpipe's loop budget; the default device is not llvmpipe";
+  writeFile(dir / "refused.json", R"([
+    {"frame": 1, "set": {"lights": 60000}},
+    {"frame": 3, "screenshot": "refused-ui.png", "ui": true},
+    {"frame": 4, "set": {"lights": 4}},
+    {"frame": 6, "screenshot": "back.png"},
+    {"frame": 7, "close": true}])");
+  const std::vector<std::string> scene = {"--technique", "unified", "--seed", "5", "--size", "160x120",
+                                          "--static-lights", "--validation"};
+  std::vector<std::string> view = {"view", "--lights", "4", "--script", "refused.json"};
+  view.insert(view.end(), scene.begin(), scene.end());
+  const CliResult r = runIn(dir.path(), x.display(), view);
+  EXPECT_EQ(r.exitCode, 2) << r.out << "\n" << r.err;
+  EXPECT_NE(r.err.find("frame refused: 'unified' loops over every light, and this frame has 60000 lights"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(the script ran on to its end)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("validation:"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("view: 7 frames presented"), std::string::npos) << r.out;
+  // What the user saw while refused: the UI over grey, not a stale or cut frame of the scene.
+  ASSERT_TRUE(fs::exists(dir / "refused-ui.png")) << r.out;
+  const Png refused = loadPng(dir / "refused-ui.png");
+  const size_t corner = (size_t(refused.height - 1) * refused.width + refused.width - 1) * 4;
+  EXPECT_EQ(int(refused.rgba[corner]), 13);
+  EXPECT_EQ(int(refused.rgba[corner + 1]), 13);
+  EXPECT_EQ(int(refused.rgba[corner + 2]), 13);
+  // Back to 4 lights: the scene is the one render draws.
+  ASSERT_TRUE(fs::exists(dir / "back.png")) << r.out;
+  std::vector<std::string> render = {"render", "--lights", "4", "--frames", "1", "--out", (dir / "R.png").string()};
+  render.insert(render.end(), scene.begin(), scene.end());
+  expectClean(runCli(render), "render");
+  EXPECT_LE(maxDifference(loadPng(dir / "back.png"), loadPng(dir / "R.png")), 2);
+}
+
 // Bad input is exit 2 with a message naming it, before any window opens; no display is exit 1.
 TEST_F(Viewer, BadInputIsExit2NamingIt) {
   struct Case {

@@ -214,7 +214,8 @@ class Viewer {
   void recreateRenderer();
   void openScene(const std::string& path);
   bool drawFrame();
-  void recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, bool captureScene, bool captureUi);
+  bool renderScene();
+  void recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, bool rendered, bool captureScene, bool captureUi);
   void writeCapture(const HostBuffer& buffer, VkExtent2D extent, const std::string& path);
   void buildUi();
   void uiTechnique();
@@ -259,6 +260,7 @@ class Viewer {
   bool swapchainDirty_ = false;
   std::vector<Capture> captures_;
   std::string status_;  // the last error or notice, shown in the UI
+  std::string firstRefusal_;  // the first frame the renderer refused: a scripted run ends with exit 2
   std::string lightError_;
   char openPath_[1024] = {};
   ImVec2 panelPlacedFor_{0, 0};  // the window size the panel was last placed for
@@ -558,17 +560,19 @@ bool Viewer::drawFrame() {
   if (acquired != VK_SUBOPTIMAL_KHR) vkCheck(acquired, "vkAcquireNextImageKHR");
 
   Clock::time_point renderStart = Clock::now();
-  stats_ = renderer_->renderFrame(camera_.camera(), lights_, animationSeconds_);
+  const bool rendered = renderScene();
   lastRenderCallMs_ = msSince(renderStart);
-  if (framesPresented_ > 0) {  // the first frame compiles and uploads
-    renderCallMs_.push_back(lastRenderCallMs_);
-    rendererFrameMs_.push_back(stats_.frameMs);
+  if (rendered) {
+    if (framesPresented_ > 0) {  // the first frame compiles and uploads
+      renderCallMs_.push_back(lastRenderCallMs_);
+      rendererFrameMs_.push_back(stats_.frameMs);
+    }
+    listGrowths_ += stats_.listGrowths;
+    frameHistory_.push(float(stats_.frameMs));
+    for (const PassTiming& p : stats_.passes) passHistory_[p.name].push(float(p.ms));
+    if (appliedRenderer_.view == ViewMode::LightCount && framesPresented_ % 30 == 0)
+      lightCount_ = renderer_->lightCountStats();
   }
-  listGrowths_ += stats_.listGrowths;
-  frameHistory_.push(float(stats_.frameMs));
-  for (const PassTiming& p : stats_.passes) passHistory_[p.name].push(float(p.ms));
-  if (appliedRenderer_.view == ViewMode::LightCount && framesPresented_ % 30 == 0)
-    lightCount_ = renderer_->lightCountStats();
 
   imgui_->beginFrame();
   if (appliedRenderer_.view == ViewMode::LightCount) drawLegend();
@@ -577,6 +581,9 @@ bool Viewer::drawFrame() {
   const bool finalCapture = !config_.screenshot.empty();
   bool captureScene = finalCapture && !config_.screenshotUi, captureUi = finalCapture && config_.screenshotUi;
   for (const Capture& c : captures_) (c.withUi ? captureUi : captureScene) = true;
+  // A refused frame shows no scene: screenshots of the scene wait for one that does, those with the
+  // UI are taken (they show what the window shows).
+  if (!rendered) captureScene = false;
   const VkDeviceSize captureBytes = VkDeviceSize(extent.width) * extent.height * 4;
   if (captureScene && sceneCapture_.size() != captureBytes)
     sceneCapture_ = HostBuffer(context_.physicalDevice(), device, captureBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -587,7 +594,7 @@ bool Viewer::drawFrame() {
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   vkCheck(vkBeginCommandBuffer(frame_->cmd, &bi), "vkBeginCommandBuffer");
-  recordFrame(frame_->cmd, imageIndex, captureScene, captureUi);
+  recordFrame(frame_->cmd, imageIndex, rendered, captureScene, captureUi);
   vkCheck(vkEndCommandBuffer(frame_->cmd), "vkEndCommandBuffer");
 
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
@@ -622,45 +629,76 @@ bool Viewer::drawFrame() {
 
   if (captureScene || captureUi) {
     frame_->waitForFrame();
-    captureExtent_ = extent;
-    haveFinalCapture_ = finalCapture;
+    if (finalCapture && (config_.screenshotUi ? captureUi : captureScene)) {
+      captureExtent_ = extent;
+      haveFinalCapture_ = true;
+    }
+    std::vector<Capture> waiting;
     for (const Capture& c : captures_) {
+      if (!(c.withUi ? captureUi : captureScene)) {
+        waiting.push_back(c);
+        continue;
+      }
       writeCapture(c.withUi ? uiCapture_ : sceneCapture_, extent, c.path);
       std::cout << fmt::format("wrote {} (unilight render {})", c.path, renderArguments()) << std::endl;
     }
-    captures_.clear();
+    captures_ = std::move(waiting);
   }
   return true;
 }
 
-void Viewer::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, bool captureScene, bool captureUi) {
+// The renderer's frame; a frame it refuses (InvalidArgument: more lights than this device shades
+// in one loop, say) shows no scene and says why in the UI, and the viewer goes on, so the user can
+// change what was refused. A scripted run goes on too, and ends with exit 2 (run()).
+bool Viewer::renderScene() {
+  try {
+    stats_ = renderer_->renderFrame(camera_.camera(), lights_, animationSeconds_);
+    return true;
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Vulkan) throw;
+    const std::string message = fmt::format("frame refused: {}", e.what());
+    if (message != status_) std::cerr << "unilight view: " << message << "\n";  // once, not every frame
+    status_ = message;
+    if (firstRefusal_.empty()) firstRefusal_ = message;
+    return false;
+  }
+}
+
+void Viewer::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, bool rendered, bool captureScene,
+                         bool captureUi) {
   const SwapchainImage& target = swapchain_->image(imageIndex);
   const VkExtent2D extent = swapchain_->extent();
-  const RenderTarget display = renderer_->displayImage();
-
-  // renderFrame waited for its work; the barrier makes its writes visible to the blit.
-  imageBarrier(cmd, display.image, display.layout, display.layout, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-               VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   imageBarrier(cmd, target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-               VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
-               VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  // Same size but for the frame of a resize that has not reached the renderer yet: then it scales.
-  VkImageBlit blit{};
-  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.srcOffsets[1] = {int32_t(display.width), int32_t(display.height), 1};
-  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
-  vkCmdBlitImage(cmd, display.image, display.layout, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
-                 VK_FILTER_NEAREST);
-  // The next renderFrame writes the display image: it must wait for this read.
-  imageBarrier(cmd, display.image, display.layout, display.layout, VK_PIPELINE_STAGE_2_BLIT_BIT,
-               VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE);
+               VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+               rendered ? VK_PIPELINE_STAGE_2_BLIT_BIT : VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
+  if (rendered) {
+    // renderFrame waited for its work; the barrier makes its writes visible to the blit.
+    const RenderTarget display = renderer_->displayImage();
+    imageBarrier(cmd, display.image, display.layout, display.layout, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                 VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    // Same size but for the frame of a resize that has not reached the renderer yet: then it scales.
+    VkImageBlit blit{};
+    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    blit.srcOffsets[1] = {int32_t(display.width), int32_t(display.height), 1};
+    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    blit.dstOffsets[1] = {int32_t(extent.width), int32_t(extent.height), 1};
+    vkCmdBlitImage(cmd, display.image, display.layout, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &blit, VK_FILTER_NEAREST);
+    // The next renderFrame writes the display image: it must wait for this read.
+    imageBarrier(cmd, display.image, display.layout, display.layout, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE);
+  } else {  // no scene this frame: a dark grey behind the UI
+    const VkClearColorValue grey = {{0.05f, 0.05f, 0.05f, 1.0f}};
+    const VkImageSubresourceRange all = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &grey, 1, &all);
+    lastStage = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+  }
 
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent.width, extent.height, 1};
   VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_BLIT_BIT;
   VkAccessFlags2 lastAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT;
   if (captureScene) {
     imageBarrier(cmd, target.image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, lastStage, lastAccess,
@@ -777,6 +815,8 @@ int Viewer::run() {
     std::cerr << "unilight view: " << messages.size() << " validation message(s), printed above\n";
     return cli::kExitValidation;
   }
+  if (scripted_ && !firstRefusal_.empty())
+    throw Error(ErrorKind::InvalidArgument, fmt::format("{} (the script ran on to its end)", firstRefusal_));
   return cli::kExitOk;
 }
 
