@@ -4,6 +4,9 @@
 # run), and whether e871cae's fine-culling loop (f3fee95, e871cae: the same one light a lane on
 # GPUs, written as loops over an array) costs the GPU anything against ad65d34.
 # One process per case and binary, 1920x1080, courtyard, lights moving, 20 frames:
+#  0. unilight-cullenv (bench/probes/cullenv.patch on e871cae): fine culling at 1, 2, 4 or 8 lights a
+#     lane a step and workgroups of 32, 64 or 128, set by environment variables; visibility-compute
+#     1M and 100k, and the deferred image's md5 at 100k for some of them.
 #  1. deferred 1M: 3b1970a, main (e871cae) and the probes of bench/probes (applied to e871cae:
 #     rowpix, hoist, oldbody, dsq, nobranch; README there), each twice, interleaved.
 #  2. visibility-compute 1M and 100k: e871cae, ad65d34 and chunk (30b848b with 6b44aa2's chunked
@@ -17,6 +20,22 @@ set -u
 M=e871cae
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
+# 0. Fine culling's serial chain: lights a lane per step (UL_SPEC_CULL_LANE_ITEMS, GPUs 1) and the
+#    workgroup (64; 32 = one subgroup, no barriers), through unilight-cullenv's variables.
+for n in 1000000 100000; do
+  for c in "" "L=2" "L=4" "L=8" "G=32 L=4" "G=32 L=8" "G=128 L=2" "" "L=4" "L=8" "G=32 L=8"; do
+    L=1 G=; eval "$c"; printf "cullenv[%s] " "$c"
+    if [ -n "$G" ]; then export UNILIGHT_PROBE_LISTS_GROUP=$G; else unset UNILIGHT_PROBE_LISTS_GROUP; fi
+    UNILIGHT_PROBE_LANE_ITEMS=$L render unilight-cullenv visibility-compute $n 1.16
+  done
+done
+unset UNILIGHT_PROBE_LISTS_GROUP
+for c in "L=1" "L=4" "L=8" "G=32 L=8"; do
+  L=1 G=; eval "$c"; [ -n "$G" ] && export UNILIGHT_PROBE_LISTS_GROUP=$G || unset UNILIGHT_PROBE_LISTS_GROUP
+  UNILIGHT_PROBE_LANE_ITEMS=$L timeout 60 .devpkg/unilight-cullenv render --technique deferred --lights 100000 \
+    --radius 1.16 --size 1920x1080 --out /tmp/img.png >/dev/null 2>&1; echo "cullenv[$c] $(md5sum < /tmp/img.png)"
+done
+unset UNILIGHT_PROBE_LISTS_GROUP
 for b in 3b1970a $M rowpix hoist oldbody dsq nobranch 3b1970a $M rowpix hoist oldbody dsq nobranch; do
   render unilight-$b deferred 1000000 1.16
 done
