@@ -257,9 +257,10 @@ PointLight staticLight(glm::vec3 position, float range) {
 
 // Renders two frames (lights move with time; the capture is of the last) and reads back the lists.
 Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& technique, const Camera& cam,
-                         const LightSet& lights, const techniques::RendererTestingOptions& testing = {}) {
+                         const LightSet& lights, const techniques::RendererTestingOptions& testing = {},
+                         uint32_t width = kW, uint32_t height = kH) {
   auto renderer = techniques::createRendererForTesting(
-      engine, scene, {.technique = tech(technique), .width = kW, .height = kH}, testing);
+      engine, scene, {.technique = tech(technique), .width = width, .height = height}, testing);
   renderer->renderFrame(cam, lights, 0.0);
   renderer->renderFrame(cam, lights, 1.0 / 60.0);
   auto* culled = dynamic_cast<techniques::TechniqueRenderer*>(renderer.get());
@@ -270,8 +271,9 @@ Capture renderAndCapture(Engine& engine, const Scene& scene, const std::string& 
 class CullingListsTest : public GpuTest, public ::testing::WithParamInterface<std::string> {
  protected:
   Capture renderAndCapture(const Scene& scene, const Camera& cam, const LightSet& lights,
-                           const techniques::RendererTestingOptions& testing = {}) {
-    return test::renderAndCapture(engine(), scene, GetParam(), cam, lights, testing);
+                           const techniques::RendererTestingOptions& testing = {}, uint32_t width = kW,
+                           uint32_t height = kH) {
+    return test::renderAndCapture(engine(), scene, GetParam(), cam, lights, testing, width, height);
   }
 
   // Everything this file checks, on one capture.
@@ -510,6 +512,27 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
     SCOPED_TRACE(::testing::Message() << "culling workgroup " << group << " (0: the wide GPU groups)");
     expectListsMatchReference(renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group}));
   }
+}
+
+// The fine pass's blocks (a workgroup culls 2x2 tiles: CPU devices' pick, 1x1 GPUs'), both on
+// this device: with an odd number of tiles each way (11 x 7 at 168x104) the last blocks hold tiles
+// past the grid's edge, whose lists do not exist; with lists longer than the scratch (K = 3) a
+// block's long and short lists take the second culling together.
+TEST_P(CullingListsTest, BlocksOfTilesAtTheGridsEdgeAndPastTheScratch) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const LightSet lights = LightSet::procedural({.count = 3000, .seed = 13, .radius = 1.5f}, scene.bounds.min,
+                                               scene.bounds.max);
+  for (int32_t block : {1, 2})
+    for (uint32_t scratch : {0u, 3u}) {
+      SCOPED_TRACE(::testing::Message() << "block " << block << ", scratch " << scratch);
+      const Capture c = renderAndCapture(scene, *scene.camera, lights,
+                                         {.cullScratchEntries = scratch, .cullBlock = block}, 168, 104);
+      const bool clusters = GetParam() == "clustered";
+      EXPECT_EQ(c.culling.tilesX, clusters ? 6u : 11u);
+      EXPECT_EQ(c.culling.tilesY, clusters ? 4u : 7u);
+      expectListsMatchReference(c);
+      if (scratch) EXPECT_GT(c.culling.state.longLists, 0u);
+    }
 }
 
 // More coarse segments than a one-subgroup workgroup has lanes, many of them empty in a tile:

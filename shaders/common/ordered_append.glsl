@@ -20,26 +20,29 @@ uint stepLane() { return gl_SubgroupID * gl_SubgroupSize + gl_SubgroupInvocation
 uint stepItems() { return gl_NumSubgroups * gl_SubgroupSize * uint(UL_CULL_ITEMS); }
 
 // Workgroup-wide exclusive prefix sum of n in invocation order; total receives the sum. Call
-// from every invocation (uniform control flow).
-uint workgroupExclusiveAdd(uint n, out uint total) {
-  uint before = subgroupExclusiveAdd(n);
-  uint sum = subgroupAdd(n);
-  if (kOneSubgroup) {
-    total = sum;
-    return before;
+// from every invocation (uniform control flow). Defined for a type T (uint here; fine culling adds
+// uvec2 for a block's packed counts) with SUMS, a shared array of one T per subgroup.
+#define UL_DEFINE_WORKGROUP_EXCLUSIVE_ADD(T, NAME, SUMS)                  \
+  T NAME(T n, out T total) {                                            \
+    T before = subgroupExclusiveAdd(n);                                 \
+    T sum = subgroupAdd(n);                                             \
+    if (kOneSubgroup) {                                                 \
+      total = sum;                                                      \
+      return before;                                                    \
+    }                                                                   \
+    if (subgroupElect()) SUMS[gl_SubgroupID] = sum;                     \
+    barrier();                                                          \
+    T offset = T(0u);                                                   \
+    total = T(0u);                                                      \
+    for (uint s = 0u; s < gl_NumSubgroups; ++s) {                       \
+      T c = SUMS[s];                                                    \
+      if (s < gl_SubgroupID) offset += c;                               \
+      total += c;                                                       \
+    }                                                                   \
+    barrier();                                                          \
+    return offset + before;                                             \
   }
-  if (subgroupElect()) sSubgroupPassCount[gl_SubgroupID] = sum;
-  barrier();
-  uint offset = 0u;
-  total = 0u;
-  for (uint s = 0u; s < gl_NumSubgroups; ++s) {
-    uint c = sSubgroupPassCount[s];
-    if (s < gl_SubgroupID) offset += c;
-    total += c;
-  }
-  barrier();
-  return offset + before;
-}
+UL_DEFINE_WORKGROUP_EXCLUSIVE_ADD(uint, workgroupExclusiveAdd, sSubgroupPassCount)
 
 // n: how many of this invocation's items pass. Returns the list position of its first passing
 // item, and adds the step's passing items to sListLength.

@@ -164,6 +164,8 @@ using uint = uint32_t;
 #define UL_SPEC_CULL_ONE_SUBGROUP 20 // coarse and fine culling: 1 the workgroup is one subgroup (CPU devices), 0 any
 #define UL_SPEC_CULL_LANE_ITEMS 21  // fine culling: lights each invocation tests per step (CPU devices 8, GPUs 1)
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
+#define UL_SPEC_CULL_BLOCK 22       // fine culling of tiles: a workgroup culls a block of n x n tiles (1 or 2; clusters 1)
+#define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*

@@ -30,101 +30,157 @@ layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 // CPU devices test several: llvmpipe's loop budget (shared_types.h) counts steps, and at one light
 // a lane the 69k steps of a 550k-light coarse list ran past it, leaving the list's tail unwritten.
 layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
+// Tiles: a workgroup culls a block of kBlock x kBlock tiles of one coarse tile (UL_COARSE_TILE_SIZE
+// is a multiple of 2 tiles), reading each coarse list entry and its sphere once for all of them and
+// writing each tile's list as a workgroup of its own would. Clusters: 1.
+layout(constant_id = UL_SPEC_CULL_BLOCK) const uint kBlock = 1u;
+const uint kBlockLists = kBlock * kBlock;
+const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
-shared uint sFirstEntry, sRoom, sWanted;  // step 2's results, for the whole workgroup
+// A step's passing lights of each of the block's lists, counted in 16-bit fields (x: lists 0 and 1,
+// y: lists 2 and 3; a step passes at most UL_CULL_WORKGROUP x UL_MAX_CULL_LANE_ITEMS a list).
+shared uvec2 sSubgroupBlockCounts[UL_COARSE_WORKGROUP];
+UL_DEFINE_WORKGROUP_EXCLUSIVE_ADD(uvec2, workgroupExclusiveAdd2, sSubgroupBlockCounts)
+shared uint sLength[kMaxBlockLists];  // each list's passing lights so far
+shared uint sFirstEntry[kMaxBlockLists], sRoom[kMaxBlockLists], sWanted[kMaxBlockLists];  // step 2's results
 
-// The list's region: its screen rectangle and depth range, as the culling test reads them.
+// orderedAppend for the block's lists: n[q] of this invocation's items pass list q. Returns each
+// list's position of this invocation's first passing item, and adds the step's items to sLength.
+uvec4 orderedAppendBlock(uvec4 n) {
+  uvec2 total;
+  uvec2 offset = workgroupExclusiveAdd2(uvec2(n.x | (n.y << 16u), n.z | (n.w << 16u)), total);
+  uvec4 slot = uvec4(offset.x & 0xFFFFu, offset.x >> 16u, offset.y & 0xFFFFu, offset.y >> 16u);
+  for (uint q = 0u; q < kMaxBlockLists; ++q)
+    if (q < kBlockLists) slot[q] += sLength[q];  // read after that call's barriers, before the one below
+  barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    sLength[0] += total.x & 0xFFFFu;
+    if (kBlockLists > 1u) {
+      sLength[1] += total.x >> 16u;
+      sLength[2] += total.y & 0xFFFFu;
+      sLength[3] += total.y >> 16u;
+    }
+  }
+  return slot;
+}
+
+// A list's region: its screen rectangle and depth range, as the culling test reads them.
 struct ListRegion {
   TileBox box;
   float z0, z1;
   uint tileMask;
-  uint coarse;
+  bool exists;  // a block's tile past the grid's edge has no list
 };
 
-// Whether light i passes the region's test (its box; tiles: also their depth mask).
-bool lightTouchesRegion(uint i, ListRegion region) {
-  vec4 s = viewSpheres[i];
+// Whether the light of view sphere s passes the region's test (its box; tiles: also their depth mask).
+bool sphereTouchesRegion(vec4 s, ListRegion region) {
+  if (!region.exists || region.z0 > region.z1) return false;  // past the edge, or no surface in the tile
   bool passes = sphereTouchesBox(s, region.box);
   if (passes && kCullMode == 0u)
     passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
   return passes;
 }
 
-// Steps 1 and 4: the coarse tile's segments in order, so the list stays sorted by light index.
+// Steps 1 and 4: the coarse tile's segments in order, so each list stays sorted by light index.
 // (Reading a chunk of segments as one list, a binary search a lane finding each entry's segment,
 // cost lavapipe 20% more culling at 10k courtyard lights, 6b44aa2: reverted; a segment holds about
 // one step of lights in the courtyard at 100k and 1M, so a GPU would gain little.)
-// The lights that pass get slots 0, 1, ... in light order; toScratch: slots below `kept` go to the
-// scratch at scratchBase; else slots from `kept` up to `room` go to lightLists at firstEntry.
-void cullList(ListRegion region, bool toScratch, uint kept, uint scratchBase, uint firstEntry, uint room) {
+// The lights that pass list q get its slots 0, 1, ... in light order; toScratch: slots below `kept`
+// go to the scratch at scratchBase[q]; else slots from `kept` up to room[q] go to lightLists at
+// firstEntry[q].
+void cullBlock(ListRegion regions[kMaxBlockLists], uint coarse, bool anyRegion, bool toScratch, uint kept,
+               uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
-  bool empty = region.z0 > region.z1;
-  for (uint segment = 0u; segment < segments && !empty; ++segment) {
-    uint coarseList = region.coarse * segments + segment;
+  for (uint segment = 0u; segment < segments && anyRegion; ++segment) {
+    uint coarseList = coarse * segments + segment;
     uint coarseCount = coarseData[coarseList];
     uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
     for (uint first = 0u; first < coarseCount; first += gl_NumSubgroups * gl_SubgroupSize * kLaneItems) {
       uint k0 = first + stepLane() * kLaneItems;
-      // Each light index is read once (loops of a constant bound, unrolled: the array stays in registers).
+      // Each light index and sphere is read once (loops of a constant bound, unrolled: the array
+      // stays in registers). Bit q * UL_MAX_CULL_LANE_ITEMS + j: light j passes list q.
       uint lights[UL_MAX_CULL_LANE_ITEMS];
       uint passMask = 0u;
       for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
         if (j >= kLaneItems || k0 + j >= coarseCount) continue;
         lights[j] = coarseData[coarseBase + k0 + j];
-        if (lightTouchesRegion(lights[j], region)) passMask |= 1u << j;
+        vec4 s = viewSpheres[lights[j]];
+        for (uint q = 0u; q < kMaxBlockLists; ++q)
+          if (q < kBlockLists && sphereTouchesRegion(s, regions[q])) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
       }
-      uint slot = orderedAppend(uint(bitCount(passMask)));
-      for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
-        if (j >= kLaneItems || (passMask & (1u << j)) == 0u) continue;
-        uint i = lights[j];
-        if (toScratch) {
-          if (slot < kept) listScratch[scratchBase + slot] = i;
-        } else {
-          if (slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+      uvec4 n = uvec4(0u);
+      for (uint q = 0u; q < kMaxBlockLists; ++q)
+        if (q < kBlockLists) n[q] = uint(bitCount(bitfieldExtract(passMask, int(q * uint(UL_MAX_CULL_LANE_ITEMS)), UL_MAX_CULL_LANE_ITEMS)));
+      uvec4 slot = orderedAppendBlock(n);
+      for (uint q = 0u; q < kMaxBlockLists; ++q) {
+        if (q >= kBlockLists) continue;
+        for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
+          if (j >= kLaneItems || (passMask & (1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j))) == 0u) continue;
+          uint i = lights[j];
+          if (toScratch) {
+            if (slot[q] < kept) listScratch[scratchBase[q] + slot[q]] = i;
+          } else {
+            if (slot[q] >= kept && slot[q] < room[q]) lightLists[firstEntry[q] + slot[q]] = i;
+          }
+          ++slot[q];
         }
-        ++slot;
       }
     }
   }
 }
 
 void main() {
-  uvec3 id = gl_WorkGroupID;  // x, y: tile, z: depth slice
+  uvec3 id = gl_WorkGroupID;  // x, y: block of tiles (clusters: tile), z: depth slice
   uint lists = listCount();
-  uint list = (id.z * frame.cullGrid.y + id.y) * frame.cullGrid.x + id.x;
   uint tileSize = frame.cullGrid.w;
-  vec2 p0 = vec2(id.xy * tileSize);
-  vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
-  ListRegion region;
-  region.tileMask = 0xFFFFFFFFu;
-  if (kCullMode == 0u) {
-    uint tile = id.y * frame.cullGrid.x + id.x;
-    region.z0 = uintBitsToFloat(tileDepthData[tile * 4u + 0u]);
-    region.z1 = uintBitsToFloat(tileDepthData[tile * 4u + 1u]);
-    region.tileMask = tileDepthData[tile * 4u + 2u];
-  } else {
-    region.z0 = sliceNear(id.z);
-    region.z1 = id.z + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(id.z + 1u);
-    if (id.z == 0u) region.z0 = 0.0;
-  }
-  uvec2 coarseXY = id.xy * tileSize / uint(UL_COARSE_TILE_SIZE);
-  region.coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
-  region.box = tileBox(p0, p1, region.z0, region.z1);
   uint kept = frame.cullSegments.z;
-  uint scratchBase = list * kept;
+  uvec2 tile0 = id.xy * kBlock;
+  uvec2 coarseXY = tile0 * tileSize / uint(UL_COARSE_TILE_SIZE);
+  uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
+  ListRegion regions[kMaxBlockLists];
+  uvec4 scratchBase = uvec4(0u);
+  bool anyRegion = false;
+  for (uint q = 0u; q < kMaxBlockLists; ++q) {
+    uvec2 t = tile0 + uvec2(q % kBlock, q / kBlock);
+    ListRegion region;
+    region.exists = q < kBlockLists && t.x < frame.cullGrid.x && t.y < frame.cullGrid.y;
+    region.tileMask = 0xFFFFFFFFu;
+    region.z0 = 1.0;
+    region.z1 = 0.0;
+    if (region.exists) {
+      scratchBase[q] = ((id.z * frame.cullGrid.y + t.y) * frame.cullGrid.x + t.x) * kept;
+      if (kCullMode == 0u) {
+        uint tile = t.y * frame.cullGrid.x + t.x;
+        region.z0 = uintBitsToFloat(tileDepthData[tile * 4u + 0u]);
+        region.z1 = uintBitsToFloat(tileDepthData[tile * 4u + 1u]);
+        region.tileMask = tileDepthData[tile * 4u + 2u];
+      } else {
+        region.z0 = sliceNear(id.z);
+        region.z1 = id.z + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(id.z + 1u);
+        if (id.z == 0u) region.z0 = 0.0;
+      }
+      vec2 p0 = vec2(t * tileSize);
+      vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
+      region.box = tileBox(p0, p1, region.z0, region.z1);
+      anyRegion = anyRegion || region.z0 <= region.z1;
+    }
+    regions[q] = region;
+  }
 
-  // 1. Cull into the scratch, counting the list.
-  if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
+  // 1. Cull into the scratch, counting the lists.
+  uint group = gl_NumSubgroups * gl_SubgroupSize;
+  for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) sLength[b] = 0u;
   barrier();
-  cullList(region, true, kept, scratchBase, 0u, 0u);
+  cullBlock(regions, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
   barrier();
 
-  // 2. The list's place. An empty list takes no entries (and no atomic): entry 0, length 0.
-  if (gl_LocalInvocationIndex == 0u) {
-    uint wanted = sListLength;
+  // 2. Each list's place, by one invocation. An empty list takes no entries (and no atomic): entry 0, length 0.
+  for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) {
+    uint wanted = sLength[b];
+    sLength[b] = 0u;  // for step 4
     uint capacity = frame.cullCapacity.y;
     uint firstEntry = 0u;
     if (wanted > 0u) {
@@ -137,23 +193,36 @@ void main() {
       firstEntry = min(firstEntry, capacity);
     }
     uint room = min(wanted, capacity - firstEntry);  // what the buffer holds of it
-    // What the shading reads: the list's first entry and its length as written, both within the buffer.
-    lightListCounts[list] = room;
-    lightListCounts[lists + list] = firstEntry;
-    sFirstEntry = firstEntry;
-    sRoom = room;
-    sWanted = wanted;
-    sListLength = 0u;  // for step 4
+    uvec2 t = tile0 + uvec2(b % kBlock, b / kBlock);
+    if (b < kBlockLists && t.x < frame.cullGrid.x && t.y < frame.cullGrid.y) {
+      // What the shading reads: the list's first entry and its length as written, both within the buffer.
+      uint l = (id.z * frame.cullGrid.y + t.y) * frame.cullGrid.x + t.x;
+      lightListCounts[l] = room;
+      lightListCounts[lists + l] = firstEntry;
+    }
+    sFirstEntry[b] = firstEntry;
+    sRoom[b] = room;
+    sWanted[b] = wanted;
   }
   memoryBarrierBuffer();  // the scratch writes of step 1, for step 3's reads by other invocations
   barrier();
-  uint firstEntry = sFirstEntry, room = sRoom;
+  uvec4 firstEntry = uvec4(0u), room = uvec4(0u);
+  bool anyLong = false;
+  for (uint b = 0u; b < kMaxBlockLists; ++b) {
+    if (b >= kBlockLists) continue;
+    firstEntry[b] = sFirstEntry[b];
+    room[b] = sRoom[b];
+    anyLong = anyLong || (sWanted[b] > kept && room[b] > kept);
+  }
 
   // 3. The scratch into place, spread over the workgroup.
-  uint group = gl_NumSubgroups * gl_SubgroupSize;
-  uint copied = min(room, kept);
-  for (uint k = stepLane(); k < copied; k += group) lightLists[firstEntry + k] = listScratch[scratchBase + k];
+  for (uint b = 0u; b < kMaxBlockLists; ++b) {
+    if (b >= kBlockLists) continue;
+    uint copied = min(room[b], kept);
+    for (uint k = stepLane(); k < copied; k += group) lightLists[firstEntry[b] + k] = listScratch[scratchBase[b] + k];
+  }
 
-  // 4. A list longer than the scratch: culled again, its lights from slot K on written in place.
-  if (sWanted > kept && room > kept) cullList(region, false, kept, 0u, firstEntry, room);
+  // 4. A list longer than the scratch: culled again, its lights from slot K on written in place
+  // (the block's other lists write nothing there: their room is at most K).
+  if (anyLong) cullBlock(regions, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
 }

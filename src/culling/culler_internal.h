@@ -43,11 +43,12 @@ struct LightCuller::Impl {
   using CullMode = techniques::CullMode;
   using CullDepthSource = techniques::CullDepthSource;
 
-  // initialListCapacity, workgroupSize, scratchEntriesPerList: tests (techniques/testing.h); 0, -1
-  // and 0 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
-  // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows).
+  // initialListCapacity, workgroupSize, scratchEntriesPerList, block: tests (techniques/testing.h);
+  // 0, -1, 0 and -1 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
+  // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows;
+  // block 1 or 2: the fine pass's workgroup culls block x block tiles).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
-       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0);
+       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1);
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);
@@ -96,6 +97,10 @@ struct LightCuller::Impl {
   void writeUniforms(const CullLights& lights, const CullView& view);
 
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
+  // The fine pass's block side (cull_lists.comp, UL_SPEC_CULL_BLOCK): tiles kCpuBlock on CPU
+  // devices, kGpuBlock on GPUs; clusters 1.
+  uint32_t block_ = 1;
+  static constexpr uint32_t kCpuBlock = 2, kGpuBlock = 1;
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;

@@ -27,6 +27,9 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+// cull_lists.comp's blocks: a block's tiles share a coarse tile, and its lists' pass bits fill one uint.
+static_assert(UL_COARSE_TILE_SIZE % (UL_TILE_SIZE * UL_MAX_CULL_BLOCK) == 0);
+static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 32);
 
 void dispatchBarrier(VkCommandBuffer cmd) {
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -45,7 +48,7 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 }  // namespace
 
 LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
-                        int32_t workgroupSize, uint32_t scratchEntriesPerList)
+                        int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -58,6 +61,9 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   tilesY_ = (o.height + tileSize_ - 1) / tileSize_;
   coarseX_ = (o.width + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
   coarseY_ = (o.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
+  if (block > int32_t(UL_MAX_CULL_BLOCK) || block == 0)
+    throw Error(ErrorKind::InvalidArgument, fmt::format("LightCuller: culling block {} is not 1 or 2", block));
+  block_ = mode == CullMode::Clusters ? 1u : block > 0 ? uint32_t(block) : device.isCpu() ? kCpuBlock : kGpuBlock;
 
   // The culler's own set: the shaders' set-0 binding numbers, only those culling reads or writes.
   constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -92,7 +98,8 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
                 fmt::format("LightCuller: culling workgroup size {} is not a power of two", workgroupSize));
   const bool oneSubgroup = workgroupSize > 0 || (workgroupSize < 0 && device.isCpu());
   const uint32_t group = workgroupSize > 0 ? uint32_t(workgroupSize) : device.subgroupSize();
-  std::vector<gpu::SpecializationValue> coarseSpec = spec, listsSpec = spec;
+  std::vector<gpu::SpecializationValue> coarseSpec = spec;
+  std::vector<gpu::SpecializationValue> listsSpec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}, {UL_SPEC_CULL_BLOCK, block_}};
   std::vector<gpu::SpecializationValue> depthSpec = {
       {UL_SPEC_DEPTH_SOURCE, source == CullDepthSource::VisibilityBuffer ? 1u : 0u}};
   if (oneSubgroup) {
@@ -292,7 +299,7 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, tilesX_, tilesY_, slices_);
+  vkCmdDispatch(cmd, (tilesX_ + block_ - 1) / block_, (tilesY_ + block_ - 1) / block_, slices_);
   mark("lists");
   gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
   if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading

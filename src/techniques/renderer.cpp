@@ -143,6 +143,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.cullGroup = testing.cullGroup;
   ctx_.unrollLights = testing.unrollLights;
   ctx_.cullScratchEntries = testing.cullScratchEntries;
+  ctx_.cullBlock = testing.cullBlock;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;
