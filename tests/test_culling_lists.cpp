@@ -514,10 +514,10 @@ TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
   }
 }
 
-// The fine pass's blocks (a workgroup culls 2x2 tiles: CPU devices' pick, 1x1 GPUs'), both on
-// this device: with an odd number of tiles each way (11 x 7 at 168x104) the last blocks hold tiles
-// past the grid's edge, whose lists do not exist; with lists longer than the scratch (K = 3) a
-// block's long and short lists take the second culling together.
+// The fine pass's blocks (a workgroup culls 2x2 tiles, or 4 depth slices of a cluster tile: CPU
+// devices' pick; one list GPUs'), both on this device: with an odd number of tiles each way (11 x 7
+// at 168x104) the last blocks hold tiles past the grid's edge, whose lists do not exist; with lists
+// longer than the scratch (K = 3) a block's long and short lists take the second culling together.
 TEST_P(CullingListsTest, BlocksOfTilesAtTheGridsEdgeAndPastTheScratch) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const LightSet lights = LightSet::procedural({.count = 3000, .seed = 13, .radius = 1.5f}, scene.bounds.min,

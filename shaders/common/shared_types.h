@@ -164,7 +164,7 @@ using uint = uint32_t;
 #define UL_SPEC_CULL_ONE_SUBGROUP 20 // coarse and fine culling: 1 the workgroup is one subgroup (CPU devices), 0 any
 #define UL_SPEC_CULL_LANE_ITEMS 21  // fine culling: lights each invocation tests per step (CPU devices 8, GPUs 1)
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
-#define UL_SPEC_CULL_BLOCK 22       // fine culling of tiles: a workgroup culls a block of n x n tiles (1 or 2; clusters 1)
+#define UL_SPEC_CULL_BLOCK 22       // fine culling: a workgroup culls n x n tiles, or n x n depth slices of a cluster tile (1 or 2)
 #define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).

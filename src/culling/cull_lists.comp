@@ -30,9 +30,11 @@ layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 // CPU devices test several: llvmpipe's loop budget (shared_types.h) counts steps, and at one light
 // a lane the 69k steps of a 550k-light coarse list ran past it, leaving the list's tail unwritten.
 layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
-// Tiles: a workgroup culls a block of kBlock x kBlock tiles of one coarse tile (UL_COARSE_TILE_SIZE
-// is a multiple of 2 tiles), reading each coarse list entry and its sphere once for all of them and
-// writing each tile's list as a workgroup of its own would. Clusters: 1.
+// A workgroup culls a block of kBlock x kBlock lists, reading each coarse list entry and its
+// sphere once for all of them and writing each list as a workgroup of its own would: tiles, a
+// block of kBlock x kBlock tiles of one coarse tile (UL_COARSE_TILE_SIZE is a multiple of 2
+// tiles); clusters, kBlock x kBlock consecutive depth slices of one tile (UL_CLUSTER_SLICES is a
+// multiple of 4).
 layout(constant_id = UL_SPEC_CULL_BLOCK) const uint kBlock = 1u;
 const uint kBlockLists = kBlock * kBlock;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
@@ -132,35 +134,46 @@ void cullBlock(ListRegion regions[kMaxBlockLists], uint coarse, bool anyRegion, 
   }
 }
 
+// The cell (x, y: tile, z: depth slice) of the block's list q, and whether the grid has it.
+uvec3 blockCell(uint q) {
+  uvec3 id = gl_WorkGroupID;  // tiles: x, y the block; clusters: x, y the tile, z the block of slices
+  if (kCullMode == 0u) return uvec3(id.xy * kBlock + uvec2(q % kBlock, q / kBlock), 0u);
+  return uvec3(id.xy, id.z * kBlockLists + q);
+}
+bool cellExists(uint q, uvec3 cell) {
+  return q < kBlockLists && cell.x < frame.cullGrid.x && cell.y < frame.cullGrid.y && cell.z < frame.cullGrid.z;
+}
+uint listOfCell(uvec3 cell) { return (cell.z * frame.cullGrid.y + cell.y) * frame.cullGrid.x + cell.x; }
+
 void main() {
-  uvec3 id = gl_WorkGroupID;  // x, y: block of tiles (clusters: tile), z: depth slice
   uint lists = listCount();
   uint tileSize = frame.cullGrid.w;
   uint kept = frame.cullSegments.z;
-  uvec2 tile0 = id.xy * kBlock;
-  uvec2 coarseXY = tile0 * tileSize / uint(UL_COARSE_TILE_SIZE);
+  uvec2 coarseXY = blockCell(0u).xy * tileSize / uint(UL_COARSE_TILE_SIZE);
   uint coarse = coarseXY.y * frame.cullCapacity.z + coarseXY.x;
   ListRegion regions[kMaxBlockLists];
   uvec4 scratchBase = uvec4(0u);
   bool anyRegion = false;
   for (uint q = 0u; q < kMaxBlockLists; ++q) {
-    uvec2 t = tile0 + uvec2(q % kBlock, q / kBlock);
+    uvec3 cell = blockCell(q);
+    uvec2 t = cell.xy;
+    uint slice = cell.z;
     ListRegion region;
-    region.exists = q < kBlockLists && t.x < frame.cullGrid.x && t.y < frame.cullGrid.y;
+    region.exists = cellExists(q, cell);
     region.tileMask = 0xFFFFFFFFu;
     region.z0 = 1.0;
     region.z1 = 0.0;
     if (region.exists) {
-      scratchBase[q] = ((id.z * frame.cullGrid.y + t.y) * frame.cullGrid.x + t.x) * kept;
+      scratchBase[q] = listOfCell(cell) * kept;
       if (kCullMode == 0u) {
         uint tile = t.y * frame.cullGrid.x + t.x;
         region.z0 = uintBitsToFloat(tileDepthData[tile * 4u + 0u]);
         region.z1 = uintBitsToFloat(tileDepthData[tile * 4u + 1u]);
         region.tileMask = tileDepthData[tile * 4u + 2u];
       } else {
-        region.z0 = sliceNear(id.z);
-        region.z1 = id.z + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(id.z + 1u);
-        if (id.z == 0u) region.z0 = 0.0;
+        region.z0 = sliceNear(slice);
+        region.z1 = slice + 1u == uint(UL_CLUSTER_SLICES) ? frame.projection.y * 1.001 : sliceNear(slice + 1u);
+        if (slice == 0u) region.z0 = 0.0;
       }
       vec2 p0 = vec2(t * tileSize);
       vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
@@ -193,10 +206,10 @@ void main() {
       firstEntry = min(firstEntry, capacity);
     }
     uint room = min(wanted, capacity - firstEntry);  // what the buffer holds of it
-    uvec2 t = tile0 + uvec2(b % kBlock, b / kBlock);
-    if (b < kBlockLists && t.x < frame.cullGrid.x && t.y < frame.cullGrid.y) {
+    uvec3 cell = blockCell(b);
+    if (cellExists(b, cell)) {
       // What the shading reads: the list's first entry and its length as written, both within the buffer.
-      uint l = (id.z * frame.cullGrid.y + t.y) * frame.cullGrid.x + t.x;
+      uint l = listOfCell(cell);
       lightListCounts[l] = room;
       lightListCounts[lists + l] = firstEntry;
     }

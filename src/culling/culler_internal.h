@@ -46,7 +46,7 @@ struct LightCuller::Impl {
   // initialListCapacity, workgroupSize, scratchEntriesPerList, block: tests (techniques/testing.h);
   // 0, -1, 0 and -1 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
   // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows;
-  // block 1 or 2: the fine pass's workgroup culls block x block tiles).
+  // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
        int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1);
 
@@ -97,8 +97,8 @@ struct LightCuller::Impl {
   void writeUniforms(const CullLights& lights, const CullView& view);
 
   uint32_t tileSize_ = UL_TILE_SIZE, tilesX_ = 0, tilesY_ = 0, slices_ = 1;
-  // The fine pass's block side (cull_lists.comp, UL_SPEC_CULL_BLOCK): tiles kCpuBlock on CPU
-  // devices, kGpuBlock on GPUs; clusters 1.
+  // The fine pass's block side (cull_lists.comp, UL_SPEC_CULL_BLOCK: a workgroup culls block_ x
+  // block_ tiles, or as many depth slices of a cluster tile): kCpuBlock on CPU devices, kGpuBlock on GPUs.
   uint32_t block_ = 1;
   static constexpr uint32_t kCpuBlock = 2, kGpuBlock = 1;
   uint32_t coarseX_ = 0, coarseY_ = 0;

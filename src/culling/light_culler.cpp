@@ -29,6 +29,7 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
 constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 // cull_lists.comp's blocks: a block's tiles share a coarse tile, and its lists' pass bits fill one uint.
 static_assert(UL_COARSE_TILE_SIZE % (UL_TILE_SIZE * UL_MAX_CULL_BLOCK) == 0);
+static_assert(UL_CLUSTER_SLICES % (UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK) == 0);
 static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 32);
 
 void dispatchBarrier(VkCommandBuffer cmd) {
@@ -63,7 +64,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   coarseY_ = (o.height + UL_COARSE_TILE_SIZE - 1) / UL_COARSE_TILE_SIZE;
   if (block > int32_t(UL_MAX_CULL_BLOCK) || block == 0)
     throw Error(ErrorKind::InvalidArgument, fmt::format("LightCuller: culling block {} is not 1 or 2", block));
-  block_ = mode == CullMode::Clusters ? 1u : block > 0 ? uint32_t(block) : device.isCpu() ? kCpuBlock : kGpuBlock;
+  block_ = block > 0 ? uint32_t(block) : device.isCpu() ? kCpuBlock : kGpuBlock;
 
   // The culler's own set: the shaders' set-0 binding numbers, only those culling reads or writes.
   constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -299,7 +300,10 @@ void LightCuller::Impl::record(VkCommandBuffer cmd, const CullLights& lights, co
   dispatchBarrier(cmd);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.handle());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, listsPipeline_.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, (tilesX_ + block_ - 1) / block_, (tilesY_ + block_ - 1) / block_, slices_);
+  if (mode == CullMode::Clusters)  // blocks of block_ x block_ depth slices
+    vkCmdDispatch(cmd, tilesX_, tilesY_, (slices_ + block_ * block_ - 1) / (block_ * block_));
+  else  // blocks of block_ x block_ tiles
+    vkCmdDispatch(cmd, (tilesX_ + block_ - 1) / block_, (tilesY_ + block_ - 1) / block_, 1);
   mark("lists");
   gpu::recordCopyToHost(cmd, state_, stateReadback_, sizeof(gs::ListState));
   if (ownBarriers)  // the lists, counts and grid are readable by the caller's shading

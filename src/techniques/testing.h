@@ -28,8 +28,9 @@ struct RendererTestingOptions {
   // GPU culling: the entries a list keeps in the fine pass's scratch (lists longer than this are
   // culled twice), so a test can make long lists on a small view; 0 = what the budget allows.
   uint32_t cullScratchEntries = 0;
-  // GPU culling of tiles: the fine pass's block (1: a workgroup a tile, 2: a workgroup culls 2x2
-  // tiles), so a test can hold both to the reference on one device; -1 = the device's pick.
+  // GPU culling: the fine pass's block (1: a workgroup a list, 2: a workgroup culls 2x2 tiles, or
+  // 4 depth slices of a cluster tile), so a test can hold both to the reference on one device;
+  // -1 = the device's pick.
   int32_t cullBlock = -1;
   // The resolve: 1 stores the display image (GPUs' way), 0 writes words and copies them (CPU
   // devices'), so a test can hold the two to the same image on one device; -1 = the device's pick.
