@@ -1,11 +1,11 @@
 #version 460
-// Fine culling: one workgroup per tile (tiled, deferred: 16 px, bounded by the tile's depth and
-// its 2.5D depth mask) or per cluster (clustered: 32 px x exponential depth slice). It tests only
-// its coarse tile's list against the tile's view-space box, and writes its list packed, in one
-// dispatch:
+// Fine culling: lists of tiles (tiled, deferred: 16 px, bounded by the tile's depth and its 2.5D
+// depth mask) or of clusters (clustered: 32 px x exponential depth slice), a workgroup a block of
+// them (kBlock below: one list, or four sharing a coarse tile). It tests only the coarse tile's
+// list against each list's view-space box, and writes its lists packed, in one dispatch:
 //  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
 //     scratch (K a list), and the workgroup counts them all;
-//  2. place: one invocation takes the list's first entry from the frame's counter
+//  2. place: one invocation a list takes its first entry from the frame's counter
 //     (atomicAdd on listState.entries) and reports an overflow (the lists want more entries than
 //     the buffer holds, or the counter wrapped): the list is cut at the buffer's end and lists
 //     past it are empty there (finishFrame grows the buffer and says record again);
