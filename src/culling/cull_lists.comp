@@ -52,8 +52,13 @@ shared uint sFirstEntry[kMaxBlockLists], sRoom[kMaxBlockLists], sWanted[kMaxBloc
 // list's position of this invocation's first passing item, and adds the step's items to sLength.
 uvec4 orderedAppendBlock(uvec4 n) {
   uvec2 total;
-  uvec2 offset = workgroupExclusiveAdd2(uvec2(n.x | (n.y << 16u), n.z | (n.w << 16u)), total);
-  uvec4 slot = uvec4(offset.x & 0xFFFFu, offset.x >> 16u, offset.y & 0xFFFFu, offset.y >> 16u);
+  uvec4 slot;
+  if (kBlockLists == 1u) {  // one list: one scan, as orderedAppend's
+    slot = uvec4(workgroupExclusiveAdd(n.x, total.x), 0u, 0u, 0u);
+  } else {
+    uvec2 offset = workgroupExclusiveAdd2(uvec2(n.x | (n.y << 16u), n.z | (n.w << 16u)), total);
+    slot = uvec4(offset.x & 0xFFFFu, offset.x >> 16u, offset.y & 0xFFFFu, offset.y >> 16u);
+  }
   for (uint q = 0u; q < kMaxBlockLists; ++q)
     if (q < kBlockLists) slot[q] += sLength[q];  // read after that call's barriers, before the one below
   barrier();
