@@ -2,7 +2,7 @@
 # H100, 2026-12-25: fine culling's blocks (73960f6) and the tile loop's probes of
 # bench/h100-2026-12-15o.sh (never ran: every start refused), on main e871cae.
 # One process per case and binary, 1920x1080, courtyard, lights moving, 20 frames:
-#  0. unilight-blockenv (73960f6 with bench/probes/blockenv.patch): on GPUs the fine pass's block
+#  0. unilight-blockenv (ee8c861 with bench/probes/blockenv.patch): on GPUs the fine pass's block
 #     (B: 1 a workgroup a tile, main's GPU pick; 2 a workgroup culls 2x2 tiles, CPU devices' pick),
 #     lights a lane a step (L: UL_SPEC_CULL_LANE_ITEMS, GPUs 1) and workgroup (G: 64; 32 = one
 #     subgroup, no barriers), from the environment; visibility-compute 1M and 100k, beside e871cae
