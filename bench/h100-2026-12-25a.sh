@@ -11,7 +11,8 @@
 #     rowpix, hoist, oldbody, dsq, nobranch; README there), each twice, interleaved; their
 #     deferred images' md5 at 100k; deferred 1M at 68ba23e and 437a953.
 #  2. What the driver compiled for deferred at 68ba23e, main and oldbody (registers, shared memory).
-#  3. Issue 9's "nothing slower": the other techniques and counts, 3b1970a beside main.
+#  3. Issue 9's "nothing slower": the other techniques and counts, 3b1970a beside ee8c861 (blockenv
+#     without its variables).
 # Most wanted first: a short lease keeps what ran. Carry .gl and .devpkg.
 set -u
 . bench/h100-lib.sh  # the loader, render and bench
@@ -60,5 +61,5 @@ done 2>&1 | tee "$OUT/stats.txt"
 for c in "tiled 1000 1.16" "tiled 100000 1.16" "clustered 10000 1.16" "clustered 100000 1.16" \
          "visibility 100000 1.16" "visibility 1000000 1.16" "deferred 100000 1.16" "visibility-compute 1000 1.16" \
          "visibility-compute 10000 1.16" "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" "unified 1000 1.16"; do
-  for b in 3b1970a $M; do render unilight-$b $c; done
+  for b in 3b1970a blockenv; do render unilight-$b $c; done  # blockenv without its variables: ee8c861's GPU path
 done 2>&1 | tee "$OUT/others.txt"
