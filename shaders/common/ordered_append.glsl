@@ -1,6 +1,6 @@
 // Ordered compaction for the culling workgroups. Each step hands every invocation some
 // consecutive items in light-index order across the workgroup (coarse culling: UL_CULL_ITEMS,
-// to keep several loads in flight; fine culling: one — measured faster there); passing items are
+// fine culling: UL_SPEC_CULL_LANE_ITEMS, to keep several loads in flight); passing items are
 // appended in that same order, so every list is sorted and the shading sums run in the
 // brute-force loop's order (same image, deterministic).
 #ifndef UNILIGHT_ORDERED_APPEND_GLSL

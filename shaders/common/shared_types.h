@@ -162,7 +162,7 @@ using uint = uint32_t;
 // met it. On CPU devices the culler compiles the loop over subgroups away and tests several
 // lights a lane per step, so a step costs one iteration for UL_SPEC_CULL_LANE_ITEMS lights.
 #define UL_SPEC_CULL_ONE_SUBGROUP 20 // coarse and fine culling: 1 the workgroup is one subgroup (CPU devices), 0 any
-#define UL_SPEC_CULL_LANE_ITEMS 21  // fine culling: lights each invocation tests per step (CPU devices 8, GPUs 1)
+#define UL_SPEC_CULL_LANE_ITEMS 21  // fine culling: lights each invocation tests per step (CPU devices 8, GPUs 4)
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
 #define UL_SPEC_CULL_BLOCK 22       // fine culling: a workgroup culls n x n tiles, or n x n depth slices of a cluster tile (1 or 2)
 #define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)

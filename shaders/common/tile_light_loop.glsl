@@ -69,12 +69,15 @@ GpuPointLight broadcastListLight(GpuPointLight l, uint j) {
 }
 
 
-// This invocation's pixel of the workgroup's 16x16 tile, laid out so that a subgroup's pixels are
-// a compact block (4x2 for 8 lanes, 8x4 for 32, 8x8 for 64), not a row: the subgroup's point box
-// below is then smaller, and fewer lights reach it. Invocation index bits 0-1, 3 and 5 are x;
-// bits 2, 4, 6 and 7 are y.
+// This invocation's pixel of the workgroup's 16x16 tile. Where subgroups skip lights (CPU
+// devices), laid out so that a subgroup's pixels are a compact block (4x2 for 8 lanes, 8x4 for 32,
+// 8x8 for 64), not a row: the subgroup's point box below is then smaller, and fewer lights reach
+// it (invocation index bits 0-1, 3 and 5 are x; bits 2, 4, 6 and 7 are y). GPUs, which walk every
+// list light, take rows (the layout of the H100 run of 2026-12-25 that lit deferred's 1M lights in
+// 2.91 ms against 3.57; docs/benchmarks.md).
 uvec2 tilePixel() {
   uint i = gl_LocalInvocationIndex;
+  if (kSubgroupSkip == 0u) return gl_WorkGroupID.xy * uint(UL_TILE_SIZE) + uvec2(i & 15u, i >> 4u);
   uint x = (i & 3u) | (((i >> 3u) & 1u) << 2u) | (((i >> 5u) & 1u) << 3u);
   uint y = ((i >> 2u) & 1u) | (((i >> 4u) & 1u) << 1u) | ((i >> 6u) << 2u);
   return gl_WorkGroupID.xy * uint(UL_TILE_SIZE) + uvec2(x, y);
@@ -114,15 +117,18 @@ uint ballotWord(uvec4 ballot, uint w) { return w == 0u ? ballot.x : w == 1u ? ba
 
 void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, SurfaceBrdf surface,
                                 inout vec3 diffuse, inout vec3 specularSum) {
-  PointBox box = subgroupPointBox(covered, P);
+  PointBox box;
+  if (kSubgroupSkip != 0u) box = subgroupPointBox(covered, P);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
     uint k = first + gl_LocalInvocationIndex;
     if (k < count) stageListLight(gl_LocalInvocationIndex, loadLightOfKinds(lightLists[base + k], kListLightKinds));
     barrier();
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (kSubgroupSkip == 0u) {
-      for (uint j = 0u; j < batch; ++j)
-        if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+      // The covered test outside the loop (H100, 2026-12-25: deferred's lighting at 1M lights
+      // 3.57 -> 3.13 ms, with rows of pixels).
+      if (covered)
+        for (uint j = 0u; j < batch; ++j) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
     } else {
       for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
         uint mine = part + gl_SubgroupInvocationID;

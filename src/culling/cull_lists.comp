@@ -26,9 +26,10 @@
 // between its subgroups each, and one subgroup has none to switch to.
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
-// Lights an invocation tests per step, consecutive in the coarse list (at most UL_MAX_CULL_LANE_ITEMS).
-// CPU devices test several: llvmpipe's loop budget (shared_types.h) counts steps, and at one light
-// a lane the 69k steps of a 550k-light coarse list ran past it, leaving the list's tail unwritten.
+// Lights an invocation tests per step, consecutive in the coarse list (at most UL_MAX_CULL_LANE_ITEMS;
+// the culler's pick, culler_internal.h: GPUs 4, for the loads in flight; CPU devices 8, for
+// llvmpipe's loop budget, shared_types.h, which counts steps: at one light a lane the 69k steps of
+// a 550k-light coarse list ran past it, leaving the list's tail unwritten).
 layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
 // A workgroup culls a block of kBlock x kBlock lists, reading each coarse list entry and its
 // sphere once for all of them and writing each list as a workgroup of its own would: tiles, a

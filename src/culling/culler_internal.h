@@ -101,6 +101,11 @@ struct LightCuller::Impl {
   // block_ tiles, or as many depth slices of a cluster tile): kCpuBlock on CPU devices, kGpuBlock on GPUs.
   uint32_t block_ = 1;
   static constexpr uint32_t kCpuBlock = 2, kGpuBlock = 1;
+  // The fine pass's lights a lane per step (UL_SPEC_CULL_LANE_ITEMS). GPUs: 4, whose loads in
+  // flight shortened each workgroup's chain of steps (H100, 2026-12-25, visibility-compute at 1M
+  // courtyard lights: fine pass 3.46 ms at 1, 2.41 at 4, 3.11 at 8; blocks of 2x2 tiles 4.51 at 1,
+  // 3.95 at 4: fewer, longer workgroups). CPU devices: llvmpipe's loop budget (shared_types.h).
+  static constexpr uint32_t kCpuLaneItems = UL_MAX_CULL_LANE_ITEMS, kGpuLaneItems = 4;
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;

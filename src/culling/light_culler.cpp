@@ -115,8 +115,8 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
     const bool single = oneSubgroup && group <= device.subgroupSize();
     coarseSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
     listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
-    listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, UL_MAX_CULL_LANE_ITEMS});
   }
+  listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, device.isCpu() ? kCpuLaneItems : kGpuLaneItems});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
