@@ -73,8 +73,8 @@ GpuPointLight broadcastListLight(GpuPointLight l, uint j) {
 // devices), laid out so that a subgroup's pixels are a compact block (4x2 for 8 lanes, 8x4 for 32,
 // 8x8 for 64), not a row: the subgroup's point box below is then smaller, and fewer lights reach
 // it (invocation index bits 0-1, 3 and 5 are x; bits 2, 4, 6 and 7 are y). GPUs, which walk every
-// list light, take rows (the layout of the H100 run of 2026-12-25 that lit deferred's 1M lights in
-// 2.91 ms against 3.57; docs/benchmarks.md).
+// list light, take rows, the layout their tile loop was measured with on the H100 (2026-12-25,
+// docs/benchmarks.md: rows alone changed nothing, deferred's 1M lights lit in 3.63 ms against 3.57).
 uvec2 tilePixel() {
   uint i = gl_LocalInvocationIndex;
   if (kSubgroupSkip == 0u) return gl_WorkGroupID.xy * uint(UL_TILE_SIZE) + uvec2(i & 15u, i >> 4u);
