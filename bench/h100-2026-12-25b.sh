@@ -4,7 +4,8 @@
 # figures) and e871cae (before this day's changes). One process per case and binary, 1920x1080,
 # courtyard, lights moving, 20 frames (bench/h100-lib.sh's render):
 #  1. visibility-compute and deferred at 100k and 1M, the three binaries interleaved, twice;
-#  2. issue 9's "nothing slower": the other techniques and counts, 3b1970a beside 9d8ce79;
+#  2. issue 9's "nothing slower": the cases where ee8c861 was slower than 3b1970a in the 09:02 run
+#     (and visibility-compute at 1k), 3b1970a beside 9d8ce79;
 #  3. the deferred image at 100k: md5 of 9d8ce79's against e871cae's (the range cut-off moved from
 #     d < range to d^2 < range^2, which can flip a light at the edge of its range).
 # Carry .gl and .devpkg.
@@ -19,10 +20,8 @@ for r in 1 2; do
   done
 done
 } 2>&1 | tee "$OUT/summary.txt"
-for c in "tiled 1000 1.16" "tiled 100000 1.16" "clustered 10000 1.16" "clustered 100000 1.16" \
-         "visibility 100000 1.16" "visibility 1000000 1.16" "visibility-compute 1000 1.16" \
-         "visibility-compute 10000 1.16" "visibility-compute 1000 5.37" "visibility-compute 1000000 0.54" \
-         "deferred 1000000 0.54" "unified 1000 1.16"; do
+for c in "tiled 100000 1.16" "clustered 100000 1.16" "visibility 1000000 1.16" "visibility-compute 1000000 0.54" \
+         "deferred 1000000 0.54" "visibility-compute 1000 1.16"; do
   for b in 3b1970a $N; do render unilight-$b $c; done
 done 2>&1 | tee "$OUT/others.txt"
 for b in e871cae $N; do
