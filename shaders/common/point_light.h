@@ -54,12 +54,6 @@ UL_FN vec3 lightPositionOfKinds(GpuPointLight l, uint kinds) {
 UL_FN float lightRangeOfKinds(GpuPointLight l, uint kinds) {
   return mayBeSpot(kinds, l) ? l.cone.z : l.positionRange.w;
 }
-// The range's cut-off for a point at squared distance dd from the light: inside the range, and not
-// at the light itself. Tested on the square, so that a list light out of range (most of a culled
-// list at a given pixel) costs no square root: on the H100 that lit deferred's 1M courtyard lights
-// in 2.91 ms against 3.13 (2026-12-25, docs/benchmarks.md). A NaN distance or range is outside.
-UL_FN bool withinRange(float dd, float range) { return range > 0.0f && dd > 0.0f && dd < range * range; }
-
 UL_FN vec3 lightPosition(GpuPointLight l) { return lightPositionOfKinds(l, UL_LIGHT_KINDS); }
 UL_FN float lightRange(GpuPointLight l) { return lightRangeOfKinds(l, UL_LIGHT_KINDS); }
 
@@ -76,10 +70,9 @@ UL_FN LightSample sampleLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint 
     return s;
   }
   if ((kinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) == 0u) return s;  // directional only
-  float dd = dot(toP, toP);
+  float d = length(toP);
   float range = lightRangeOfKinds(l, kinds);
-  if (!withinRange(dd, range)) return s;
-  float d = sqrt(dd);
+  if (!(d < range) || d <= 0.0f) return s;
   s.toLight = -toP / d;
   float att;
   bool window = (kinds & UL_LIGHT_KINDS_WINDOW) != 0u &&
@@ -116,7 +109,10 @@ UL_FN void accumulateLightSample(LightSample s, SurfaceBrdf surface, UL_INOUT(ve
 UL_FN void accumulateLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint kinds, SurfaceBrdf surface,
                                   UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
   bool directional = (kinds & UL_LIGHT_KINDS_DIRECTIONAL) != 0u && l.kind.x == UL_LIGHT_DIRECTIONAL;
-  if (!directional && !withinRange(dot(toP, toP), lightRangeOfKinds(l, kinds))) return;
+  if (!directional) {
+    float d = length(toP);
+    if (!(d < lightRangeOfKinds(l, kinds)) || d <= 0.0f) return;
+  }
   accumulateLightSample(sampleLightOfKinds(l, toP, axis, kinds), surface, diffuse, specularSum);
 }
 UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,

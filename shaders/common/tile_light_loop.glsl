@@ -111,6 +111,15 @@ bool sphereReachesPointBox(vec4 sphere, PointBox b) {
   return !(length(d) > sphere.w * 1.0001 + b.slack + 1.0e-5 * c);
 }
 
+// Whether a light whose culling sphere is `sphere` may add at P: false only where P lies beyond
+// the sphere by more than float rounding (the squared distance against the squared radius, 1e-4
+// wide), so the light's own range test (point_light.h) would reject it too and the sum is the
+// same. NaN parts count as reaching (the light's own test decides).
+bool mayReach(vec4 sphere, vec3 P) {
+  vec3 d = P - sphere.xyz;
+  return !(dot(d, d) > sphere.w * sphere.w * 1.0001);
+}
+
 // Word w of a ballot (a component picked by a constant, not a dynamic index: llvmpipe spills a
 // dynamically indexed vector to memory).
 uint ballotWord(uvec4 ballot, uint w) { return w == 0u ? ballot.x : w == 1u ? ballot.y : w == 2u ? ballot.z : ballot.w; }
@@ -126,9 +135,12 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (kSubgroupSkip == 0u) {
       // The covered test outside the loop (H100, 2026-12-25: deferred's lighting at 1M lights
-      // 3.57 -> 3.13 ms, with rows of pixels).
+      // 3.57 -> 3.13 ms, with rows of pixels), and each light's staged sphere tested first, on
+      // the squared distance: most of a list lies beyond the range at a given pixel, and those
+      // lights then cost no square root and no read of their other parts.
       if (covered)
-        for (uint j = 0u; j < batch; ++j) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+        for (uint j = 0u; j < batch; ++j)
+          if (mayReach(sLightSphere[j], P)) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
     } else {
       for (uint part = 0u; part < batch; part += gl_SubgroupSize) {
         uint mine = part + gl_SubgroupInvocationID;
