@@ -52,6 +52,7 @@ uint orderedAppend(uint n) {
   offset += sListLength;  // read after that call's barriers, before the one below
   barrier();
   if (gl_LocalInvocationIndex == 0u) sListLength += total;
+  if (kOneSubgroup) barrier();  // else the next step's scan has barriers before its read
   return offset;
 }
 #endif

@@ -138,7 +138,7 @@ using uint = uint32_t;
 #define UL_CLUSTER_TILE_SIZE 32     // pixels per cluster side: clustered
 #define UL_COARSE_TILE_SIZE 128     // pixels per coarse tile side
 #define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
-#define UL_CULL_WORKGROUP 64        // lights tested per step by a fine (tile/cluster) culling workgroup
+#define UL_CULL_WORKGROUP 64        // invocations of a fine (tile/cluster) culling workgroup (a step tests this x UL_SPEC_CULL_LANE_ITEMS lights)
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile

@@ -112,12 +112,19 @@ bool sphereReachesPointBox(vec4 sphere, PointBox b) {
 }
 
 // Whether a light whose culling sphere is `sphere` may add at P: false only where P lies beyond
-// the sphere by more than float rounding (the squared distance against the squared radius, 1e-4
-// wide), so the light's own range test (point_light.h) would reject it too and the sum is the
-// same. NaN parts count as reaching (the light's own test decides).
+// the sphere by more than float rounding, so the sum is the same without the light. A point
+// light's sphere is its range: the squared distance against the squared radius, 1e-4 wide, is
+// well within the rounding of its own test (point_light.h). A spot's sphere bounds its cone, whose
+// apex may lie on the sphere: where the pipeline has spots, the radius also gets the slack of the
+// coordinates' size (as sphereReachesPointBox's). NaN parts count as reaching.
 bool mayReach(vec4 sphere, vec3 P) {
   vec3 d = P - sphere.xyz;
-  return !(dot(d, d) > sphere.w * sphere.w * 1.0001);
+  float r = sphere.w * 1.0001;
+  if (kindsNeedCone(kListLightKinds)) {
+    vec3 m = max(abs(sphere.xyz), abs(P));
+    r += 1.0e-5 * max(m.x, max(m.y, m.z));
+  }
+  return !(dot(d, d) > r * r);
 }
 
 // Word w of a ballot (a component picked by a constant, not a dynamic index: llvmpipe spills a

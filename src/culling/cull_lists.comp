@@ -71,6 +71,7 @@ uvec4 orderedAppendBlock(uvec4 n) {
       sLength[3] += total.y >> 16u;
     }
   }
+  if (kOneSubgroup) barrier();  // else the next step's scan has barriers before its read
   return slot;
 }
 

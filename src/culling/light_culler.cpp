@@ -1,8 +1,9 @@
 // GPU light culling: view-space spheres once per light, tile depth bounds (when a depth source
 // exists), coarse 128 px tiles culled against every light (one workgroup per coarse tile and
 // segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in one
-// dispatch that also packs them: each workgroup culls its list into a scratch, takes its place
-// with an atomic on a frame counter and copies it there (cull_lists.comp). The fine lists are
+// dispatch that also packs them: each workgroup culls its block of lists (one list on GPUs; four
+// sharing a coarse tile on CPU devices) into a scratch, takes each list's place with an atomic on
+// a frame counter and copies it there (cull_lists.comp). The fine lists are
 // packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
 // lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index.
 // More entries than a buffer holds is reported, the buffer grows to fit, and the frame runs
@@ -31,6 +32,8 @@ constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 static_assert(UL_COARSE_TILE_SIZE % (UL_TILE_SIZE * UL_MAX_CULL_BLOCK) == 0);
 static_assert(UL_CLUSTER_SLICES % (UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK) == 0);
 static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 32);
+// ... and a step's count for one list fits its 16-bit field of the packed sums.
+static_assert(UL_CULL_WORKGROUP * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF);
 
 void dispatchBarrier(VkCommandBuffer cmd) {
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -91,7 +94,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   std::vector<gpu::SpecializationValue> spec = {{UL_SPEC_CULL_MODE, uint32_t(mode)}};
   preparePipeline_ = gpu::Pipeline(device, shaders::cull_prepare_comp, sets, sizeof(gs::LightAnimationConstants));
   // Workgroups of one subgroup on CPU devices: lavapipe runs a workgroup's subgroups as coroutines
-  // and every barrier switches between them (a fine-culling barrier per 64 lights, three per tile
+  // and every barrier switches between them (fine culling's barriers every step, three per tile
   // of tile depth); with one subgroup there is nothing to switch to. GPUs keep the wide groups
   // (UL_*_WORKGROUP). The lists are the same either way: both passes append in light order.
   if (workgroupSize > 0 && !std::has_single_bit(uint32_t(workgroupSize)))
@@ -110,7 +113,7 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   }
   // llvmpipe's loop budget (shared_types.h, UL_SPEC_CULL_ONE_SUBGROUP): on CPU devices, whose
   // subgroup size is fixed, a one-subgroup workgroup's sums compile without the loop over
-  // subgroups, and the fine pass tests UL_MAX_CULL_LANE_ITEMS lights a lane per step.
+  // subgroups. The fine pass's lights a lane per step: culler_internal.h (kCpuLaneItems, kGpuLaneItems).
   if (device.isCpu()) {
     const bool single = oneSubgroup && group <= device.subgroupSize();
     coarseSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});

@@ -261,6 +261,7 @@ class Viewer {
   std::vector<Capture> captures_;
   std::string status_;  // the last error or notice, shown in the UI
   std::string firstRefusal_;  // the first frame the renderer refused: a scripted run ends with exit 2
+  std::string lastRefusal_;   // the refusal last printed (printed again only when it changes)
   std::string lightError_;
   char openPath_[1024] = {};
   ImVec2 panelPlacedFor_{0, 0};  // the window size the panel was last placed for
@@ -647,17 +648,20 @@ bool Viewer::drawFrame() {
   return true;
 }
 
-// The renderer's frame; a frame it refuses (InvalidArgument: more lights than this device shades
-// in one loop, say) shows no scene and says why in the UI, and the viewer goes on, so the user can
+// The renderer's frame; a frame it refuses (an Error other than a Vulkan failure: InvalidArgument
+// for more lights than this device shades in one loop, OutOfMemory for light lists past the
+// device's memory) shows no scene and says why in the UI, and the viewer goes on, so the user can
 // change what was refused. A scripted run goes on too, and ends with exit 2 (run()).
 bool Viewer::renderScene() {
   try {
     stats_ = renderer_->renderFrame(camera_.camera(), lights_, animationSeconds_);
+    lastRefusal_.clear();
     return true;
   } catch (const Error& e) {
     if (e.kind() == ErrorKind::Vulkan) throw;
     const std::string message = fmt::format("frame refused: {}", e.what());
-    if (message != status_) std::cerr << "unilight view: " << message << "\n";  // once, not every frame
+    if (message != lastRefusal_) std::cerr << "unilight view: " << message << "\n";  // once, not every frame
+    lastRefusal_ = message;
     status_ = message;
     if (firstRefusal_.empty()) firstRefusal_ = message;
     return false;
@@ -795,6 +799,11 @@ int Viewer::run() {
   }
   vkCheck(vkDeviceWaitIdle(context_.device()), "vkDeviceWaitIdle");
 
+  for (const Capture& c : captures_)  // asked for, but no frame showed the scene after
+    std::cerr << fmt::format("unilight view: {} not written: no frame after it was asked for showed the scene\n",
+                             c.path);
+  if (scripted_ && !firstRefusal_.empty() && !config_.screenshot.empty() && !haveFinalCapture_)
+    throw Error(ErrorKind::InvalidArgument, fmt::format("{} (the script ran on to its end)", firstRefusal_));
   if (!config_.screenshot.empty()) {
     if (!haveFinalCapture_)
       throw Error(ErrorKind::InvalidArgument,
