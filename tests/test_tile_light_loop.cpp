@@ -50,23 +50,37 @@ TEST_F(TileLightLoopTest, SharedMemoryAndSubgroupLanesGiveTheSameImage) {
   }
 }
 
-// The subgroup skip (CPU devices' pick; GPUs walk every list light) leaves out only lights that
-// no pixel of the subgroup is in range of: the same sums in the same order, so the same pixels, on
-// both ways of handing out the lights. Lights of 2.5 m: most of a list misses most subgroups.
+// The subgroup skip (CPU devices' pick; GPUs walk every list light, testing each staged sphere
+// first: mayReach) leaves out only lights that no pixel of the subgroup is in range of: the same
+// sums in the same order, so the same pixels, on both ways of handing out the lights. Lights of
+// 2.5 m: most of a list misses most subgroups. Point lights, then spots too, whose culling
+// sphere bounds the cone (the apex on the sphere for the widest cones).
 TEST_F(TileLightLoopTest, TheSubgroupSkipLeavesTheImageUnchanged) {
   const Scene scene = makeCourtyardScene({.textureSize = 64});
-  const LightSet lights =
+  const LightSet points =
       LightSet::procedural({.count = 300, .seed = 7, .radius = 2.5f}, scene.bounds.min, scene.bounds.max);
+  std::vector<PointLight> mixed(points.lights().begin(), points.lights().end());
+  for (size_t i = 0; i < mixed.size(); i += 2) {  // every other light a spot, pointing down and around
+    mixed[i].type = LightType::Spot;
+    const float a = float(i) * 0.37f;
+    mixed[i].direction = glm::normalize(glm::vec3(std::cos(a), -1.5f, std::sin(a)));
+    mixed[i].innerConeAngle = 0.1f + 0.001f * float(i % 300);
+    mixed[i].outerConeAngle = 0.45f + 0.002f * float(i % 300);
+  }
+  const LightSet spots{std::move(mixed)};
   RendererOptions o{.width = kW, .height = kH, .specular = true};
-  for (const char* t : {"deferred", "visibility-compute"}) {
-    if (engine().unsupportedReason(tech(t))) continue;
-    o.technique = tech(t);
-    for (int32_t lanes : {0, 8}) {
-      SCOPED_TRACE(::testing::Message() << t << ", " << lanes << " lanes");
-      const Image walked = renderWith(scene, o, lights, lanes, 0);
-      EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, walked, 10), size_t(kW) * kH / 8)
-          << "the lights must light a part of the view (else the test shows nothing)";
-      EXPECT_EQ(pixelsOver(walked, renderWith(scene, o, lights, lanes, 1), 0), 0u) << "the skip changed pixels";
+  for (const LightSet* lights : {&points, &spots}) {
+    for (const char* t : {"deferred", "visibility-compute"}) {
+      if (engine().unsupportedReason(tech(t))) continue;
+      o.technique = tech(t);
+      for (int32_t lanes : {0, 8}) {
+        SCOPED_TRACE(::testing::Message() << t << ", " << lanes << " lanes" << (lights == &spots ? ", spots" : ""));
+        const Image walked = renderWith(scene, o, *lights, lanes, 0);
+        EXPECT_GT(pixelsOver(Image{kW, kH, std::vector<uint8_t>(size_t(kW) * kH * 4, 0)}, walked, 10),
+                  size_t(kW) * kH / 8)
+            << "the lights must light a part of the view (else the test shows nothing)";
+        EXPECT_EQ(pixelsOver(walked, renderWith(scene, o, *lights, lanes, 1), 0), 0u) << "the skip changed pixels";
+      }
     }
   }
 }
