@@ -802,8 +802,12 @@ int Viewer::run() {
   for (const Capture& c : captures_)  // asked for, but no frame showed the scene after
     std::cerr << fmt::format("unilight view: {} not written: no frame after it was asked for showed the scene\n",
                              c.path);
-  if (scripted_ && !firstRefusal_.empty() && !config_.screenshot.empty() && !haveFinalCapture_)
+  // A scripted run with a refused frame ends with exit 2 naming it (before a missing screenshot's error).
+  const bool endRefused = scripted_ && !firstRefusal_.empty();
+  const auto throwRefusal = [&] {
     throw Error(ErrorKind::InvalidArgument, fmt::format("{} (the script ran on to its end)", firstRefusal_));
+  };
+  if (endRefused && !config_.screenshot.empty() && !haveFinalCapture_) throwRefusal();
   if (!config_.screenshot.empty()) {
     if (!haveFinalCapture_)
       throw Error(ErrorKind::InvalidArgument,
@@ -824,8 +828,7 @@ int Viewer::run() {
     std::cerr << "unilight view: " << messages.size() << " validation message(s), printed above\n";
     return cli::kExitValidation;
   }
-  if (scripted_ && !firstRefusal_.empty())
-    throw Error(ErrorKind::InvalidArgument, fmt::format("{} (the script ran on to its end)", firstRefusal_));
+  if (endRefused) throwRefusal();
   return cli::kExitOk;
 }
 
