@@ -87,12 +87,15 @@ FrustumPlanes frustumPlanes(vec2 p0, vec2 p1) {
   }
   return f;
 }
-bool sphereTouchesFrustum(vec4 s, FrustumPlanes f, float z0, float z1) {
-  float z = -s.z;
-  if (z + s.w < z0 || z - s.w > z1) return false;
+bool sphereTouchesSidePlanes(vec4 s, FrustumPlanes f) {
   for (int i = 0; i < 4; ++i)
     if (dot(f.n[i], s.xyz) < -s.w) return false;
   return true;
+}
+bool sphereTouchesFrustum(vec4 s, FrustumPlanes f, float z0, float z1) {
+  float z = -s.z;
+  if (z + s.w < z0 || z - s.w > z1) return false;
+  return sphereTouchesSidePlanes(s, f);
 }
 
 // Depth slice bounds of clustered shading: exponential between near and far.

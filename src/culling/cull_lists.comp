@@ -2,7 +2,9 @@
 // Fine culling: lists of tiles (tiled, deferred: 16 px, bounded by the tile's depth and its 2.5D
 // depth mask) or of clusters (clustered: 32 px x exponential depth slice), a workgroup a block of
 // them (kBlock below: one list, or four sharing a coarse tile). It tests only the coarse tile's
-// list against each list's view-space box, and writes its lists packed, in one dispatch:
+// list against each list's view-space box, depth mask (tiles) and frustum side planes (the box of
+// a sub-frustum over a deep depth range is much wider than the frustum: the planes took a quarter
+// off the courtyard's tile lists, 2026-12-25), and writes its lists packed, in one dispatch:
 //  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
 //     scratch (K a list), and the workgroup counts them all;
 //  2. place: one invocation a list takes its first entry from the frame's counter
@@ -78,6 +80,7 @@ uvec4 orderedAppendBlock(uvec4 n) {
 // A list's region: its screen rectangle and depth range, as the culling test reads them.
 struct ListRegion {
   TileBox box;
+  FrustumPlanes planes;  // the rectangle's side planes: the box of a tile deep in view is much wider than its frustum
   float z0, z1;
   uint tileMask;
   bool exists;  // a block's tile past the grid's edge has no list
@@ -89,7 +92,7 @@ bool sphereTouchesRegion(vec4 s, ListRegion region) {
   bool passes = sphereTouchesBox(s, region.box);
   if (passes && kCullMode == 0u)
     passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
-  return passes;
+  return passes && sphereTouchesSidePlanes(s, region.planes);
 }
 
 // Steps 1 and 4: the coarse tile's segments in order, so each list stays sorted by light index.
@@ -99,8 +102,10 @@ bool sphereTouchesRegion(vec4 s, ListRegion region) {
 // The lights that pass list q get its slots 0, 1, ... in light order; toScratch: slots below `kept`
 // go to the scratch at scratchBase[q]; else slots from `kept` up to room[q] go to lightLists at
 // firstEntry[q].
-void cullBlock(ListRegion regions[kMaxBlockLists], uint coarse, bool anyRegion, bool toScratch, uint kept,
-               uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
+// blockBox: a box that holds every region's box (the block's rectangle over its depth range), so
+// that a light missing it misses them all and is tested once, not once a list.
+void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uint coarse, bool anyRegion, bool toScratch,
+               uint kept, uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   for (uint segment = 0u; segment < segments && anyRegion; ++segment) {
@@ -117,6 +122,9 @@ void cullBlock(ListRegion regions[kMaxBlockLists], uint coarse, bool anyRegion, 
         if (j >= kLaneItems || k0 + j >= coarseCount) continue;
         lights[j] = coarseData[coarseBase + k0 + j];
         vec4 s = viewSpheres[lights[j]];
+        // The sphere a little larger (by far more than the rounding of the two boxes' corners):
+        // this test only saves work; the regions' own tests decide the lists.
+        if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) continue;
         for (uint q = 0u; q < kMaxBlockLists; ++q)
           if (q < kBlockLists && sphereTouchesRegion(s, regions[q])) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
       }
@@ -161,6 +169,8 @@ void main() {
   ListRegion regions[kMaxBlockLists];
   uvec4 scratchBase = uvec4(0u);
   bool anyRegion = false;
+  vec2 blockP0 = vec2(3.0e38), blockP1 = vec2(0.0);
+  float blockZ0 = 3.0e38, blockZ1 = 0.0;
   for (uint q = 0u; q < kMaxBlockLists; ++q) {
     uvec3 cell = blockCell(q);
     uvec2 t = cell.xy;
@@ -185,16 +195,28 @@ void main() {
       vec2 p0 = vec2(t * tileSize);
       vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
       region.box = tileBox(p0, p1, region.z0, region.z1);
-      anyRegion = anyRegion || region.z0 <= region.z1;
+      region.planes = frustumPlanes(p0, p1);
+      if (region.z0 <= region.z1) {
+        anyRegion = true;
+        blockP0 = min(blockP0, p0);
+        blockP1 = max(blockP1, p1);
+        blockZ0 = min(blockZ0, region.z0);
+        blockZ1 = max(blockZ1, region.z1);
+      }
     }
     regions[q] = region;
   }
+
+  // The block's box (one list: unused). tileBox is monotonic in the rectangle and the depth
+  // range, so it holds each region's box.
+  TileBox blockBox = regions[0].box;
+  if (kBlockLists > 1u && anyRegion) blockBox = tileBox(blockP0, blockP1, blockZ0, blockZ1);
 
   // 1. Cull into the scratch, counting the lists.
   uint group = gl_NumSubgroups * gl_SubgroupSize;
   for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) sLength[b] = 0u;
   barrier();
-  cullBlock(regions, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
+  cullBlock(regions, blockBox, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
   barrier();
 
   // 2. Each list's place, by one invocation. An empty list takes no entries (and no atomic): entry 0, length 0.
@@ -244,5 +266,5 @@ void main() {
 
   // 4. A list longer than the scratch: culled again, its lights from slot K on written in place
   // (the block's other lists write nothing there: their room is at most K).
-  if (anyLong) cullBlock(regions, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
+  if (anyLong) cullBlock(regions, blockBox, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
 }
