@@ -535,6 +535,31 @@ TEST_P(CullingListsTest, BlocksOfTilesAtTheGridsEdgeAndPastTheScratch) {
     }
 }
 
+// The coarse entries' rectangles of cells (GPUs test them before reading a sphere; CPU devices
+// read every sphere), both on this device, with one list and with blocks: lights all over the view,
+// and lights whose sphere holds the eye or reaches behind it (every cell), at the 2x2 corner
+// lights of a tile and at the grid's edges. A rectangle one cell short fails here.
+TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const Camera cam = *scene.camera;
+  const LightSet procedural =
+      LightSet::procedural({.count = 3000, .seed = 21, .radius = 1.2f}, scene.bounds.min, scene.bounds.max);
+  std::vector<PointLight> lights(procedural.lights().begin(), procedural.lights().end());
+  const glm::vec3 forward = glm::normalize(cam.target - cam.position);
+  for (int i = 0; i < 40; ++i) {  // near the eye: spheres that hold it, or reach behind it
+    const float a = float(i) * 0.7f, d = 0.2f + 0.15f * float(i % 8);
+    glm::vec3 p = cam.position + forward * (float(i % 5) - 1.5f) + glm::vec3(std::cos(a), 0.3f * std::sin(a), std::sin(a)) * d;
+    lights.push_back(staticLight(p, 0.5f + 0.1f * float(i % 6)));
+  }
+  const LightSet set(std::move(lights));
+  for (int32_t cells : {0, 1})
+    for (int32_t block : {1, 2}) {
+      SCOPED_TRACE(::testing::Message() << "cell test " << cells << ", block " << block);
+      const Capture c = renderAndCapture(scene, cam, set, {.cullBlock = block, .cullCellTest = cells}, 168, 104);
+      expectListsMatchReference(c);
+    }
+}
+
 // More coarse segments than a one-subgroup workgroup has lanes, many of them empty in a tile:
 // lists hold lights from segments past the first subgroup's worth, in order.
 TEST_P(CullingListsTest, MoreSegmentsThanAWorkgroupHasLanes) {

@@ -98,6 +98,53 @@ bool sphereTouchesFrustum(vec4 s, FrustumPlanes f, float z0, float z1) {
   return sphereTouchesSidePlanes(s, f);
 }
 
+// Coarse list entries (shared_types.h): a light index and the rectangle of its coarse tile's
+// cells (cell: cullGrid.w pixels, a fine tile or a cluster tile) that its sphere may reach, found
+// from the sphere's tangents through the eye, so that the fine pass reads the sphere only of
+// lights that may reach its tile. The columns a sphere reaches are those whose side planes it
+// touches (planes through the eye and a vertical screen line: the test in the xz plane is exact),
+// so the rectangle, widened by far more than float rounding, holds every cell whose side-plane
+// test (sphereTouchesSidePlanes) passes.
+const uint kCoarseIndexMask = (1u << UL_COARSE_ENTRY_INDEX_BITS) - 1u;
+const uint kCellMask = (1u << UL_COARSE_ENTRY_CELL_BITS) - 1u;
+// The cells [first, last] (as reals) the sphere's tangent slopes (x or y per unit depth) span, for
+// the coordinate (x or y) c of a centre at depth d; s0: the slope at the coarse tile's first
+// edge, perCell: the slope's change per cell.
+vec2 tangentCells(float c, float d, float r, float s0, float perCell, float cells) {
+  if (!(d > r * 1.001 + 1.0e-6)) return vec2(-1.0, cells);  // the eye within reach in this plane: every cell
+  float den = d * d - r * r;
+  float root = r * sqrt(c * c + den);
+  float t0 = (c * d - root) / den, t1 = (c * d + root) / den;
+  float margin = 1.0e-4 * (abs(t0) + abs(t1)) + 1.0e-6;
+  float u0 = (t0 - margin - s0) / perCell, u1 = (t1 + margin - s0) / perCell;
+  vec2 u = vec2(min(u0, u1), max(u0, u1));
+  if (!(u.x <= u.y)) return vec2(-1.0, cells);  // NaN
+  return u;
+}
+// A coarse tile's cell slopes (computed once a workgroup): x, y at its first pixel edge, z, w
+// their change per cell.
+vec4 coarseCellSlopes(vec2 tileP0) {
+  float cellPx = float(frame.cullGrid.w);
+  vec3 r0 = viewRayAt(tileP0), rx = viewRayAt(tileP0 + vec2(cellPx, 0.0)), ry = viewRayAt(tileP0 + vec2(0.0, cellPx));
+  return vec4(r0.x, r0.y, rx.x - r0.x, ry.y - r0.y);
+}
+uint packCoarseEntry(uint light, vec4 s, vec4 slopes) {
+  float cells = float(UL_COARSE_TILE_SIZE / frame.cullGrid.w);
+  float d = -s.z;
+  vec2 ux = tangentCells(s.x, d, s.w, slopes.x, slopes.z, cells);
+  vec2 uy = tangentCells(s.y, d, s.w, slopes.y, slopes.w, cells);
+  uvec4 cell = uvec4(clamp(floor(vec4(ux.x, ux.y, uy.x, uy.y) + vec4(-0.01, 0.01, -0.01, 0.01)), 0.0, cells - 1.0));
+  const uint b = UL_COARSE_ENTRY_INDEX_BITS, w = UL_COARSE_ENTRY_CELL_BITS;
+  return light | (cell.x << b) | (cell.y << (b + w)) | (cell.z << (b + 2u * w)) | (cell.w << (b + 3u * w));
+}
+uint coarseEntryLight(uint entry) { return entry & kCoarseIndexMask; }
+// Whether the entry's rectangle meets the cells [lo, hi] (inclusive) of its coarse tile.
+bool coarseEntryMeetsCells(uint entry, uvec2 lo, uvec2 hi) {
+  const uint b = UL_COARSE_ENTRY_INDEX_BITS, w = UL_COARSE_ENTRY_CELL_BITS;
+  uvec4 r = uvec4(entry >> b, entry >> (b + w), entry >> (b + 2u * w), entry >> (b + 3u * w)) & kCellMask;
+  return r.x <= hi.x && r.y >= lo.x && r.z <= hi.y && r.w >= lo.y;
+}
+
 // Depth slice bounds of clustered shading: exponential between near and far.
 float sliceNear(uint slice) { return frame.clusterDepth.y * exp(float(slice) * frame.clusterDepth.x); }
 uint sliceOfDepth(float z) {

@@ -142,6 +142,11 @@ using uint = uint32_t;
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
+// A coarse list entry: the light's index in bits 0-19 (kMaxLights is 2^20), then the rectangle of
+// the coarse tile's cells (fine tiles, or cluster tiles) its sphere's side planes reach, 3 bits each:
+// first column, last column, first row, last row (culling.glsl's packCoarseEntry).
+#define UL_COARSE_ENTRY_INDEX_BITS 20
+#define UL_COARSE_ENTRY_CELL_BITS 3
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each
 #define UL_SHADE_BATCH 256          // deferred: lights staged in shared memory per step
 #define UL_ANIMATE_WORKGROUP 64     // lights per workgroup of GpuLights' animation pass (src/lights/animate_lights.comp)
@@ -166,6 +171,7 @@ using uint = uint32_t;
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
 #define UL_SPEC_CULL_BLOCK 22       // fine culling: a workgroup culls n x n tiles, or n x n depth slices of a cluster tile (1 or 2)
 #define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)
+#define UL_SPEC_CULL_CELL_TEST 23   // fine culling: 1 a coarse entry's rectangle of cells is tested before its sphere is read (GPUs), 0 not (CPU devices, where the test cost more than the reads it saved)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*

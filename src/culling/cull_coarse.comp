@@ -1,7 +1,8 @@
 #version 460
 // Coarse culling: workgroups of (128x128 coarse tile, segment of UL_COARSE_SEGMENT lights) test
 // their lights against the coarse tile's frustum (side planes and depth range) and write the
-// passing lights, in order, to the (tile, segment) list. Many workgroups per coarse tile keep
+// passing lights, in order, to the (tile, segment) list, each with the rectangle of the coarse
+// tile's cells its sphere may reach (culling.glsl's packCoarseEntry). Many workgroups per coarse tile keep
 // the whole chip busy at a million lights; the fine pass reads the segments in order.
 #include "lighting.glsl"
 #include "culling.glsl"
@@ -24,6 +25,7 @@ void main() {
     z1 = uintBitsToFloat(tileDepthData[base + coarseTiles + coarse]);
   }
   FrustumPlanes planes = frustumPlanes(p0, p1);
+  vec4 cellSlopes = coarseCellSlopes(p0);
   if (gl_LocalInvocationIndex == 0u) sListLength = 0u;
   barrier();
   uint capacity = frame.cullCapacity.x;
@@ -41,7 +43,7 @@ void main() {
     uint slot = orderedAppend(bitCount(passMask));
     for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
       if ((passMask & (1u << j)) != 0u) {
-        if (slot < capacity) coarseData[listBase + slot] = i0 + j;
+        if (slot < capacity) coarseData[listBase + slot] = packCoarseEntry(i0 + j, viewSpheres[i0 + j], cellSlopes);
         ++slot;
       }
   }

@@ -40,6 +40,9 @@ layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
 // multiple of 4).
 layout(constant_id = UL_SPEC_CULL_BLOCK) const uint kBlock = 1u;
 const uint kBlockLists = kBlock * kBlock;
+// 1: a coarse entry's rectangle of cells (culling.glsl's packCoarseEntry) is tested before its
+// sphere is read, and against each list's cell; 0: every sphere is read (the lists are the same).
+layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 1u;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
@@ -83,6 +86,7 @@ struct ListRegion {
   FrustumPlanes planes;  // the rectangle's side planes: the box of a tile deep in view is much wider than its frustum
   float z0, z1;
   uint tileMask;
+  uvec2 cell;   // its cell of the coarse tile (coarse entries' rectangles)
   bool exists;  // a block's tile past the grid's edge has no list
 };
 
@@ -104,8 +108,9 @@ bool sphereTouchesRegion(vec4 s, ListRegion region) {
 // firstEntry[q].
 // blockBox: a box that holds every region's box (the block's rectangle over its depth range), so
 // that a light missing it misses them all and is tested once, not once a list.
-void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uint coarse, bool anyRegion, bool toScratch,
-               uint kept, uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
+// blockCells: the cells of the coarse tile the block's lists cover (the entries' rectangles).
+void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 blockCells, uint coarse, bool anyRegion,
+               bool toScratch, uint kept, uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   for (uint segment = 0u; segment < segments && anyRegion; ++segment) {
@@ -120,13 +125,17 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uint coarse
       uint passMask = 0u;
       for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
         if (j >= kLaneItems || k0 + j >= coarseCount) continue;
-        lights[j] = coarseData[coarseBase + k0 + j];
+        uint entry = coarseData[coarseBase + k0 + j];
+        // Most of a coarse tile's lights reach none of the block's cells: no sphere to read.
+        if (kCellTest != 0u && !coarseEntryMeetsCells(entry, blockCells.xy, blockCells.zw)) continue;
+        lights[j] = coarseEntryLight(entry);
         vec4 s = viewSpheres[lights[j]];
         // The sphere a little larger (by far more than the rounding of the two boxes' corners):
         // this test only saves work; the regions' own tests decide the lists.
         if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) continue;
         for (uint q = 0u; q < kMaxBlockLists; ++q)
-          if (q < kBlockLists && sphereTouchesRegion(s, regions[q])) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
+          if (q < kBlockLists && (kCellTest == 0u || coarseEntryMeetsCells(entry, regions[q].cell, regions[q].cell)) &&
+              sphereTouchesRegion(s, regions[q])) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
       }
       uvec4 n = uvec4(0u);
       for (uint q = 0u; q < kMaxBlockLists; ++q)
@@ -170,6 +179,8 @@ void main() {
   uvec4 scratchBase = uvec4(0u);
   bool anyRegion = false;
   vec2 blockP0 = vec2(3.0e38), blockP1 = vec2(0.0);
+  uvec4 blockCells = uvec4(0xFFFFFFFFu, 0xFFFFFFFFu, 0u, 0u);  // first x, y; last x, y
+  uint cellsPerCoarse = uint(UL_COARSE_TILE_SIZE) / tileSize;
   float blockZ0 = 3.0e38, blockZ1 = 0.0;
   for (uint q = 0u; q < kMaxBlockLists; ++q) {
     uvec3 cell = blockCell(q);
@@ -178,6 +189,7 @@ void main() {
     ListRegion region;
     region.exists = cellExists(q, cell);
     region.tileMask = 0xFFFFFFFFu;
+    region.cell = t % cellsPerCoarse;
     region.z0 = 1.0;
     region.z1 = 0.0;
     if (region.exists) {
@@ -198,6 +210,8 @@ void main() {
       region.planes = frustumPlanes(p0, p1);
       if (region.z0 <= region.z1) {
         anyRegion = true;
+        blockCells.xy = min(blockCells.xy, region.cell);
+        blockCells.zw = max(blockCells.zw, region.cell);
         blockP0 = min(blockP0, p0);
         blockP1 = max(blockP1, p1);
         blockZ0 = min(blockZ0, region.z0);
@@ -216,7 +230,7 @@ void main() {
   uint group = gl_NumSubgroups * gl_SubgroupSize;
   for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) sLength[b] = 0u;
   barrier();
-  cullBlock(regions, blockBox, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
+  cullBlock(regions, blockBox, blockCells, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
   barrier();
 
   // 2. Each list's place, by one invocation. An empty list takes no entries (and no atomic): entry 0, length 0.
@@ -266,5 +280,5 @@ void main() {
 
   // 4. A list longer than the scratch: culled again, its lights from slot K on written in place
   // (the block's other lists write nothing there: their room is at most K).
-  if (anyLong) cullBlock(regions, blockBox, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
+  if (anyLong) cullBlock(regions, blockBox, blockCells, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
 }

@@ -46,9 +46,10 @@ struct LightCuller::Impl {
   // initialListCapacity, workgroupSize, scratchEntriesPerList, block: tests (techniques/testing.h);
   // 0, -1, 0 and -1 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
   // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows;
-  // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices).
+  // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices; cellTest 0
+  // or 1: the fine pass tests coarse entries' rectangles of cells, -1 the device's pick).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
-       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1);
+       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1, int32_t cellTest = -1);
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);

@@ -30,6 +30,11 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
 constexpr VkDescriptorType kBuf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 // cull_lists.comp's blocks: a block's tiles share a coarse tile, and its lists' pass bits fill one uint.
 static_assert(UL_COARSE_TILE_SIZE % (UL_TILE_SIZE * UL_MAX_CULL_BLOCK) == 0);
+// A coarse entry holds a light index and its rectangle of cells (shared_types.h).
+static_assert(kMaxLights <= (1ull << UL_COARSE_ENTRY_INDEX_BITS));
+static_assert(UL_COARSE_ENTRY_INDEX_BITS + 4 * UL_COARSE_ENTRY_CELL_BITS == 32);
+static_assert(UL_COARSE_TILE_SIZE / UL_TILE_SIZE <= (1 << UL_COARSE_ENTRY_CELL_BITS) &&
+              UL_COARSE_TILE_SIZE / UL_CLUSTER_TILE_SIZE <= (1 << UL_COARSE_ENTRY_CELL_BITS));
 static_assert(UL_CLUSTER_SLICES % (UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK) == 0);
 static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 32);
 // ... and a step's count for one list fits its 16-bit field of the packed sums.
@@ -52,7 +57,7 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 }  // namespace
 
 LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
-                        int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block)
+                        int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block, int32_t cellTest)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -120,6 +125,10 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
     listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
   }
   listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, device.isCpu() ? kCpuLaneItems : kGpuLaneItems});
+  // The coarse entries' cells (culling.glsl's packCoarseEntry): GPUs test them before reading a
+  // sphere. On lavapipe the test cost more than the reads it saved (deferred, 100k courtyard
+  // lights, 640x360, 2026-12-25: cull 53 -> 65 ms): llvmpipe's 8 lanes read unless all 8 skip.
+  listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cellTest >= 0 ? uint32_t(cellTest != 0) : device.isCpu() ? 0u : 1u});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);

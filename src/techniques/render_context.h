@@ -32,6 +32,7 @@ struct RenderContext {
   int32_t unrollLights = -1;         // tests (testing.h): unified's unrolled loop at small counts; -1 = the device's pick
   uint32_t cullScratchEntries = 0;   // tests (testing.h): fine culling's scratch a list; 0 = automatic
   int32_t cullBlock = -1;            // tests (testing.h): fine culling's block of lists; -1 = the device's pick
+  int32_t cullCellTest = -1;         // tests (testing.h): fine culling's test of the cells' rectangle; -1 = the device's pick
 
   // Scene
   gpu::Buffer* vertices = nullptr;

@@ -144,6 +144,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.unrollLights = testing.unrollLights;
   ctx_.cullScratchEntries = testing.cullScratchEntries;
   ctx_.cullBlock = testing.cullBlock;
+  ctx_.cullCellTest = testing.cullCellTest;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;
