@@ -55,18 +55,22 @@ vec4 cullingSphere(vec4 positionRange) {
 // The view-space bounding box of the sub-frustum of screen rectangle [p0, p1] (pixels) between
 // view depths z0..z1. Computed once per tile; tested per light by sphereTouchesBox.
 struct TileBox { vec3 lo; vec3 hi; };
-TileBox tileBox(vec2 p0, vec2 p1, float z0, float z1) {
+// The rectangle's corner rays' bounds (tileBox's first half, kept where one rectangle's box is
+// wanted over several depth ranges).
+TileBox tileRays(vec2 p0, vec2 p1) {
   vec3 r00 = viewRayAt(p0), r11 = viewRayAt(p1);
   vec3 r01 = viewRayAt(vec2(p0.x, p1.y)), r10 = viewRayAt(vec2(p1.x, p0.y));
-  vec3 lo = min(min(r00, r11), min(r01, r10));
-  vec3 hi = max(max(r00, r11), max(r01, r10));
+  return TileBox(min(min(r00, r11), min(r01, r10)), max(max(r00, r11), max(r01, r10)));
+}
+TileBox boxOfRays(TileBox rays, float z0, float z1) {
   TileBox b;
-  b.lo = min(lo * z0, lo * z1);
-  b.hi = max(hi * z0, hi * z1);
+  b.lo = min(rays.lo * z0, rays.lo * z1);
+  b.hi = max(rays.hi * z0, rays.hi * z1);
   b.lo.z = -z1;
   b.hi.z = -z0;
   return b;
 }
+TileBox tileBox(vec2 p0, vec2 p1, float z0, float z1) { return boxOfRays(tileRays(p0, p1), z0, z1); }
 // Conservative: the box contains the sub-frustum, so a sphere missing the box misses the tile.
 bool sphereTouchesBox(vec4 s, TileBox b) {
   vec3 q = clamp(s.xyz, b.lo, b.hi) - s.xyz;
@@ -156,6 +160,13 @@ uint sliceOfDepth(float z) {
 uint depthBinOf(float z, float zMin, float zMax) {
   float t = (z - zMin) / max(zMax - zMin, 1e-6);
   return uint(clamp(int(floor(t * float(UL_DEPTH_MASK_BINS))), 0, UL_DEPTH_MASK_BINS - 1));
+}
+// The depths bins [first, last] of a tile's [zMin, zMax] cover, widened by far more than the
+// rounding of depthBinOf (a pixel in bin b lies in it).
+vec2 depthBinsRange(uint first, uint last, float zMin, float zMax) {
+  float w = max(zMax - zMin, 1e-6) / float(UL_DEPTH_MASK_BINS);
+  float slack = 1.0e-3 * w + 1.0e-5 * zMax;
+  return vec2(max(zMin + float(first) * w - slack, zMin), min(zMin + float(last + 1u) * w + slack, zMax));
 }
 uint depthMaskOfRange(float z0, float z1, float zMin, float zMax) {
   uint b0 = depthBinOf(z0, zMin, zMax), b1 = depthBinOf(z1, zMin, zMax);

@@ -83,6 +83,7 @@ uvec4 orderedAppendBlock(uvec4 n) {
 // A list's region: its screen rectangle and depth range, as the culling test reads them.
 struct ListRegion {
   TileBox box;
+  TileBox rays;  // tiles: the rectangle's corner rays (tileRays), for the box over a light's marked bins
   FrustumPlanes planes;  // the rectangle's side planes: the box of a tile deep in view is much wider than its frustum
   float z0, z1;
   uint tileMask;
@@ -93,10 +94,16 @@ struct ListRegion {
 // Whether the light of view sphere s passes the region's test (its box; tiles: also their depth mask).
 bool sphereTouchesRegion(vec4 s, ListRegion region) {
   if (!region.exists || region.z0 > region.z1) return false;  // past the edge, or no surface in the tile
-  bool passes = sphereTouchesBox(s, region.box);
-  if (passes && kCullMode == 0u)
-    passes = (depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask) != 0u;
-  return passes && sphereTouchesSidePlanes(s, region.planes);
+  if (!sphereTouchesBox(s, region.box)) return false;
+  if (kCullMode == 0u) {
+    uint marked = depthMaskOfRange(-s.z - s.w, -s.z + s.w, region.z0, region.z1) & region.tileMask;
+    if (marked == 0u || !sphereTouchesSidePlanes(s, region.planes)) return false;
+    // The box over the marked bins the light's depth range meets, not over the tile's whole
+    // range (2026-12-25: 92.1 -> 86.7 entries a tile, courtyard, 100k lights, 1920x1080).
+    vec2 z = depthBinsRange(uint(findLSB(marked)), uint(findMSB(marked)), region.z0, region.z1);
+    return sphereTouchesBox(s, boxOfRays(region.rays, z.x, z.y));
+  }
+  return sphereTouchesSidePlanes(s, region.planes);
 }
 
 // Steps 1 and 4: the coarse tile's segments in order, so each list stays sorted by light index.
@@ -206,7 +213,8 @@ void main() {
       }
       vec2 p0 = vec2(t * tileSize);
       vec2 p1 = min(p0 + float(tileSize), frame.viewport.xy);
-      region.box = tileBox(p0, p1, region.z0, region.z1);
+      region.rays = tileRays(p0, p1);
+      region.box = boxOfRays(region.rays, region.z0, region.z1);
       region.planes = frustumPlanes(p0, p1);
       if (region.z0 <= region.z1) {
         anyRegion = true;
