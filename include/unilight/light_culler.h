@@ -35,7 +35,10 @@ struct CullerOptions {
 };
 
 // The camera of the frame. Reverse-Z: depth 1 at near, 0 at far (clear depth to 0, test GREATER);
-// y down in clip space, as Vulkan's viewport maps it.
+// y down in clip space, as Vulkan's viewport maps it. clipFromView must be a perspective projection
+// whose clip x depends on view x and z only, and clip y on view y and z only (an off-centre or
+// jittered frustum is fine; a sheared or orthographic one is not): culling tests lights against
+// planes through the eye and a screen row or column.
 struct CullView {
   glm::mat4 viewFromWorld{1.0f};
   glm::mat4 clipFromView{1.0f};
