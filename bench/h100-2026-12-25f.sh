@@ -16,6 +16,7 @@ nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
 for c in "visibility-compute 1000000" "visibility-compute 100000" "deferred 1000000" "clustered 100000" "tiled 100000"; do
   for b in main88 planes rect prefetch binbox; do render unilight-$b $c 1.16; done
 done
+for b in main88 binbox; do bench unilight-$b visibility-compute 1000,1000000 coverage; done
 for c in "deferred 1000000" "deferred 100000"; do
   for b in binbox px2; do render unilight-$b $c 1.16; done
 done
