@@ -304,7 +304,7 @@ struct FrameUniforms {
   // Culled techniques: the light-list grid and capacities (set by the technique each frame).
   uvec4 cullGrid;       // x: tiles x, y: tiles y, z: depth slices (1 for tiles), w: tile size in pixels
   uvec4 cullCapacity;   // x: coarse list capacity (per segment), y: entries the packed tile/cluster lists hold (all lists together), z: coarse tiles x, w: coarse tiles y
-  uvec4 cullSegments;   // x: light segments of UL_COARSE_SEGMENT (coarse lists are kept per coarse tile x segment), y: UL_COARSE_SEGMENT, z: entries a list keeps in the scratch (longer lists are culled again for the rest)
+  uvec4 cullSegments;   // x: light segments (coarse lists are kept per coarse tile x segment), y: lights a segment (UL_COARSE_SEGMENT), z: entries a list keeps in the scratch (longer lists are culled again for the rest)
   // The indices of the counts.y directional lights, four a vector: directionalLight(k) (lighting.glsl).
   uvec4 directionalLights[UL_MAX_DIRECTIONAL_LIGHTS / 4];
 };

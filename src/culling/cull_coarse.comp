@@ -1,5 +1,5 @@
 #version 460
-// Coarse culling: workgroups of (128x128 coarse tile, segment of UL_COARSE_SEGMENT lights) test
+// Coarse culling: workgroups of (128x128 coarse tile, segment of cullSegments.y lights) test
 // their lights against the coarse tile's frustum (side planes and depth range) and write the
 // passing lights, in order, to the (tile, segment) list, each with the rectangle of the coarse
 // tile's cells its sphere may reach (culling.glsl's packCoarseEntry). Many workgroups per coarse tile keep
@@ -32,8 +32,8 @@ void main() {
   uint list = coarse * segments + segment;
   uint listBase = coarseTiles * segments + list * capacity;
   uint lightCount = frame.counts.x;
-  uint begin = segment * uint(UL_COARSE_SEGMENT);
-  uint end = min(lightCount, begin + uint(UL_COARSE_SEGMENT));
+  uint begin = segment * frame.cullSegments.y;
+  uint end = min(lightCount, begin + frame.cullSegments.y);
   bool empty = z0 > z1;
   for (uint first = begin; first < end && !empty; first += stepItems()) {
     uint i0 = first + stepLane() * uint(UL_CULL_ITEMS);

@@ -110,6 +110,8 @@ struct LightCuller::Impl {
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;
+  // Lights per coarse segment (the coarse pass's workgroup; FrameUniforms.cullSegments.y).
+  uint32_t segmentLights_ = UL_COARSE_SEGMENT;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,
       placeholder_, listScratch_;

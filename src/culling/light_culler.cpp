@@ -228,7 +228,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
   lightCount_ = lightCount;
   const bool spheresGrew = !viewSpheres_ || lightCount > sphereCapacity_;
   ensureSphereCapacity(lightCount);
-  uint32_t segments = std::max<uint32_t>(1, (lightCount + UL_COARSE_SEGMENT - 1) / UL_COARSE_SEGMENT);
+  uint32_t segments = std::max<uint32_t>(1, (lightCount + segmentLights_ - 1) / segmentLights_);
   if (segments != segments_) {
     segments_ = segments;
     allocate(coarseCapacity_, entryCapacity_);
@@ -238,7 +238,7 @@ bool LightCuller::Impl::prepare(uint32_t lightCount) {
 }
 
 void LightCuller::Impl::writeGrid(gs::FrameUniforms& f) const {
-  f.cullSegments = glm::uvec4(segments_, UL_COARSE_SEGMENT, scratchEntriesPerList_, 0);
+  f.cullSegments = glm::uvec4(segments_, segmentLights_, scratchEntriesPerList_, 0);
   f.cullGrid = glm::uvec4(tilesX_, tilesY_, slices_, tileSize_);
   f.cullCapacity = glm::uvec4(uint32_t(coarseCapacity_), uint32_t(entryCapacity_), coarseX_, coarseY_);
 }
