@@ -2,8 +2,8 @@
 # H100 or H200, 2026-12-25: fine culling's cell test (600015f: coarse entries carry the cells
 # their sphere may reach; unilight-rect) against unilight-planes (0db5dc0's shaders: side planes,
 # no cell test) and unilight-main88 (88af2fe), and the fine pass's shape with unilight-cprobe
-# (600015f + bench/probes/cullenv2.patch: UNILIGHT_PROBE_CELL_TEST, _LISTS_GROUP, _CULL_BLOCK,
-# _LANE_ITEMS on GPUs). One process per case (bench/h100-lib.sh's render), 1920x1080, courtyard,
+# (the segment-size commit after 4b55ab7 + bench/probes/cullenv3.patch: UNILIGHT_PROBE_CELL_TEST,
+# _LISTS_GROUP, _CULL_BLOCK, _LANE_ITEMS, _SEGMENT on GPUs). One process per case (bench/h100-lib.sh's render), 1920x1080, courtyard,
 # lights moving, 20 frames. unilight-prefetch: 600015f + the tile loop loading its next batch of
 # lights before walking the current one (2aa2607); unilight-binbox: 4b55ab7 (the box over a light's
 # marked depth bins); unilight-px2: 4b55ab7 + bench/probes/px2.patch (deferred's lighting with
@@ -23,7 +23,9 @@ done
 for c in "visibility-compute 1000000" "visibility-compute 100000"; do
   for e in UNILIGHT_PROBE_CELL_TEST=0 UNILIGHT_PROBE_LISTS_GROUP=128 UNILIGHT_PROBE_LISTS_GROUP=256 \
            UNILIGHT_PROBE_LANE_ITEMS=8 "UNILIGHT_PROBE_LISTS_GROUP=128 UNILIGHT_PROBE_LANE_ITEMS=8" \
-           "UNILIGHT_PROBE_CULL_BLOCK=2 UNILIGHT_PROBE_LISTS_GROUP=128" "UNILIGHT_PROBE_CULL_BLOCK=2 UNILIGHT_PROBE_LISTS_GROUP=256"; do
+           "UNILIGHT_PROBE_CULL_BLOCK=2 UNILIGHT_PROBE_LISTS_GROUP=128" "UNILIGHT_PROBE_CULL_BLOCK=2 UNILIGHT_PROBE_LISTS_GROUP=256" \
+           UNILIGHT_PROBE_SEGMENT=4096 UNILIGHT_PROBE_SEGMENT=8192 UNILIGHT_PROBE_SEGMENT=16384 \
+           "UNILIGHT_PROBE_SEGMENT=16384 UNILIGHT_PROBE_LISTS_GROUP=128" "UNILIGHT_PROBE_SEGMENT=32768 UNILIGHT_PROBE_LISTS_GROUP=128"; do
     renv "$e" unilight-cprobe $c 1.16
   done
 done
