@@ -135,17 +135,10 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
                                 inout vec3 diffuse, inout vec3 specularSum) {
   PointBox box;
   if (kSubgroupSkip != 0u) box = subgroupPointBox(covered, P);
-  // Each invocation loads its light of the next batch before the walk over this one, so that the
-  // loads (a list entry, then the light it names) are in flight while the batch is lit rather
-  // than between the barriers.
-  GpuPointLight next;
-  if (gl_LocalInvocationIndex < count)
-    next = loadLightOfKinds(lightLists[base + gl_LocalInvocationIndex], kListLightKinds);
   for (uint first = 0u; first < count; first += UL_SHADE_BATCH) {
-    if (first + gl_LocalInvocationIndex < count) stageListLight(gl_LocalInvocationIndex, next);
+    uint k = first + gl_LocalInvocationIndex;
+    if (k < count) stageListLight(gl_LocalInvocationIndex, loadLightOfKinds(lightLists[base + k], kListLightKinds));
     barrier();
-    uint k = first + UL_SHADE_BATCH + gl_LocalInvocationIndex;
-    if (k < count) next = loadLightOfKinds(lightLists[base + k], kListLightKinds);
     uint batch = min(uint(UL_SHADE_BATCH), count - first);
     if (kSubgroupSkip == 0u) {
       // The covered test outside the loop (H100, 2026-12-25: deferred's lighting at 1M lights
