@@ -535,10 +535,10 @@ TEST_P(CullingListsTest, BlocksOfTilesAtTheGridsEdgeAndPastTheScratch) {
     }
 }
 
-// The coarse entries' rectangles of cells (GPUs test them before reading a sphere; CPU devices
-// read every sphere), both on this device, with one list and with blocks: lights all over the view,
-// and lights whose sphere holds the eye or reaches behind it (every cell), at the 2x2 corner
-// lights of a tile and at the grid's edges. A rectangle one cell short fails here.
+// The coarse entries' rectangles of cells (tested before a sphere is read where UL_SPEC_CULL_CELL_TEST
+// is on; off by default), both settings on this device, with one list and with blocks: lights all
+// over the view, and lights whose sphere holds the eye or reaches behind it (every cell). A
+// rectangle half a cell short fails here.
 TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const Camera cam = *scene.camera;

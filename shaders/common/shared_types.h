@@ -171,7 +171,7 @@ using uint = uint32_t;
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
 #define UL_SPEC_CULL_BLOCK 22       // fine culling: a workgroup culls n x n tiles, or n x n depth slices of a cluster tile (1 or 2)
 #define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)
-#define UL_SPEC_CULL_CELL_TEST 23   // fine culling: 1 a coarse entry's rectangle of cells is tested before its sphere is read (GPUs), 0 not (CPU devices, where the test cost more than the reads it saved)
+#define UL_SPEC_CULL_CELL_TEST 23   // fine culling: 1 a coarse entry's rectangle of cells is tested before its sphere is read, 0 not (the default until a GPU measures it: light_culler.cpp)
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*

@@ -42,7 +42,7 @@ layout(constant_id = UL_SPEC_CULL_BLOCK) const uint kBlock = 1u;
 const uint kBlockLists = kBlock * kBlock;
 // 1: a coarse entry's rectangle of cells (culling.glsl's packCoarseEntry) is tested before its
 // sphere is read, and against each list's cell; 0: every sphere is read (the lists are the same).
-layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 1u;
+layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
@@ -133,7 +133,8 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
       for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
         if (j >= kLaneItems || k0 + j >= coarseCount) continue;
         uint entry = coarseData[coarseBase + k0 + j];
-        // Most of a coarse tile's lights reach none of the block's cells: no sphere to read.
+        // Most of a coarse tile's lights reach none of the block's cells: no sphere to read
+        // (where the cell test is on: light_culler.cpp says why it is off by default).
         if (kCellTest != 0u && !coarseEntryMeetsCells(entry, blockCells.xy, blockCells.zw)) continue;
         lights[j] = coarseEntryLight(entry);
         vec4 s = viewSpheres[lights[j]];

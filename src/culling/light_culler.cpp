@@ -125,10 +125,13 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
     listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
   }
   listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, device.isCpu() ? kCpuLaneItems : kGpuLaneItems});
-  // The coarse entries' cells (culling.glsl's packCoarseEntry): GPUs test them before reading a
-  // sphere. On lavapipe the test cost more than the reads it saved (deferred, 100k courtyard
-  // lights, 640x360, 2026-12-25: cull 53 -> 65 ms): llvmpipe's 8 lanes read unless all 8 skip.
-  listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cellTest >= 0 ? uint32_t(cellTest != 0) : device.isCpu() ? 0u : 1u});
+  // The coarse entries' cells (culling.glsl's packCoarseEntry), tested before a sphere is read:
+  // off by default. On lavapipe the test cost more than the reads it saved (deferred, 100k
+  // courtyard lights, 640x360, 2026-12-25: cull 53 -> 65 ms; llvmpipe's 8 lanes read unless all 8
+  // skip). It was built for GPUs, whose fine pass walks ~1% passing entries, but no GPU was lent
+  // to measure it (bench/h100-2026-12-25g.sh does, UNILIGHT_PROBE_CELL_TEST): turn it on for GPUs
+  // once that run says so. Test CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
+  listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cellTest >= 0 ? uint32_t(cellTest != 0) : 0u});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);

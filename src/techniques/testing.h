@@ -33,8 +33,8 @@ struct RendererTestingOptions {
   // -1 = the device's pick.
   int32_t cullBlock = -1;
   // GPU culling: 1 the fine pass tests a coarse entry's rectangle of cells before reading its
-  // sphere (GPUs' way), 0 it reads every sphere (CPU devices'), so a test can hold both to the
-  // reference on one device; -1 = the device's pick.
+  // sphere, 0 it reads every sphere (the default), so a test can hold both to the reference;
+  // -1 = the default.
   int32_t cullCellTest = -1;
   // The resolve: 1 stores the display image (GPUs' way), 0 writes words and copies them (CPU
   // devices'), so a test can hold the two to the same image on one device; -1 = the device's pick.
