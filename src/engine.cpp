@@ -50,17 +50,19 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   //     against 63.3 at 17 (the loop no longer unrolled); the courtyard (143 draws) 58.3 against
   //     100.3 at 8, 107.2 against 135.7 at 16; the hotel room 116.1 against 148.2 at 16; the
   //     2CylinderEngine (29 meshes, much overdraw) 77.6 against 92.2 at 8, 117.0 against 117.0 at 16;
-  //   - tiled below kCpuTiledBelow lights (courtyard, radius 1.16 m: 172 against deferred's 188 at
-  //     512; 259 against 220 at 2,048; floor-four-boxes: tiled ahead at every count to 10,000);
-  //   - deferred from there (courtyard: 259 against 407 at 4,096, 404 against 734 at 10,000;
-  //     floor-four-boxes: 185 against tiled's 142 at 4,096, the count where the two scenes' losses
-  //     balance).
+  //   - tiled below kCpuTiledBelow lights, deferred from there. Re-measured at 4b55ab7's tighter
+  //     lists (wall clock, bench/cpu-crossovers.sh, 2026-12-25 12:38 UTC, two rounds; docs/benchmarks.md):
+  //     courtyard, radius 1.16 m: tiled 84.3, 91.0 against deferred's 100.1, 98.9 at 4,096; 104.1,
+  //     96.9 against 101.2, 94.0 at 6,000; 130.2, 137.2 against 119.2, 119.6 at 10,000;
+  //     floor-four-boxes: 94.9, 96.4 against 108.0, 108.3 at 4,096; 105.2, 107.8 against 111.4,
+  //     118.2 at 6,000; 122.9, 126.1 against 119.1, 122.4 at 10,000. 6,000 is where the two scenes'
+  //     losses balance (it was 4,096 before the side planes, 0db5dc0).
   //   visibility-compute is no contender there (2.4 s of shading at 8 lights).
   // A count of 0 (unknown) never picks unified, which refuses counts past its evaluation limit, nor
   // does the light-count view, which is for culled techniques.
   // A device or scene the pick cannot take gets deferred, which runs everywhere unilight runs.
   constexpr uint64_t kCpuUnifiedUpTo = UL_MAX_UNROLLED_LIGHTS;
-  constexpr uint64_t kCpuTiledBelow = 4096;
+  constexpr uint64_t kCpuTiledBelow = 6000;
   const bool cpu = impl_->device.isCpu();
   const bool litView = view != ViewMode::LightCount;
   const Technique pick = !cpu                                                    ? Technique::VisibilityCompute

@@ -48,8 +48,8 @@ TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   EXPECT_EQ(engine().resolveAuto(16, &scene), cpu ? Technique::Unified : Technique::VisibilityCompute);  // 143 draws
   EXPECT_EQ(engine().resolveAuto(17, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(4095, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(4096, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(5999, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(6000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
   const Scene floor = core::makeFlatQuadScene(2.0f, 1);
   ASSERT_LE(floor.draws.size(), 16u);
   EXPECT_EQ(engine().resolveAuto(1, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);
