@@ -91,7 +91,9 @@ struct ListRegion {
   bool exists;  // a block's tile past the grid's edge has no list
 };
 
-// Whether the light of view sphere s passes the region's test (its box; tiles: also their depth mask).
+// Whether the light of view sphere s passes the region's tests: its box; tiles, then their depth
+// mask, their frustum's side planes and the box over the marked bins the light's depth meets;
+// clusters, then their side planes.
 bool sphereTouchesRegion(vec4 s, ListRegion region) {
   if (!region.exists || region.z0 > region.z1) return false;  // past the edge, or no surface in the tile
   if (!sphereTouchesBox(s, region.box)) return false;
