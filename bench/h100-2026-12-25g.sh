@@ -18,7 +18,7 @@ for b in main88 binbox now px2; do render unilight-$b deferred 1000000 1.16; don
 for c in "clustered 100000" "tiled 100000" "deferred 100000"; do
   for b in main88 now; do render unilight-$b $c 1.16; done
 done
-for e in UNILIGHT_PROBE_CELL_TEST=0 UNILIGHT_PROBE_SEGMENT=16384 UNILIGHT_PROBE_LISTS_GROUP=128 \
+for e in UNILIGHT_PROBE_CELL_TEST=1 UNILIGHT_PROBE_CELL_TEST=0 UNILIGHT_PROBE_SEGMENT=16384 UNILIGHT_PROBE_LISTS_GROUP=128 \
          "UNILIGHT_PROBE_SEGMENT=16384 UNILIGHT_PROBE_LISTS_GROUP=128"; do
   renv "$e" unilight-cprobe visibility-compute 1000000 1.16
 done
