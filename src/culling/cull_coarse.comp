@@ -10,6 +10,9 @@
 
 layout(local_size_x = UL_COARSE_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;  // as cull_lists.comp
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
+// 1: each entry carries its rectangle of cells, for the fine pass's cell test (light_culler.cpp);
+// 0: the bare light index (the fine pass then reads no cells).
+layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 
 void main() {
   uint coarse = gl_WorkGroupID.y * frame.cullCapacity.z + gl_WorkGroupID.x;
@@ -43,7 +46,8 @@ void main() {
     uint slot = orderedAppend(bitCount(passMask));
     for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
       if ((passMask & (1u << j)) != 0u) {
-        if (slot < capacity) coarseData[listBase + slot] = packCoarseEntry(i0 + j, viewSpheres[i0 + j], cellSlopes);
+        if (slot < capacity)
+          coarseData[listBase + slot] = kCellTest != 0u ? packCoarseEntry(i0 + j, viewSpheres[i0 + j], cellSlopes) : i0 + j;
         ++slot;
       }
   }

@@ -234,7 +234,7 @@ void main() {
 
   // The block's box (one list: unused). tileBox is monotonic in the rectangle and the depth
   // range, so it holds each region's box.
-  TileBox blockBox = regions[0].box;
+  TileBox blockBox = TileBox(vec3(0.0), vec3(0.0));
   if (kBlockLists > 1u && anyRegion) blockBox = tileBox(blockP0, blockP1, blockZ0, blockZ1);
 
   // 1. Cull into the scratch, counting the lists.

@@ -131,7 +131,10 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   // skip). It was built for GPUs, whose fine pass walks ~1% passing entries, but no GPU was lent
   // to measure it (bench/h100-2026-12-25g.sh does, UNILIGHT_PROBE_CELL_TEST): turn it on for GPUs
   // once that run says so. Test CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
-  listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cellTest >= 0 ? uint32_t(cellTest != 0) : 0u});
+  // Both passes take it: where it is off the coarse pass writes bare indices, no rectangle.
+  const uint32_t cells = cellTest >= 0 ? uint32_t(cellTest != 0) : 0u;
+  listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
+  coarseSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
