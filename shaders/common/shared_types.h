@@ -144,7 +144,8 @@ using uint = uint32_t;
 #define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
 // A coarse list entry: the light's index in bits 0-19 (kMaxLights is 2^20), then the rectangle of
 // the coarse tile's cells (fine tiles, or cluster tiles) its sphere's side planes reach, 3 bits each:
-// first column, last column, first row, last row (culling.glsl's packCoarseEntry).
+// first column, last column, first row, last row (culling.glsl's packCoarseEntry), where
+// UL_SPEC_CULL_CELL_TEST is on; else the bare index.
 #define UL_COARSE_ENTRY_INDEX_BITS 20
 #define UL_COARSE_ENTRY_CELL_BITS 3
 #define UL_DEPTH_MASK_BINS 32       // 2.5D culling: depth bins per tile, one bit each

@@ -2,7 +2,7 @@
 // Coarse culling: workgroups of (128x128 coarse tile, segment of cullSegments.y lights) test
 // their lights against the coarse tile's frustum (side planes and depth range) and write the
 // passing lights, in order, to the (tile, segment) list, each with the rectangle of the coarse
-// tile's cells its sphere may reach (culling.glsl's packCoarseEntry). Many workgroups per coarse tile keep
+// tile's cells its sphere may reach where the fine pass tests cells (culling.glsl's packCoarseEntry). Many workgroups per coarse tile keep
 // the whole chip busy at a million lights; the fine pass reads the segments in order.
 #include "lighting.glsl"
 #include "culling.glsl"
