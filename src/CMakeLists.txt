@@ -10,6 +10,7 @@ add_library(unilight_core STATIC
   core/image_ops.cpp
   core/culling_reference.cpp
   core/gpu_light.cpp
+  core/cpu_device_memory.cpp
 )
 # In the build tree every layer sees src/ and the shared GPU headers; an installed package sees only
 # include/ (the public API), where its headers and GLSL includes go (cmake/Install.cmake).

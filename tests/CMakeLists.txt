@@ -24,6 +24,7 @@ function(unilight_add_test name)
 endfunction()
 
 unilight_add_test(test_lights test_lights.cpp)
+unilight_add_test(test_heap_retention test_heap_retention.cpp)
 unilight_add_test(test_analytic test_analytic.cpp)
 unilight_add_test(test_multipass test_multipass.cpp)
 unilight_add_test(test_article_claim test_article_claim.cpp)

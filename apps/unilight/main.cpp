@@ -19,6 +19,9 @@ int fail(const std::string& message, int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // lavapipe frees and reallocates each frame's scene in this process: keep those pages mapped
+  // (engine.h). Harmless on a GPU, where the driver allocates little per frame.
+  keepFreedHeapMapped();
   CLI::App app{"unilight: per-pixel lighting of a scene by any number of dynamic point lights, on Vulkan"};
   app.set_version_flag("--version", std::string("unilight ") + versionString());
   app.require_subcommand(1);

@@ -37,6 +37,15 @@ struct EngineOptions {
   bool validation = false;   // Khronos validation layer (+ synchronization validation)
 };
 
+// For a process that runs a CPU Vulkan device (lavapipe): sets glibc's malloc to keep freed memory
+// mapped (mallopt M_TRIM_THRESHOLD 64 MiB, M_MMAP_THRESHOLD 16 MiB), so that the allocations such a
+// device makes and frees every frame reuse their pages instead of faulting fresh ones in (on
+// lavapipe a fixed 10 to 15 ms a frame at 1280x720: docs/library.md, "CPU devices"). Process-wide
+// and the application's call, once, early in main (the unilight CLI makes it); the price is up to
+// 64 MiB of freed memory kept per malloc arena. Returns false where the C library is not glibc
+// (nothing changed).
+bool keepFreedHeapMapped();
+
 class Engine {
  public:
   // Creates its own instance and device (headless), destroyed with the engine.
