@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "core/culling_reference.h"
+#include "culling/culler_internal.h"
 #include "engine_access.h"
 #include "gpu/device.h"
 #include "gpu_test_util.h"
@@ -502,15 +503,21 @@ TEST_P(CullingListsTest, CompactionAtTheDeviceSubgroupSize) {
 }
 
 // The culling workgroups a device does not pick, on this one: the wide GPU groups (lavapipe picks
-// one subgroup) and two subgroups, with two coarse segments and lists that end steps part-full.
+// one subgroup; GPUs' fine pass also takes longer segments, culler_internal.h) and two subgroups,
+// each with two coarse segments and lists that end steps part-full.
 TEST_P(CullingListsTest, EveryCullingWorkgroupSize) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
-  const LightSet lights = LightSet::procedural({.count = 5000, .seed = 21, .radius = 1.5f}, scene.bounds.min,
-                                               scene.bounds.max);
   const uint32_t s = detail::EngineAccess::device(engine()).subgroupSize();  // the fixture's device
   for (int32_t group : {0, int32_t(s), int32_t(2 * s)}) {
     SCOPED_TRACE(::testing::Message() << "culling workgroup " << group << " (0: the wide GPU groups)");
-    expectListsMatchReference(renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group}));
+    const uint32_t segment = group == 0 ? LightCuller::Impl::kGpuSegmentLights : uint32_t(UL_COARSE_SEGMENT);
+    const LightSet lights = LightSet::procedural({.count = segment + 900, .seed = 21, .radius = 1.5f},
+                                                 scene.bounds.min, scene.bounds.max);
+    const Capture c = renderAndCapture(scene, *scene.camera, lights, {.cullGroup = group});
+    expectListsMatchReference(c);
+    size_t second = 0;  // lists holding a light of the second segment
+    for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;
+    EXPECT_GT(second, 0u);
   }
 }
 

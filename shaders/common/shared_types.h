@@ -138,10 +138,10 @@ using uint = uint32_t;
 #define UL_CLUSTER_TILE_SIZE 32     // pixels per cluster side: clustered
 #define UL_COARSE_TILE_SIZE 128     // pixels per coarse tile side
 #define UL_CLUSTER_SLICES 24        // exponential depth slices for clustered shading
-#define UL_CULL_WORKGROUP 64        // invocations of a fine (tile/cluster) culling workgroup (a step tests this x UL_SPEC_CULL_LANE_ITEMS lights)
+#define UL_CULL_WORKGROUP 64        // invocations of a fine (tile/cluster) culling workgroup (a step tests this x UL_SPEC_CULL_LANE_ITEMS lights); GPUs' fine pass: the culler's kGpuListsWorkgroup
 #define UL_COARSE_WORKGROUP 64      // invocations of a coarse culling workgroup (>= UL_CULL_WORKGROUP)
 #define UL_CULL_ITEMS 4             // lights each culling invocation tests per step (loads in flight)
-#define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile
+#define UL_COARSE_SEGMENT 4096      // lights per coarse-culling workgroup: many workgroups per coarse tile (CPU devices; GPUs: the culler's kGpuSegmentLights)
 // A coarse list entry: the light's index in bits 0-19 (kMaxLights is 2^20), then the rectangle of
 // the coarse tile's cells (fine tiles, or cluster tiles) its sphere's side planes reach, 3 bits each:
 // first column, last column, first row, last row (culling.glsl's packCoarseEntry), where

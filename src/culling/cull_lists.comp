@@ -48,7 +48,8 @@ const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
 // A step's passing lights of each of the block's lists, counted in 16-bit fields (x: lists 0 and 1,
-// y: lists 2 and 3; a step passes at most UL_CULL_WORKGROUP x UL_MAX_CULL_LANE_ITEMS a list).
+// y: lists 2 and 3; a step passes at most the workgroup's invocations x UL_MAX_CULL_LANE_ITEMS a
+// list: light_culler.cpp asserts that this fits for each workgroup the culler picks).
 shared uvec2 sSubgroupBlockCounts[UL_COARSE_WORKGROUP];
 UL_DEFINE_WORKGROUP_EXCLUSIVE_ADD(uvec2, workgroupExclusiveAdd2, sSubgroupBlockCounts)
 shared uint sLength[kMaxBlockLists];  // each list's passing lights so far

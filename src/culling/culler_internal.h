@@ -51,6 +51,15 @@ struct LightCuller::Impl {
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
        int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1, int32_t cellTest = -1);
 
+  // GPUs: the fine pass's workgroup (UL_SPEC_CULL_GROUP) and the lights a coarse segment. The fine
+  // pass walks a coarse tile's segments one after the other, a chain of dependent loads and
+  // barriers each, so on GPUs fewer, longer segments, and wider steps to walk them with (H200,
+  // 2026-12-25, visibility-compute at 1M courtyard lights, frame: 6.02 ms at 4096 lights and 64
+  // invocations, 6.96 at 4096 and 128, 4.90 at 16384 and 128, 5.01 at 32768, 5.14 at 65536, 5.97
+  // at 16384 and 256; at 100k 0.929 against 0.913; docs/benchmarks.md). CPU devices keep one
+  // subgroup a workgroup and UL_COARSE_SEGMENT.
+  static constexpr uint32_t kGpuListsWorkgroup = 128, kGpuSegmentLights = 16384;
+
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);
 
@@ -110,7 +119,8 @@ struct LightCuller::Impl {
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;
   uint32_t segments_ = 1, sphereCapacity_ = 0, scratchEntriesPerList_ = 1;
-  // Lights per coarse segment (the coarse pass's workgroup; FrameUniforms.cullSegments.y).
+  // Lights per coarse segment (the coarse pass's workgroup; FrameUniforms.cullSegments.y): the
+  // constructor's pick, UL_COARSE_SEGMENT or kGpuSegmentLights.
   uint32_t segmentLights_ = UL_COARSE_SEGMENT;
   uint32_t lightCount_ = 0;
   gpu::Buffer uniforms_, viewSpheres_, coarseData_, lightLists_, listCounts_, tileDepth_, state_, stateReadback_,

@@ -38,7 +38,8 @@ static_assert(UL_COARSE_TILE_SIZE / UL_TILE_SIZE <= (1 << UL_COARSE_ENTRY_CELL_B
 static_assert(UL_CLUSTER_SLICES % (UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK) == 0);
 static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 32);
 // ... and a step's count for one list fits its 16-bit field of the packed sums.
-static_assert(UL_CULL_WORKGROUP * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF);
+static_assert(UL_CULL_WORKGROUP * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF &&
+              LightCuller::Impl::kGpuListsWorkgroup * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF);
 
 void dispatchBarrier(VkCommandBuffer cmd) {
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -125,6 +126,12 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
     listsSpec.push_back({UL_SPEC_CULL_ONE_SUBGROUP, single ? 1u : 0u});
   }
   listsSpec.push_back({UL_SPEC_CULL_LANE_ITEMS, device.isCpu() ? kCpuLaneItems : kGpuLaneItems});
+  // GPUs: wider fine steps over longer segments (culler_internal.h), where the workgroup's
+  // subgroups fit the per-subgroup sums (UL_COARSE_WORKGROUP of them, ordered_append.glsl).
+  if (!oneSubgroup && kGpuListsWorkgroup / device.subgroupSize() <= UL_COARSE_WORKGROUP) {
+    listsSpec.push_back({UL_SPEC_CULL_GROUP, kGpuListsWorkgroup});
+    segmentLights_ = kGpuSegmentLights;
+  }
   // The coarse entries' cells (culling.glsl's packCoarseEntry), tested before a sphere is read:
   // off by default. On lavapipe the test cost more than the reads it saved (deferred, 100k
   // courtyard lights, 640x360, 2026-12-25: cull 53 -> 65 ms; llvmpipe's 8 lanes read unless all 8
