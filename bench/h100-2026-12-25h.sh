@@ -2,7 +2,8 @@
 # H100 or H200, 2026-12-25, after the 13:25 run (docs/bench/h200-2026-12-25g): binaries (.devpkg)
 # now (74f6f91), seg (the commit that gives GPUs' fine pass workgroups of 128 over segments of
 # 16384 lights), cprobe4 (seg + bench/probes/cullenv4.patch: the culler's knobs from the
-# environment). One process per case, 1920x1080, courtyard, lights moving (bench/h100-lib.sh).
+# environment), cprobe5 (cprobe4 + bench/probes/segcounts.patch: the fine pass reads the coarse
+# tile's segment lengths into shared memory once). One process per case, 1920x1080, courtyard, lights moving (bench/h100-lib.sh).
 set -u
 . bench/h100-lib.sh
 renv() { local e="$1"; shift; printf "[%s] " "$e"; ( export $e; render "$@" ); }
@@ -16,6 +17,10 @@ for e in UNILIGHT_PROBE_CELL_TEST=1 UNILIGHT_PROBE_COARSE_GROUP=128 UNILIGHT_PRO
          "UNILIGHT_PROBE_CELL_TEST=1 UNILIGHT_PROBE_COARSE_GROUP=256" "UNILIGHT_PROBE_SEGMENT=32768 UNILIGHT_PROBE_COARSE_GROUP=256"; do
   renv "$e" unilight-cprobe4 visibility-compute 1000000 1.16
   renv "$e" unilight-cprobe4 visibility-compute 100000 1.16
+done
+for e in X=1 UNILIGHT_PROBE_CELL_TEST=1; do
+  renv "$e" unilight-cprobe5 visibility-compute 1000000 1.16
+  renv "$e" unilight-cprobe5 visibility-compute 100000 1.16
 done
 for b in now seg; do
   for t in visibility-compute deferred clustered; do
