@@ -50,19 +50,23 @@ Technique Engine::resolveAuto(uint64_t lightCount, const Scene* scene, ViewMode 
   //     against 63.3 at 17 (the loop no longer unrolled); the courtyard (143 draws) 58.3 against
   //     100.3 at 8, 107.2 against 135.7 at 16; the hotel room 116.1 against 148.2 at 16; the
   //     2CylinderEngine (29 meshes, much overdraw) 77.6 against 92.2 at 8, 117.0 against 117.0 at 16;
-  //   - tiled below kCpuTiledBelow lights, deferred from there. Re-measured at 4b55ab7's tighter
-  //     lists (wall clock, bench/cpu-crossovers.sh, 2026-12-25 12:38 UTC, two rounds; docs/benchmarks.md):
-  //     courtyard, radius 1.16 m: tiled 84.3, 91.0 against deferred's 100.1, 98.9 at 4,096; 104.1,
-  //     96.9 against 101.2, 94.0 at 6,000; 130.2, 137.2 against 119.2, 119.6 at 10,000;
-  //     floor-four-boxes: 94.9, 96.4 against 108.0, 108.3 at 4,096; 105.2, 107.8 against 111.4,
-  //     118.2 at 6,000; 122.9, 126.1 against 119.1, 122.4 at 10,000. 6,000 is where the two scenes'
-  //     losses balance (it was 4,096 before the side planes, 0db5dc0).
+  //     after efb77d8 (2026-12-25 14:00 UTC): courtyard 52.4 against 59.0 at 15, 59.7 and 96.4
+  //     against 59.6 and 52.1 at 16 (a tie or a loss there); floor-four-boxes 46.9 and 51.6 against
+  //     56.5 and 55.4 at 16, 66.8 against 56.9 at 17. Kept at 16;
+  //   - tiled below kCpuTiledBelow lights, deferred from there. Re-measured after efb77d8 kept
+  //     lavapipe's freed pages mapped, which cheapened tiled's depth pre-pass more than deferred's
+  //     G-buffer (wall clock, bench/cpu-crossovers.sh, 2026-12-25 13:50-14:04 UTC; docs/benchmarks.md):
+  //     courtyard, radius 1.16 m: tiled 88.3, 87.6 against deferred's 96.0, 93.8 at 6,000; 99.9
+  //     against 106.6 at 8,000; 114.6, 116.0, 112.5, 114.1 against 118.1, 119.1, 118.6, 118.3 at
+  //     10,000; 145.7 against 142.1 at 15,000; floor-four-boxes: 103.6, 106.2 against 111.2, 124.1
+  //     at 6,000; 112.7 against 114.7 at 8,000; 122.0, 120.8, 123.0, 126.5 against 115.5, 118.4,
+  //     117.8, 118.8 at 10,000. 10,000 is where the two scenes' losses balance (6,000 before efb77d8).
   //   visibility-compute is no contender there (2.4 s of shading at 8 lights).
   // A count of 0 (unknown) never picks unified, which refuses counts past its evaluation limit, nor
   // does the light-count view, which is for culled techniques.
   // A device or scene the pick cannot take gets deferred, which runs everywhere unilight runs.
   constexpr uint64_t kCpuUnifiedUpTo = UL_MAX_UNROLLED_LIGHTS;
-  constexpr uint64_t kCpuTiledBelow = 6000;
+  constexpr uint64_t kCpuTiledBelow = 10000;
   const bool cpu = impl_->device.isCpu();
   const bool litView = view != ViewMode::LightCount;
   const Technique pick = !cpu                                                    ? Technique::VisibilityCompute

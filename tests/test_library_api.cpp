@@ -44,12 +44,12 @@ TEST_F(LibraryApiTest, AutoIsTheMeasuredPickOrDeferredWhereThePickCannotRun) {
   const Scene scene = makeCourtyardScene({.textureSize = 32});
   const bool cpu = engine().device().type == "CPU";
   // docs/library.md's table: on CPU devices unified for 1 to 16 lights (the counts its loop is
-  // unrolled for), tiled below 4,096 lights, deferred from there.
+  // unrolled for), tiled below 10,000 lights, deferred from there.
   EXPECT_EQ(engine().resolveAuto(16, &scene), cpu ? Technique::Unified : Technique::VisibilityCompute);  // 143 draws
   EXPECT_EQ(engine().resolveAuto(17, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
   EXPECT_EQ(engine().resolveAuto(1000, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(5999, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
-  EXPECT_EQ(engine().resolveAuto(6000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(9999, &scene), cpu ? Technique::Tiled : Technique::VisibilityCompute);
+  EXPECT_EQ(engine().resolveAuto(10000, &scene), cpu ? Technique::Deferred : Technique::VisibilityCompute);
   const Scene floor = core::makeFlatQuadScene(2.0f, 1);
   ASSERT_LE(floor.draws.size(), 16u);
   EXPECT_EQ(engine().resolveAuto(1, &floor), cpu ? Technique::Unified : Technique::VisibilityCompute);

@@ -3,7 +3,7 @@
 // outputs) with malloc on its own threads and frees it when the frame ends. With glibc's defaults
 // (M_TRIM_THRESHOLD 128 KiB) the thread arena then hands the top of its heap back to the kernel
 // (madvise MADV_DONTNEED), and the next frame faults every page in again, zeroed: measured on
-// lavapipe (docs/benchmarks.md, "lavapipe, 2026-12-25 13:30-14:30 UTC") as a fixed 10 to 15 ms a
+// lavapipe (docs/benchmarks.md, "lavapipe, 2026-12-25 13:20-14:10 UTC") as a fixed 10 to 15 ms a
 // frame at 7,680 triangles with unified's 26 flat varyings, whatever the resolution.
 #include <cstddef>
 
