@@ -9,19 +9,16 @@ set -u
 renv() { local e="$1"; shift; printf "[%s] " "$e"; ( export $e; render "$@" ); }
 {
 nvidia-smi --query-gpu=name,driver_version,clocks.sm --format=csv,noheader
-for c in "visibility-compute 1000000" "visibility-compute 100000" "deferred 1000000" "deferred 100000" \
+for c in "visibility-compute 1000000" "visibility-compute 100000" "deferred 1000000" \
          "tiled 100000" "clustered 100000"; do
   for b in now seg; do render unilight-$b $c 1.16; done
 done
-for e in UNILIGHT_PROBE_CELL_TEST=1 UNILIGHT_PROBE_COARSE_GROUP=128 UNILIGHT_PROBE_COARSE_GROUP=256 \
-         "UNILIGHT_PROBE_CELL_TEST=1 UNILIGHT_PROBE_COARSE_GROUP=256" "UNILIGHT_PROBE_SEGMENT=32768 UNILIGHT_PROBE_COARSE_GROUP=256"; do
-  renv "$e" unilight-cprobe4 visibility-compute 1000000 1.16
-  renv "$e" unilight-cprobe4 visibility-compute 100000 1.16
-done
-for e in X=1 UNILIGHT_PROBE_CELL_TEST=1; do
-  renv "$e" unilight-cprobe5 visibility-compute 1000000 1.16
-  renv "$e" unilight-cprobe5 visibility-compute 100000 1.16
-done
+renv UNILIGHT_PROBE_CELL_TEST=1 unilight-cprobe4 visibility-compute 1000000 1.16
+renv UNILIGHT_PROBE_CELL_TEST=1 unilight-cprobe4 visibility-compute 100000 1.16
+renv UNILIGHT_PROBE_COARSE_GROUP=256 unilight-cprobe4 visibility-compute 1000000 1.16
+renv X=1 unilight-cprobe5 visibility-compute 1000000 1.16
+renv X=1 unilight-cprobe5 visibility-compute 100000 1.16
+renv UNILIGHT_PROBE_CELL_TEST=1 unilight-cprobe5 visibility-compute 1000000 1.16
 for b in now seg; do
   for t in visibility-compute deferred clustered; do
     timeout 60 .devpkg/unilight-$b render --technique $t --lights 100000 --radius 1.16 --size 1920x1080 \
