@@ -5,7 +5,7 @@
 // (madvise MADV_DONTNEED), and the next frame faults every page in again, zeroed: measured on
 // lavapipe (docs/benchmarks.md, "lavapipe, 2026-12-25 13:20-14:10 UTC") as a fixed 10 to 15 ms a
 // frame at 7,680 triangles with unified's 26 flat varyings, whatever the resolution.
-#include <cstddef>
+#include <cstddef>  // any C library header: it defines __GLIBC__ on glibc
 
 #if defined(__GLIBC__)
 #include <malloc.h>

@@ -135,9 +135,12 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   // The coarse entries' cells (culling.glsl's packCoarseEntry), tested before a sphere is read:
   // off by default. On lavapipe the test cost more than the reads it saved (deferred, 100k
   // courtyard lights, 640x360, 2026-12-25: cull 53 -> 65 ms; llvmpipe's 8 lanes read unless all 8
-  // skip). It was built for GPUs, whose fine pass walks ~1% passing entries, but no GPU was lent
-  // to measure it (bench/h100-2026-12-25g.sh does, UNILIGHT_PROBE_CELL_TEST): turn it on for GPUs
-  // once that run says so. Test CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
+  // skip). On an H200 (2026-12-25 13:25, visibility-compute at 1M lights, docs/benchmarks.md) it
+  // shortened the fine pass (segments of 4096: 2.60 against 3.15 ms, the coarse pass 0.57 against
+  // 0.38; with kGpuSegmentLights and kGpuListsWorkgroup in a probe whose coarse pass computed cells
+  // either way, frame 4.900 against 5.046), but main's own settings with it were not measured
+  // (bench/h100-2026-12-25h.sh does): so off for now on every device. Test
+  // CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
   // Both passes take it: where it is off the coarse pass writes bare indices, no rectangle.
   const uint32_t cells = cellTest >= 0 ? uint32_t(cellTest != 0) : 0u;
   listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
