@@ -567,6 +567,38 @@ TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
     }
 }
 
+// The fine pass's lists from bitmasks (cull_lists.comp's cullListByBits: GPUs' pick), on this
+// device: chunks of one word and of three (many chunks a segment, the last one part-full), the
+// GPUs' chunk, with the cell test, with lists longer than the scratch (K = 5: the second culling
+// from the bits too) and with the wide GPU workgroups over two of their segments.
+TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
+  Scene scene = makeCourtyardScene({.textureSize = 16});
+  const LightSet lights = LightSet::procedural({.count = 3000, .seed = 17, .radius = 1.5f}, scene.bounds.min,
+                                               scene.bounds.max);
+  struct Case {
+    int32_t words, cells;
+    uint32_t scratch;
+  };
+  for (const Case k : {Case{1, 0, 0}, Case{3, 0, 0}, Case{UL_CULL_BITMASK_CHUNK / 32, 0, 0}, Case{3, 1, 0},
+                       Case{3, 0, 5}}) {
+    SCOPED_TRACE(::testing::Message() << "chunks of " << k.words << " words, cell test " << k.cells << ", scratch "
+                                      << k.scratch);
+    const Capture c = renderAndCapture(
+        scene, *scene.camera, lights,
+        {.cullScratchEntries = k.scratch, .cullBlock = 1, .cullCellTest = k.cells, .cullBitmask = k.words}, 168, 104);
+    expectListsMatchReference(c);
+    if (k.scratch) EXPECT_GT(c.culling.state.longLists, 0u);
+  }
+  const uint32_t segment = LightCuller::Impl::kGpuSegmentLights;
+  const LightSet two = LightSet::procedural({.count = segment + 900, .seed = 21, .radius = 1.5f}, scene.bounds.min,
+                                            scene.bounds.max);
+  const Capture c = renderAndCapture(scene, *scene.camera, two, {.cullGroup = 0, .cullBlock = 1, .cullBitmask = 5});
+  expectListsMatchReference(c);
+  size_t second = 0;  // lists holding a light of the second segment
+  for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;
+  EXPECT_GT(second, 0u);
+}
+
 // More coarse segments than a one-subgroup workgroup has lanes, many of them empty in a tile:
 // lists hold lights from segments past the first subgroup's worth, in order.
 TEST_P(CullingListsTest, MoreSegmentsThanAWorkgroupHasLanes) {

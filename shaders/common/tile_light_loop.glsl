@@ -155,7 +155,8 @@ void accumulateTileLightsShared(uint count, uint base, bool covered, vec3 P, Sur
         for (uint w = 0u; w * 32u < gl_SubgroupSize; ++w) {
           for (uint bits = ballotWord(reach, w); bits != 0u; bits &= bits - 1u) {
             uint j = part + w * 32u + uint(findLSB(bits));
-            if (covered) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
+            // The lane's own sphere test first, as the walk above (only GPUs stage and skip).
+            if (covered && mayReach(sLightSphere[j], P)) accumulateListLightAt(stagedListLight(j), P, surface, diffuse, specularSum);
           }
         }
       }

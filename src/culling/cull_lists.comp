@@ -44,6 +44,13 @@ const uint kBlockLists = kBlock * kBlock;
 // sphere is read, and against each list's cell; 0: every sphere is read (the lists are the same).
 layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
+// n > 0 (one list a workgroup): steps 1 and 4 test a chunk of n x 32 of a coarse segment's
+// entries with no barrier between lights, each passing entry setting its bit in sPassBits, then
+// append the chunk's passing lights in order from the bits (cullListByBits); 0: steps of the
+// workgroup's invocations x kLaneItems lights, an ordered append (two barriers) each (cullBlock).
+layout(constant_id = UL_SPEC_CULL_BITMASK) const uint kBitmaskWords = 0u;
+const uint kBitmaskChunk = kBitmaskWords * 32u;
+shared uint sPassBits[UL_CULL_BITMASK_CHUNK / 32];
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
@@ -169,6 +176,53 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
   }
 }
 
+// Steps 1 and 4 as cullBlock's, for one list (kBlockLists 1) from the bits: each coarse segment in
+// chunks of kBitmaskChunk entries; every invocation tests entries of the chunk, stride the
+// workgroup, and sets the passing ones' bits (no barrier between lights, so each invocation keeps
+// its loads in flight); then invocation t takes the chunk's t-th run of consecutive words, and one
+// ordered append over those runs gives every passing light its slot in light order.
+void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, uint scratchBase, uint firstEntry,
+                    uint room) {
+  uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
+  uint segments = frame.cullSegments.x;
+  uint group = gl_NumSubgroups * gl_SubgroupSize;
+  uint lane = gl_LocalInvocationIndex;
+  for (uint segment = 0u; segment < segments; ++segment) {
+    uint coarseList = coarse * segments + segment;
+    uint coarseCount = coarseData[coarseList];
+    uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
+    for (uint first = 0u; first < coarseCount; first += kBitmaskChunk) {
+      uint n = min(kBitmaskChunk, coarseCount - first);
+      uint words = (n + 31u) / 32u;
+      for (uint w = lane; w < words; w += group) sPassBits[w] = 0u;
+      barrier();
+      for (uint k = lane; k < n; k += group) {
+        uint entry = coarseData[coarseBase + first + k];
+        if (kCellTest != 0u && !coarseEntryMeetsCells(entry, region.cell, region.cell)) continue;
+        if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entry)], region)) atomicOr(sPassBits[k >> 5u], 1u << (k & 31u));
+      }
+      barrier();
+      uint run = (words + group - 1u) / group;
+      uint w0 = min(lane * run, words), w1 = min(w0 + run, words);
+      uint mine = 0u;
+      for (uint w = w0; w < w1; ++w) mine += uint(bitCount(sPassBits[w]));
+      uint slot = orderedAppendBlock(uvec4(mine, 0u, 0u, 0u)).x;
+      for (uint w = w0; w < w1; ++w) {
+        for (uint bits = sPassBits[w]; bits != 0u; bits &= bits - 1u) {
+          uint i = coarseEntryLight(coarseData[coarseBase + first + w * 32u + uint(findLSB(bits))]);
+          if (toScratch) {
+            if (slot < kept) listScratch[scratchBase + slot] = i;
+          } else {
+            if (slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+          }
+          ++slot;
+        }
+      }
+      barrier();  // every run read before the next chunk clears the bits
+    }
+  }
+}
+
 // The cell (x, y: tile, z: depth slice) of the block's list q, and whether the grid has it.
 uvec3 blockCell(uint q) {
   uvec3 id = gl_WorkGroupID;  // tiles: x, y the block; clusters: x, y the tile, z the block of slices
@@ -242,7 +296,11 @@ void main() {
   uint group = gl_NumSubgroups * gl_SubgroupSize;
   for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) sLength[b] = 0u;
   barrier();
-  cullBlock(regions, blockBox, blockCells, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
+  if (kBitmaskWords != 0u) {
+    if (anyRegion) cullListByBits(regions[0], coarse, true, kept, scratchBase.x, 0u, 0u);
+  } else {
+    cullBlock(regions, blockBox, blockCells, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
+  }
   barrier();
 
   // 2. Each list's place, by one invocation. An empty list takes no entries (and no atomic): entry 0, length 0.
@@ -292,5 +350,10 @@ void main() {
 
   // 4. A list longer than the scratch: culled again, its lights from slot K on written in place
   // (the block's other lists write nothing there: their room is at most K).
-  if (anyLong) cullBlock(regions, blockBox, blockCells, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
+  if (anyLong) {
+    if (kBitmaskWords != 0u)
+      cullListByBits(regions[0], coarse, false, kept, 0u, firstEntry.x, room.x);
+    else
+      cullBlock(regions, blockBox, blockCells, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
+  }
 }

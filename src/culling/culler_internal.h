@@ -47,9 +47,12 @@ struct LightCuller::Impl {
   // 0, -1, 0 and -1 = automatic (workgroupSize 0: the wide GPU workgroups, n: n invocations;
   // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows;
   // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices; cellTest 0
-  // or 1: the fine pass tests coarse entries' rectangles of cells, -1 the device's pick).
+  // or 1: the fine pass tests coarse entries' rectangles of cells, -1 the device's pick; bitmask n
+  // > 0: the fine pass's lists from bitmasks of chunks of n x 32 coarse entries (block 1 only), 0
+  // steps of ordered appends, -1 the device's pick).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
-       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1, int32_t cellTest = -1);
+       int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1, int32_t cellTest = -1,
+       int32_t bitmask = -1);
 
   // GPUs: the fine pass's workgroup (UL_SPEC_CULL_GROUP) and the lights a coarse segment. The fine
   // pass walks a coarse tile's segments one after the other, a chain of dependent loads and
@@ -59,6 +62,9 @@ struct LightCuller::Impl {
   // at 16384 and 256; at 100k 0.929 against 0.913; docs/benchmarks.md). CPU devices keep one
   // subgroup a workgroup and UL_COARSE_SEGMENT.
   static constexpr uint32_t kGpuListsWorkgroup = 128, kGpuSegmentLights = 16384;
+  // Whether GPUs' fine pass (one list a workgroup) culls by bitmasks (cull_lists.comp's
+  // cullListByBits): off until a GPU measures it (bench/probes/cullenv5.patch switches it).
+  static constexpr bool kGpuBitmask = false;
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);

@@ -58,7 +58,8 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 }  // namespace
 
 LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
-                        int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block, int32_t cellTest)
+                        int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block, int32_t cellTest,
+                        int32_t bitmask)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -145,6 +146,18 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   const uint32_t cells = cellTest >= 0 ? uint32_t(cellTest != 0) : 0u;
   listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
   coarseSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
+  // The fine pass's lists from bitmasks of a chunk's passing entries (cull_lists.comp's
+  // cullListByBits), for one list a workgroup. Not on CPU devices: a lane there tests a chunk's
+  // entries one loop iteration each, against llvmpipe's loop budget (shared_types.h), where steps
+  // test UL_MAX_CULL_LANE_ITEMS an iteration.
+  // bitmask n > 0: chunks of n words (tests: chunks shorter than a segment).
+  constexpr int32_t kMaxWords = UL_CULL_BITMASK_CHUNK / 32;
+  if (bitmask > kMaxWords || (bitmask > 0 && block_ != 1))
+    throw Error(ErrorKind::InvalidArgument,
+                fmt::format("LightCuller: bitmask chunks of {} words with blocks of {} (1..{} words, blocks of 1)",
+                            bitmask, block_, kMaxWords));
+  const int32_t words = bitmask >= 0 ? bitmask : !device.isCpu() && block_ == 1 && kGpuBitmask ? kMaxWords : 0;
+  listsSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(words)});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);
