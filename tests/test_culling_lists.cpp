@@ -567,32 +567,44 @@ TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
     }
 }
 
-// The fine pass's lists from bitmasks (cull_lists.comp's cullListByBits: GPUs' pick), on this
-// device: chunks of one word and of three (many chunks a segment, the last one part-full), the
-// GPUs' chunk, with the cell test, with lists longer than the scratch (K = 5: the second culling
-// from the bits too) and with the wide GPU workgroups over two of their segments.
+// The lists from bitmasks (ordered_append.glsl's bitmask form: the fine pass's cullListByBits and
+// the coarse pass's), on this device: chunks of one word and of three (many chunks a segment, the
+// last one part-full) and the GPUs' chunk; the fine pass's with the cell test and with lists longer
+// than the scratch (K = 5: the second culling from the bits too); the coarse pass's with the fine
+// pass's blocks, and from lists of capacity 1 (every coarse list cut, then grown); and both with the
+// wide GPU workgroups over two of their segments.
 TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const LightSet lights = LightSet::procedural({.count = 3000, .seed = 17, .radius = 1.5f}, scene.bounds.min,
                                                scene.bounds.max);
   struct Case {
-    int32_t words, cells;
+    int32_t words, coarseWords, block, cells;
     uint32_t scratch;
+    uint64_t capacity;
   };
-  for (const Case k : {Case{1, 0, 0}, Case{3, 0, 0}, Case{UL_CULL_BITMASK_CHUNK / 32, 0, 0}, Case{3, 1, 0},
-                       Case{3, 0, 5}}) {
-    SCOPED_TRACE(::testing::Message() << "chunks of " << k.words << " words, cell test " << k.cells << ", scratch "
-                                      << k.scratch);
-    const Capture c = renderAndCapture(
-        scene, *scene.camera, lights,
-        {.cullScratchEntries = k.scratch, .cullBlock = 1, .cullCellTest = k.cells, .cullBitmask = k.words}, 168, 104);
+  constexpr int32_t kChunk = UL_CULL_BITMASK_CHUNK / 32;
+  for (const Case k : {Case{1, 0, 1, 0, 0, 0}, Case{3, 0, 1, 0, 0, 0}, Case{kChunk, 0, 1, 0, 0, 0},
+                       Case{3, 0, 1, 1, 0, 0}, Case{3, 0, 1, 0, 5, 0}, Case{0, 1, 2, 0, 0, 0}, Case{0, 3, 2, 1, 0, 0},
+                       Case{kChunk, kChunk, 1, 0, 0, 0}, Case{3, 3, 1, 0, 0, 1}}) {
+    SCOPED_TRACE(::testing::Message() << "fine chunks of " << k.words << " words, coarse " << k.coarseWords
+                                      << ", block " << k.block << ", cell test " << k.cells << ", scratch "
+                                      << k.scratch << ", capacity " << k.capacity);
+    const Capture c = renderAndCapture(scene, *scene.camera, lights,
+                                       {.initialListCapacity = k.capacity,
+                                        .cullScratchEntries = k.scratch,
+                                        .cullBlock = k.block,
+                                        .cullCellTest = k.cells,
+                                        .cullBitmask = k.words,
+                                        .cullCoarseBitmask = k.coarseWords},
+                                       168, 104);
     expectListsMatchReference(c);
     if (k.scratch) EXPECT_GT(c.culling.state.longLists, 0u);
   }
   const uint32_t segment = LightCuller::Impl::kGpuSegmentLights;
   const LightSet two = LightSet::procedural({.count = segment + 900, .seed = 21, .radius = 1.5f}, scene.bounds.min,
                                             scene.bounds.max);
-  const Capture c = renderAndCapture(scene, *scene.camera, two, {.cullGroup = 0, .cullBlock = 1, .cullBitmask = 5});
+  const Capture c = renderAndCapture(scene, *scene.camera, two,
+                                     {.cullGroup = 0, .cullBlock = 1, .cullBitmask = 5, .cullCoarseBitmask = 7});
   expectListsMatchReference(c);
   size_t second = 0;  // lists holding a light of the second segment
   for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;

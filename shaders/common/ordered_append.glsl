@@ -55,4 +55,22 @@ uint orderedAppend(uint n) {
   if (kOneSubgroup) barrier();  // else the next step's scan has barriers before its read
   return offset;
 }
+// The bitmask form (UL_SPEC_CULL_BITMASK): a chunk's items are tested with no barrier between them,
+// each passing item setting its bit (item k: bit k % 32 of word k / 32); then invocation t takes
+// the chunk's t-th run of consecutive words (passBitsRun), and one ordered append over the runs
+// gives every passing item its slot in item order, as the steps above would.
+shared uint sPassBits[UL_CULL_BITMASK_CHUNK / 32];
+void clearPassBits(uint words) {
+  for (uint w = gl_LocalInvocationIndex; w < words; w += gl_NumSubgroups * gl_SubgroupSize) sPassBits[w] = 0u;
+}
+void markPassBit(uint k) { atomicOr(sPassBits[k >> 5u], 1u << (k & 31u)); }
+// This invocation's run of the chunk's words (x: first, y: past the last) and z: its passing items.
+uvec3 passBitsRun(uint words) {
+  uint group = gl_NumSubgroups * gl_SubgroupSize;
+  uint run = (words + group - 1u) / group;
+  uint w0 = min(gl_LocalInvocationIndex * run, words), w1 = min(w0 + run, words);
+  uint n = 0u;
+  for (uint w = w0; w < w1; ++w) n += uint(bitCount(sPassBits[w]));
+  return uvec3(w0, w1, n);
+}
 #endif

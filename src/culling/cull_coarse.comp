@@ -13,6 +13,15 @@ layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
 // 1: each entry carries its rectangle of cells, for the fine pass's cell test (light_culler.cpp);
 // 0: the bare light index (the fine pass then reads no cells).
 layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
+// n > 0: the segment's lights in chunks of n x 32, in ordered_append.glsl's bitmask form; 0: steps
+// of stepItems() lights, an ordered append each (as cull_lists.comp's).
+layout(constant_id = UL_SPEC_CULL_BITMASK) const uint kBitmaskWords = 0u;
+const uint kBitmaskChunk = kBitmaskWords * 32u;
+
+// Light i's entry: its index, with its rectangle of cells where the fine pass tests them.
+uint coarseEntry(uint i, vec4 cellSlopes) {
+  return kCellTest != 0u ? packCoarseEntry(i, viewSpheres[i], cellSlopes) : i;
+}
 
 void main() {
   uint coarse = gl_WorkGroupID.y * frame.cullCapacity.z + gl_WorkGroupID.x;
@@ -38,7 +47,27 @@ void main() {
   uint begin = segment * frame.cullSegments.y;
   uint end = min(lightCount, begin + frame.cullSegments.y);
   bool empty = z0 > z1;
-  for (uint first = begin; first < end && !empty; first += stepItems()) {
+  if (kBitmaskWords != 0u) {
+    uint group = gl_NumSubgroups * gl_SubgroupSize;
+    for (uint first = begin; first < end && !empty; first += kBitmaskChunk) {
+      uint n = min(kBitmaskChunk, end - first);
+      uint words = (n + 31u) / 32u;
+      clearPassBits(words);
+      barrier();
+      for (uint k = gl_LocalInvocationIndex; k < n; k += group)
+        if (sphereTouchesFrustum(viewSpheres[first + k], planes, z0, z1)) markPassBit(k);
+      barrier();
+      uvec3 run = passBitsRun(words);
+      uint slot = orderedAppend(run.z);
+      for (uint w = run.x; w < run.y; ++w)
+        for (uint bits = sPassBits[w]; bits != 0u; bits &= bits - 1u) {
+          if (slot < capacity) coarseData[listBase + slot] = coarseEntry(first + w * 32u + uint(findLSB(bits)), cellSlopes);
+          ++slot;
+        }
+      barrier();  // every run read before the next chunk clears the bits
+    }
+  }
+  for (uint first = begin; first < end && !empty && kBitmaskWords == 0u; first += stepItems()) {
     uint i0 = first + stepLane() * uint(UL_CULL_ITEMS);
     uint passMask = 0u;
     for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
@@ -46,8 +75,7 @@ void main() {
     uint slot = orderedAppend(bitCount(passMask));
     for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
       if ((passMask & (1u << j)) != 0u) {
-        if (slot < capacity)
-          coarseData[listBase + slot] = kCellTest != 0u ? packCoarseEntry(i0 + j, viewSpheres[i0 + j], cellSlopes) : i0 + j;
+        if (slot < capacity) coarseData[listBase + slot] = coarseEntry(i0 + j, cellSlopes);
         ++slot;
       }
   }

@@ -6,7 +6,8 @@
 // a sub-frustum over a deep depth range is much wider than the frustum: the planes took a quarter
 // off the courtyard's tile lists, 2026-12-25), and writes its lists packed, in one dispatch:
 //  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
-//     scratch (K a list), and the workgroup counts them all;
+//     scratch (K a list), and the workgroup counts them all (GPUs, one list a workgroup: from
+//     bitmasks of chunks of coarse entries, cullListByBits; else in steps, cullBlock);
 //  2. place: one invocation a list takes its first entry from the frame's counter
 //     (atomicAdd on listState.entries) and reports an overflow (the lists want more entries than
 //     the buffer holds, or the counter wrapped): the list is cut at the buffer's end and lists
@@ -44,13 +45,11 @@ const uint kBlockLists = kBlock * kBlock;
 // sphere is read, and against each list's cell; 0: every sphere is read (the lists are the same).
 layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
-// n > 0 (one list a workgroup): steps 1 and 4 test a chunk of n x 32 of a coarse segment's
-// entries with no barrier between lights, each passing entry setting its bit in sPassBits, then
-// append the chunk's passing lights in order from the bits (cullListByBits); 0: steps of the
-// workgroup's invocations x kLaneItems lights, an ordered append (two barriers) each (cullBlock).
+// n > 0 (one list a workgroup): steps 1 and 4 test chunks of n x 32 of a coarse segment's entries
+// in ordered_append.glsl's bitmask form (cullListByBits); 0: steps of the workgroup's invocations x
+// kLaneItems lights, an ordered append (two barriers) each (cullBlock).
 layout(constant_id = UL_SPEC_CULL_BITMASK) const uint kBitmaskWords = 0u;
 const uint kBitmaskChunk = kBitmaskWords * 32u;
-shared uint sPassBits[UL_CULL_BITMASK_CHUNK / 32];
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
@@ -176,17 +175,14 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
   }
 }
 
-// Steps 1 and 4 as cullBlock's, for one list (kBlockLists 1) from the bits: each coarse segment in
-// chunks of kBitmaskChunk entries; every invocation tests entries of the chunk, stride the
-// workgroup, and sets the passing ones' bits (no barrier between lights, so each invocation keeps
-// its loads in flight); then invocation t takes the chunk's t-th run of consecutive words, and one
-// ordered append over those runs gives every passing light its slot in light order.
+// Steps 1 and 4 as cullBlock's, for one list (kBlockLists 1), in the bitmask form: each coarse
+// segment in chunks of kBitmaskChunk entries, every invocation testing entries of the chunk, stride
+// the workgroup, with no barrier between them (so each keeps its loads in flight).
 void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, uint scratchBase, uint firstEntry,
                     uint room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   uint group = gl_NumSubgroups * gl_SubgroupSize;
-  uint lane = gl_LocalInvocationIndex;
   for (uint segment = 0u; segment < segments; ++segment) {
     uint coarseList = coarse * segments + segment;
     uint coarseCount = coarseData[coarseList];
@@ -194,20 +190,17 @@ void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, u
     for (uint first = 0u; first < coarseCount; first += kBitmaskChunk) {
       uint n = min(kBitmaskChunk, coarseCount - first);
       uint words = (n + 31u) / 32u;
-      for (uint w = lane; w < words; w += group) sPassBits[w] = 0u;
+      clearPassBits(words);
       barrier();
-      for (uint k = lane; k < n; k += group) {
+      for (uint k = gl_LocalInvocationIndex; k < n; k += group) {
         uint entry = coarseData[coarseBase + first + k];
         if (kCellTest != 0u && !coarseEntryMeetsCells(entry, region.cell, region.cell)) continue;
-        if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entry)], region)) atomicOr(sPassBits[k >> 5u], 1u << (k & 31u));
+        if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entry)], region)) markPassBit(k);
       }
       barrier();
-      uint run = (words + group - 1u) / group;
-      uint w0 = min(lane * run, words), w1 = min(w0 + run, words);
-      uint mine = 0u;
-      for (uint w = w0; w < w1; ++w) mine += uint(bitCount(sPassBits[w]));
-      uint slot = orderedAppendBlock(uvec4(mine, 0u, 0u, 0u)).x;
-      for (uint w = w0; w < w1; ++w) {
+      uvec3 run = passBitsRun(words);
+      uint slot = orderedAppendBlock(uvec4(run.z, 0u, 0u, 0u)).x;
+      for (uint w = run.x; w < run.y; ++w) {
         for (uint bits = sPassBits[w]; bits != 0u; bits &= bits - 1u) {
           uint i = coarseEntryLight(coarseData[coarseBase + first + w * 32u + uint(findLSB(bits))]);
           if (toScratch) {

@@ -49,10 +49,11 @@ struct LightCuller::Impl {
   // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices; cellTest 0
   // or 1: the fine pass tests coarse entries' rectangles of cells, -1 the device's pick; bitmask n
   // > 0: the fine pass's lists from bitmasks of chunks of n x 32 coarse entries (block 1 only), 0
-  // steps of ordered appends, -1 the device's pick).
+  // steps of ordered appends, -1 the device's pick; coarseBitmask n > 0: the coarse pass's lists
+  // from bitmasks of chunks of n x 32 lights, 0 steps, -1 the device's pick).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
        int32_t workgroupSize = -1, uint32_t scratchEntriesPerList = 0, int32_t block = -1, int32_t cellTest = -1,
-       int32_t bitmask = -1);
+       int32_t bitmask = -1, int32_t coarseBitmask = -1);
 
   // GPUs: the fine pass's workgroup (UL_SPEC_CULL_GROUP) and the lights a coarse segment. The fine
   // pass walks a coarse tile's segments one after the other, a chain of dependent loads and
@@ -63,8 +64,12 @@ struct LightCuller::Impl {
   // subgroup a workgroup and UL_COARSE_SEGMENT.
   static constexpr uint32_t kGpuListsWorkgroup = 128, kGpuSegmentLights = 16384;
   // Whether GPUs' fine pass (one list a workgroup) culls by bitmasks (cull_lists.comp's
-  // cullListByBits): off until a GPU measures it (bench/probes/cullenv5.patch switches it).
-  static constexpr bool kGpuBitmask = false;
+  // cullListByBits): yes (H100, 2026-12-25 15:50 UTC, visibility-compute at 1920x1080, courtyard:
+  // fine pass at 1M lights 1.903 -> 1.480 ms, frame 4.791 -> 4.372; at 100k 0.206 -> 0.165, frame
+  // 0.847 -> 0.806; clustered at 100k 1.290 -> 1.132; the same images; docs/benchmarks.md).
+  static constexpr bool kGpuBitmask = true;
+  // Whether GPUs' coarse pass culls by bitmasks (cull_coarse.comp): off until a GPU measures it.
+  static constexpr bool kGpuCoarseBitmask = false;
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);

@@ -3,7 +3,8 @@
 // segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in one
 // dispatch that also packs them: each workgroup culls its block of lists (one list on GPUs; four
 // sharing a coarse tile on CPU devices) into a scratch, takes each list's place with an atomic on
-// a frame counter and copies it there (cull_lists.comp). The fine lists are
+// a frame counter and copies it there (cull_lists.comp; on GPUs from bitmasks of the coarse
+// entries that pass, ordered_append.glsl). The fine lists are
 // packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
 // lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index.
 // More entries than a buffer holds is reported, the buffer grows to fit, and the frame runs
@@ -59,7 +60,7 @@ std::vector<uint32_t> readWords(gpu::Device& device, const gpu::Buffer& buffer, 
 
 LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource s, uint64_t initialListCapacity,
                         int32_t workgroupSize, uint32_t scratchEntriesPerList, int32_t block, int32_t cellTest,
-                        int32_t bitmask)
+                        int32_t bitmask, int32_t coarseBitmask)
     : device(d), options(o), mode(s == CullDepthSource::None ? CullMode::Clusters : CullMode::TilesWithDepth),
       source(s) {
   const uint32_t maxDim = std::min(device.limits().maxImageDimension2D, 16384u);
@@ -150,14 +151,18 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   // cullListByBits), for one list a workgroup. Not on CPU devices: a lane there tests a chunk's
   // entries one loop iteration each, against llvmpipe's loop budget (shared_types.h), where steps
   // test UL_MAX_CULL_LANE_ITEMS an iteration.
-  // bitmask n > 0: chunks of n words (tests: chunks shorter than a segment).
+  // bitmask n > 0: chunks of n words (tests: chunks shorter than a segment). The coarse pass
+  // likewise (coarseBitmask), for any block.
   constexpr int32_t kMaxWords = UL_CULL_BITMASK_CHUNK / 32;
-  if (bitmask > kMaxWords || (bitmask > 0 && block_ != 1))
+  if (bitmask > kMaxWords || coarseBitmask > kMaxWords || (bitmask > 0 && block_ != 1))
     throw Error(ErrorKind::InvalidArgument,
-                fmt::format("LightCuller: bitmask chunks of {} words with blocks of {} (1..{} words, blocks of 1)",
-                            bitmask, block_, kMaxWords));
+                fmt::format("LightCuller: bitmask chunks of {} and {} words with blocks of {} (1..{} words; the "
+                            "fine pass's with blocks of 1)",
+                            bitmask, coarseBitmask, block_, kMaxWords));
   const int32_t words = bitmask >= 0 ? bitmask : !device.isCpu() && block_ == 1 && kGpuBitmask ? kMaxWords : 0;
+  const int32_t coarseWords = coarseBitmask >= 0 ? coarseBitmask : !device.isCpu() && kGpuCoarseBitmask ? kMaxWords : 0;
   listsSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(words)});
+  coarseSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(coarseWords)});
   if (source != CullDepthSource::None)
     tileDepthPipeline_ = gpu::Pipeline(device, shaders::tile_depth_comp, sets, 0, depthSpec);
   coarsePipeline_ = gpu::Pipeline(device, shaders::cull_coarse_comp, sets, 0, coarseSpec);

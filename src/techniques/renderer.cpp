@@ -146,6 +146,7 @@ TechniqueRenderer::TechniqueRenderer(gpu::Device& device, const Scene& scene,
   ctx_.cullBlock = testing.cullBlock;
   ctx_.cullCellTest = testing.cullCellTest;
   ctx_.cullBitmask = testing.cullBitmask;
+  ctx_.cullCoarseBitmask = testing.cullCoarseBitmask;
   ctx_.vertices = &vertices_;
   ctx_.lightPositions = &lights_->positions;
   ctx_.lightMotion = &lights_->motion;

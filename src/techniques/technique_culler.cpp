@@ -34,7 +34,8 @@ void TechniqueCuller::createCuller(RenderContext& ctx, CullMode mode, const gpu:
                                                             : CullDepthSource::Image;
   culler_ = std::make_unique<unilight::LightCuller>(std::make_unique<unilight::LightCuller::Impl>(
       *ctx.device, CullerOptions{ctx.options.width, ctx.options.height}, source, ctx.initialListCapacity,
-      ctx.cullGroup, ctx.cullScratchEntries, ctx.cullBlock, ctx.cullCellTest, ctx.cullBitmask));
+      ctx.cullGroup, ctx.cullScratchEntries, ctx.cullBlock, ctx.cullCellTest, ctx.cullBitmask,
+      ctx.cullCoarseBitmask));
   if (source == CullDepthSource::Image) culler_->impl().setDepthImage(ctx.depth->view(), VK_IMAGE_LAYOUT_GENERAL);
   if (visibility) culler_->impl().setVisibilityBuffer(visibility->handle());
   if (outputs_) culler_->impl().bindOutputs(*outputs_);

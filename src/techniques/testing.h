@@ -40,6 +40,9 @@ struct RendererTestingOptions {
   // into a bitmask, then appends the passing lights from it; 0 steps of ordered appends; -1 = the
   // device's pick.
   int32_t cullBitmask = -1;
+  // GPU culling: n > 0 the coarse pass culls chunks of n x 32 lights into a bitmask; 0 steps of
+  // ordered appends; -1 = the device's pick.
+  int32_t cullCoarseBitmask = -1;
   // The resolve: 1 stores the display image (GPUs' way), 0 writes words and copies them (CPU
   // devices'), so a test can hold the two to the same image on one device; -1 = the device's pick.
   int32_t resolveToImage = -1;
