@@ -54,8 +54,14 @@ void main() {
       uint words = (n + 31u) / 32u;
       clearPassBits(words);
       barrier();
-      for (uint k = gl_LocalInvocationIndex; k < n; k += group)
-        if (sphereTouchesFrustum(viewSpheres[first + k], planes, z0, z1)) markPassBit(k);
+      // UL_CULL_ITEMS lights an iteration, a workgroup apart (each load coalesced), unrolled.
+      for (uint k0 = gl_LocalInvocationIndex; k0 < n; k0 += group * uint(UL_CULL_ITEMS)) {
+        vec4 spheres[UL_CULL_ITEMS];
+        for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
+          if (k0 + j * group < n) spheres[j] = viewSpheres[first + k0 + j * group];
+        for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
+          if (k0 + j * group < n && sphereTouchesFrustum(spheres[j], planes, z0, z1)) markPassBit(k0 + j * group);
+      }
       barrier();
       uvec3 run = passBitsRun(words);
       uint slot = orderedAppend(run.z);

@@ -192,10 +192,18 @@ void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, u
       uint words = (n + 31u) / 32u;
       clearPassBits(words);
       barrier();
-      for (uint k = gl_LocalInvocationIndex; k < n; k += group) {
-        uint entry = coarseData[coarseBase + first + k];
-        if (kCellTest != 0u && !coarseEntryMeetsCells(entry, region.cell, region.cell)) continue;
-        if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entry)], region)) markPassBit(k);
+      // kLaneItems entries an iteration, a workgroup apart (each load coalesced), their loads
+      // issued before any test (loops of a constant bound, unrolled).
+      for (uint k0 = gl_LocalInvocationIndex; k0 < n; k0 += group * kLaneItems) {
+        uint entries[UL_MAX_CULL_LANE_ITEMS];
+        for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j)
+          if (j < kLaneItems && k0 + j * group < n) entries[j] = coarseData[coarseBase + first + k0 + j * group];
+        for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
+          uint k = k0 + j * group;
+          if (j >= kLaneItems || k >= n) continue;
+          if (kCellTest != 0u && !coarseEntryMeetsCells(entries[j], region.cell, region.cell)) continue;
+          if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entries[j])], region)) markPassBit(k);
+        }
       }
       barrier();
       uvec3 run = passBitsRun(words);
