@@ -567,12 +567,13 @@ TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
     }
 }
 
-// The lists from bitmasks (ordered_append.glsl's bitmask form: the fine pass's cullListByBits and
+// The lists from bitmasks (ordered_append.glsl's bitmask form: the fine pass's cullBlockByBits and
 // the coarse pass's), on this device: chunks of one word and of three (many chunks a segment, the
-// last one part-full) and the GPUs' chunk; the fine pass's with the cell test and with lists longer
-// than the scratch (K = 5: the second culling from the bits too); the coarse pass's with the fine
-// pass's blocks, and from lists of capacity 1 (every coarse list cut, then grown); and both with the
-// wide GPU workgroups over two of their segments.
+// last one part-full) and the GPUs' chunk; the fine pass's with blocks of one list and of 2x2 (at
+// 168x104 the last blocks hold tiles past the grid's edge), with the cell test and with lists
+// longer than the scratch (K = 5: the second culling from the bits too); the coarse pass's with
+// either pass's blocks, and from lists of capacity 1 (every coarse list cut, then grown); and both
+// with the wide GPU workgroups over two of their segments.
 TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const LightSet lights = LightSet::procedural({.count = 3000, .seed = 17, .radius = 1.5f}, scene.bounds.min,
@@ -584,8 +585,9 @@ TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
   };
   constexpr int32_t kChunk = UL_CULL_BITMASK_CHUNK / 32;
   for (const Case k : {Case{1, 0, 1, 0, 0, 0}, Case{3, 0, 1, 0, 0, 0}, Case{kChunk, 0, 1, 0, 0, 0},
-                       Case{3, 0, 1, 1, 0, 0}, Case{3, 0, 1, 0, 5, 0}, Case{0, 1, 2, 0, 0, 0}, Case{0, 3, 2, 1, 0, 0},
-                       Case{kChunk, kChunk, 1, 0, 0, 0}, Case{3, 3, 1, 0, 0, 1}}) {
+                       Case{3, 0, 1, 1, 0, 0}, Case{3, 0, 1, 0, 5, 0}, Case{1, 0, 2, 0, 0, 0}, Case{kChunk, 0, 2, 0, 0, 0},
+                       Case{3, 0, 2, 1, 0, 0}, Case{3, 0, 2, 0, 5, 0}, Case{0, 1, 2, 0, 0, 0}, Case{0, 3, 2, 1, 0, 0},
+                       Case{kChunk, kChunk, 1, 0, 0, 0}, Case{3, 3, 1, 0, 0, 1}, Case{3, 3, 2, 0, 0, 1}}) {
     SCOPED_TRACE(::testing::Message() << "fine chunks of " << k.words << " words, coarse " << k.coarseWords
                                       << ", block " << k.block << ", cell test " << k.cells << ", scratch "
                                       << k.scratch << ", capacity " << k.capacity);
@@ -603,12 +605,15 @@ TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
   const uint32_t segment = LightCuller::Impl::kGpuSegmentLights;
   const LightSet two = LightSet::procedural({.count = segment + 900, .seed = 21, .radius = 1.5f}, scene.bounds.min,
                                             scene.bounds.max);
-  const Capture c = renderAndCapture(scene, *scene.camera, two,
-                                     {.cullGroup = 0, .cullBlock = 1, .cullBitmask = 5, .cullCoarseBitmask = 7});
-  expectListsMatchReference(c);
-  size_t second = 0;  // lists holding a light of the second segment
-  for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;
-  EXPECT_GT(second, 0u);
+  for (int32_t block : {1, 2}) {
+    SCOPED_TRACE(::testing::Message() << "the wide GPU workgroups, block " << block);
+    const Capture c = renderAndCapture(scene, *scene.camera, two,
+                                       {.cullGroup = 0, .cullBlock = block, .cullBitmask = 5, .cullCoarseBitmask = 7});
+    expectListsMatchReference(c);
+    size_t second = 0;  // lists holding a light of the second segment
+    for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;
+    EXPECT_GT(second, 0u);
+  }
 }
 
 // More coarse segments than a one-subgroup workgroup has lanes, many of them empty in a tile:

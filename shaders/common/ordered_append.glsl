@@ -56,21 +56,38 @@ uint orderedAppend(uint n) {
   return offset;
 }
 // The bitmask form (UL_SPEC_CULL_BITMASK): a chunk's items are tested with no barrier between them,
-// each passing item setting its bit (item k: bit k % 32 of word k / 32); then invocation t takes
-// the chunk's t-th run of consecutive words (passBitsRun), and one ordered append over the runs
-// gives every passing item its slot in item order, as the steps above would.
-shared uint sPassBits[UL_CULL_BITMASK_CHUNK / 32];
-void clearPassBits(uint words) {
-  for (uint w = gl_LocalInvocationIndex; w < words; w += gl_NumSubgroups * gl_SubgroupSize) sPassBits[w] = 0u;
+// each passing item setting its bit (item k of list q: bit k % 32 of word q * kPassBitsListWords
+// + k / 32); then invocation t takes the chunk's t-th run of consecutive words (passBitsRun),
+// and one ordered append over the runs gives every passing item its slot in item order, as the
+// steps above would. Define before including this file: UL_PASS_BITS_LISTS, the lists a workgroup
+// marks at once (default 1), and UL_PASS_BITS_LIST_WORDS, a chunk's words (at most
+// UL_CULL_BITMASK_CHUNK / 32, the default); either may be a specialization constant (the array is
+// then as large as the pipeline needs: the NVIDIA driver keeps a declared shared array whole).
+#ifndef UL_PASS_BITS_LISTS
+#define UL_PASS_BITS_LISTS 1u
+#endif
+#ifndef UL_PASS_BITS_LIST_WORDS
+#define UL_PASS_BITS_LIST_WORDS (UL_CULL_BITMASK_CHUNK / 32u)
+#endif
+const uint kPassBitsListWords = UL_PASS_BITS_LIST_WORDS;
+shared uint sPassBits[UL_PASS_BITS_LISTS * kPassBitsListWords];
+void clearPassBits(uint words) {  // the first `words` of each list
+  for (uint w = gl_LocalInvocationIndex; w < words * uint(UL_PASS_BITS_LISTS); w += gl_NumSubgroups * gl_SubgroupSize)
+    sPassBits[(w / words) * kPassBitsListWords + w % words] = 0u;
 }
-void markPassBit(uint k) { atomicOr(sPassBits[k >> 5u], 1u << (k & 31u)); }
-// This invocation's run of the chunk's words (x: first, y: past the last) and z: its passing items.
-uvec3 passBitsRun(uint words) {
+void markPassBit(uint q, uint k) { atomicOr(sPassBits[q * kPassBitsListWords + (k >> 5u)], 1u << (k & 31u)); }
+uint passBits(uint q, uint w) { return sPassBits[q * kPassBitsListWords + w]; }
+// This invocation's run of the chunk's words (x: first, y: past the last), the same for every list.
+uvec2 passBitsRun(uint words) {
   uint group = gl_NumSubgroups * gl_SubgroupSize;
   uint run = (words + group - 1u) / group;
-  uint w0 = min(gl_LocalInvocationIndex * run, words), w1 = min(w0 + run, words);
+  uint w0 = min(gl_LocalInvocationIndex * run, words);
+  return uvec2(w0, min(w0 + run, words));
+}
+// The passing items of list q in the run.
+uint passBitsCount(uint q, uvec2 run) {
   uint n = 0u;
-  for (uint w = w0; w < w1; ++w) n += uint(bitCount(sPassBits[w]));
-  return uvec3(w0, w1, n);
+  for (uint w = run.x; w < run.y; ++w) n += uint(bitCount(passBits(q, w)));
+  return n;
 }
 #endif

@@ -6,7 +6,6 @@
 // the whole chip busy at a million lights; the fine pass reads the segments in order.
 #include "lighting.glsl"
 #include "culling.glsl"
-#include "ordered_append.glsl"
 
 layout(local_size_x = UL_COARSE_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;  // as cull_lists.comp
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
@@ -17,6 +16,9 @@ layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 // of stepItems() lights, an ordered append each (as cull_lists.comp's).
 layout(constant_id = UL_SPEC_CULL_BITMASK) const uint kBitmaskWords = 0u;
 const uint kBitmaskChunk = kBitmaskWords * 32u;
+const uint kPassWords = kBitmaskWords == 0u ? 1u : kBitmaskWords;  // ordered_append.glsl's bits (one word where off)
+#define UL_PASS_BITS_LIST_WORDS kPassWords
+#include "ordered_append.glsl"
 
 // Light i's entry: its index, with its rectangle of cells where the fine pass tests them.
 uint coarseEntry(uint i, vec4 cellSlopes) {
@@ -60,13 +62,13 @@ void main() {
         for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
           if (k0 + j * group < n) spheres[j] = viewSpheres[first + k0 + j * group];
         for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
-          if (k0 + j * group < n && sphereTouchesFrustum(spheres[j], planes, z0, z1)) markPassBit(k0 + j * group);
+          if (k0 + j * group < n && sphereTouchesFrustum(spheres[j], planes, z0, z1)) markPassBit(0u, k0 + j * group);
       }
       barrier();
-      uvec3 run = passBitsRun(words);
-      uint slot = orderedAppend(run.z);
+      uvec2 run = passBitsRun(words);
+      uint slot = orderedAppend(passBitsCount(0u, run));
       for (uint w = run.x; w < run.y; ++w)
-        for (uint bits = sPassBits[w]; bits != 0u; bits &= bits - 1u) {
+        for (uint bits = passBits(0u, w); bits != 0u; bits &= bits - 1u) {
           if (slot < capacity) coarseData[listBase + slot] = coarseEntry(first + w * 32u + uint(findLSB(bits)), cellSlopes);
           ++slot;
         }

@@ -7,7 +7,7 @@
 // off the courtyard's tile lists, 2026-12-25), and writes its lists packed, in one dispatch:
 //  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
 //     scratch (K a list), and the workgroup counts them all (GPUs, one list a workgroup: from
-//     bitmasks of chunks of coarse entries, cullListByBits; else in steps, cullBlock);
+//     bitmasks of chunks of coarse entries, cullBlockByBits; else in steps, cullBlock);
 //  2. place: one invocation a list takes its first entry from the frame's counter
 //     (atomicAdd on listState.entries) and reports an overflow (the lists want more entries than
 //     the buffer holds, or the counter wrapped): the list is cut at the buffer's end and lists
@@ -23,7 +23,6 @@
 // until the scratch has grown.
 #include "lighting.glsl"
 #include "culling.glsl"
-#include "ordered_append.glsl"
 
 // On CPU devices one subgroup (the culler picks): a workgroup's barriers cost llvmpipe a switch
 // between its subgroups each, and one subgroup has none to switch to.
@@ -45,11 +44,16 @@ const uint kBlockLists = kBlock * kBlock;
 // sphere is read, and against each list's cell; 0: every sphere is read (the lists are the same).
 layout(constant_id = UL_SPEC_CULL_CELL_TEST) const uint kCellTest = 0u;
 const uint kMaxBlockLists = UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK;
-// n > 0 (one list a workgroup): steps 1 and 4 test chunks of n x 32 of a coarse segment's entries
-// in ordered_append.glsl's bitmask form (cullListByBits); 0: steps of the workgroup's invocations x
-// kLaneItems lights, an ordered append (two barriers) each (cullBlock).
+// n > 0: steps 1 and 4 test chunks of n x 32 of a coarse segment's entries in ordered_append.glsl's
+// bitmask form, a bitmask a list of the block (cullBlockByBits); 0: steps of the workgroup's
+// invocations x kLaneItems lights, an ordered append (two barriers) each (cullBlock).
 layout(constant_id = UL_SPEC_CULL_BITMASK) const uint kBitmaskWords = 0u;
 const uint kBitmaskChunk = kBitmaskWords * 32u;
+// ordered_append.glsl's bits: a chunk's words for each of the block's lists (one word where off).
+const uint kPassWords = kBitmaskWords == 0u ? 1u : kBitmaskWords;
+#define UL_PASS_BITS_LISTS kBlockLists
+#define UL_PASS_BITS_LIST_WORDS kPassWords
+#include "ordered_append.glsl"
 // Written and read back by the same workgroup (step 3): coherent, with a buffer barrier between.
 layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer ScratchBlock { uint listScratch[]; };
 
@@ -175,11 +179,12 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
   }
 }
 
-// Steps 1 and 4 as cullBlock's, for one list (kBlockLists 1), in the bitmask form: each coarse
-// segment in chunks of kBitmaskChunk entries, every invocation testing entries of the chunk, stride
-// the workgroup, with no barrier between them (so each keeps its loads in flight).
-void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, uint scratchBase, uint firstEntry,
-                    uint room) {
+// Steps 1 and 4 as cullBlock's, in the bitmask form: each coarse segment in chunks of
+// kBitmaskChunk entries, every invocation testing entries of the chunk, stride the workgroup, with
+// no barrier between them (so each keeps its loads in flight), against each of the block's
+// regions; then each list's passing lights appended in order (the block's counts in one scan).
+void cullBlockByBits(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 blockCells, uint coarse,
+                     bool toScratch, uint kept, uvec4 scratchBase, uvec4 firstEntry, uvec4 room) {
   uint coarseTiles = frame.cullCapacity.z * frame.cullCapacity.w;
   uint segments = frame.cullSegments.x;
   uint group = gl_NumSubgroups * gl_SubgroupSize;
@@ -201,22 +206,33 @@ void cullListByBits(ListRegion region, uint coarse, bool toScratch, uint kept, u
         for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
           uint k = k0 + j * group;
           if (j >= kLaneItems || k >= n) continue;
-          if (kCellTest != 0u && !coarseEntryMeetsCells(entries[j], region.cell, region.cell)) continue;
-          if (sphereTouchesRegion(viewSpheres[coarseEntryLight(entries[j])], region)) markPassBit(k);
+          if (kCellTest != 0u && !coarseEntryMeetsCells(entries[j], blockCells.xy, blockCells.zw)) continue;
+          vec4 s = viewSpheres[coarseEntryLight(entries[j])];
+          // As cullBlock's: the block's box first, a little larger (it only saves work).
+          if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) continue;
+          for (uint q = 0u; q < kMaxBlockLists; ++q)
+            if (q < kBlockLists && (kCellTest == 0u || coarseEntryMeetsCells(entries[j], regions[q].cell, regions[q].cell)) &&
+                sphereTouchesRegion(s, regions[q])) markPassBit(q, k);
         }
       }
       barrier();
-      uvec3 run = passBitsRun(words);
-      uint slot = orderedAppendBlock(uvec4(run.z, 0u, 0u, 0u)).x;
-      for (uint w = run.x; w < run.y; ++w) {
-        for (uint bits = sPassBits[w]; bits != 0u; bits &= bits - 1u) {
-          uint i = coarseEntryLight(coarseData[coarseBase + first + w * 32u + uint(findLSB(bits))]);
-          if (toScratch) {
-            if (slot < kept) listScratch[scratchBase + slot] = i;
-          } else {
-            if (slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+      uvec2 run = passBitsRun(words);
+      uvec4 n4 = uvec4(0u);
+      for (uint q = 0u; q < kMaxBlockLists; ++q)
+        if (q < kBlockLists) n4[q] = passBitsCount(q, run);
+      uvec4 slot = orderedAppendBlock(n4);
+      for (uint q = 0u; q < kMaxBlockLists; ++q) {
+        if (q >= kBlockLists) continue;
+        for (uint w = run.x; w < run.y; ++w) {
+          for (uint bits = passBits(q, w); bits != 0u; bits &= bits - 1u) {
+            uint i = coarseEntryLight(coarseData[coarseBase + first + w * 32u + uint(findLSB(bits))]);
+            if (toScratch) {
+              if (slot[q] < kept) listScratch[scratchBase[q] + slot[q]] = i;
+            } else {
+              if (slot[q] >= kept && slot[q] < room[q]) lightLists[firstEntry[q] + slot[q]] = i;
+            }
+            ++slot[q];
           }
-          ++slot;
         }
       }
       barrier();  // every run read before the next chunk clears the bits
@@ -298,7 +314,7 @@ void main() {
   for (uint b = gl_LocalInvocationIndex; b < kMaxBlockLists; b += group) sLength[b] = 0u;
   barrier();
   if (kBitmaskWords != 0u) {
-    if (anyRegion) cullListByBits(regions[0], coarse, true, kept, scratchBase.x, 0u, 0u);
+    if (anyRegion) cullBlockByBits(regions, blockBox, blockCells, coarse, true, kept, scratchBase, uvec4(0u), uvec4(0u));
   } else {
     cullBlock(regions, blockBox, blockCells, coarse, anyRegion, true, kept, scratchBase, uvec4(0u), uvec4(0u));
   }
@@ -353,7 +369,7 @@ void main() {
   // (the block's other lists write nothing there: their room is at most K).
   if (anyLong) {
     if (kBitmaskWords != 0u)
-      cullListByBits(regions[0], coarse, false, kept, 0u, firstEntry.x, room.x);
+      cullBlockByBits(regions, blockBox, blockCells, coarse, false, kept, uvec4(0u), firstEntry, room);
     else
       cullBlock(regions, blockBox, blockCells, coarse, anyRegion, false, kept, uvec4(0u), firstEntry, room);
   }

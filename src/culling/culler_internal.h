@@ -48,7 +48,7 @@ struct LightCuller::Impl {
   // scratchEntriesPerList n: lists longer than n are culled twice, and the scratch never grows;
   // block 1 or 2: the fine pass's workgroup culls block x block tiles or depth slices; cellTest 0
   // or 1: the fine pass tests coarse entries' rectangles of cells, -1 the device's pick; bitmask n
-  // > 0: the fine pass's lists from bitmasks of chunks of n x 32 coarse entries (block 1 only), 0
+  // > 0: the fine pass's lists from bitmasks of chunks of n x 32 coarse entries, 0
   // steps of ordered appends, -1 the device's pick; coarseBitmask n > 0: the coarse pass's lists
   // from bitmasks of chunks of n x 32 lights, 0 steps, -1 the device's pick).
   Impl(gpu::Device& device, const CullerOptions& options, CullDepthSource source, uint64_t initialListCapacity,
@@ -63,8 +63,7 @@ struct LightCuller::Impl {
   // at 16384 and 256; at 100k 0.929 against 0.913; docs/benchmarks.md). CPU devices keep one
   // subgroup a workgroup and UL_COARSE_SEGMENT.
   static constexpr uint32_t kGpuListsWorkgroup = 128, kGpuSegmentLights = 16384;
-  // Whether GPUs' fine pass (one list a workgroup) culls by bitmasks (cull_lists.comp's
-  // cullListByBits): yes (H100, 2026-12-25 15:50 UTC, visibility-compute at 1920x1080, courtyard:
+  // Whether GPUs' fine pass culls by bitmasks (cull_lists.comp's cullBlockByBits): yes (H100, 2026-12-25 15:50 UTC, visibility-compute at 1920x1080, courtyard:
   // fine pass at 1M lights 1.903 -> 1.480 ms, frame 4.791 -> 4.372; at 100k 0.206 -> 0.165, frame
   // 0.847 -> 0.806; clustered at 100k 1.290 -> 1.132; the same images; docs/benchmarks.md).
   static constexpr bool kGpuBitmask = true;

@@ -41,6 +41,8 @@ static_assert(UL_MAX_CULL_BLOCK * UL_MAX_CULL_BLOCK * UL_MAX_CULL_LANE_ITEMS <= 
 // ... and a step's count for one list fits its 16-bit field of the packed sums.
 static_assert(UL_CULL_WORKGROUP * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF &&
               LightCuller::Impl::kGpuListsWorkgroup * UL_MAX_CULL_LANE_ITEMS <= 0xFFFF);
+// ... and so does a bitmask chunk's (cullBlockByBits appends a whole chunk at once).
+static_assert(UL_CULL_BITMASK_CHUNK <= 0xFFFF && UL_CULL_BITMASK_CHUNK % 32 == 0);
 
 void dispatchBarrier(VkCommandBuffer cmd) {
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -147,19 +149,16 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   const uint32_t cells = cellTest >= 0 ? uint32_t(cellTest != 0) : 0u;
   listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
   coarseSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
-  // The fine pass's lists from bitmasks of a chunk's passing entries (cull_lists.comp's
-  // cullListByBits), for one list a workgroup. Not on CPU devices: a lane there tests a chunk's
-  // entries one loop iteration each, against llvmpipe's loop budget (shared_types.h), where steps
-  // test UL_MAX_CULL_LANE_ITEMS an iteration.
-  // bitmask n > 0: chunks of n words (tests: chunks shorter than a segment). The coarse pass
-  // likewise (coarseBitmask), for any block.
+  // The lists from bitmasks of a chunk's passing entries (ordered_append.glsl's bitmask form; the
+  // fine pass's cullBlockByBits). Not on CPU devices: a lane there tests a chunk's entries
+  // kLaneItems a loop iteration, against llvmpipe's loop budget (shared_types.h), and the steps'
+  // barriers cost a one-subgroup workgroup nothing. bitmask, coarseBitmask n > 0: chunks of n
+  // words (tests: chunks shorter than a segment).
   constexpr int32_t kMaxWords = UL_CULL_BITMASK_CHUNK / 32;
-  if (bitmask > kMaxWords || coarseBitmask > kMaxWords || (bitmask > 0 && block_ != 1))
-    throw Error(ErrorKind::InvalidArgument,
-                fmt::format("LightCuller: bitmask chunks of {} and {} words with blocks of {} (1..{} words; the "
-                            "fine pass's with blocks of 1)",
-                            bitmask, coarseBitmask, block_, kMaxWords));
-  const int32_t words = bitmask >= 0 ? bitmask : !device.isCpu() && block_ == 1 && kGpuBitmask ? kMaxWords : 0;
+  if (bitmask > kMaxWords || coarseBitmask > kMaxWords)
+    throw Error(ErrorKind::InvalidArgument, fmt::format("LightCuller: bitmask chunks of {} and {} words (1..{})",
+                                                        bitmask, coarseBitmask, kMaxWords));
+  const int32_t words = bitmask >= 0 ? bitmask : !device.isCpu() && kGpuBitmask ? kMaxWords : 0;
   const int32_t coarseWords = coarseBitmask >= 0 ? coarseBitmask : !device.isCpu() && kGpuCoarseBitmask ? kMaxWords : 0;
   listsSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(words)});
   coarseSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(coarseWords)});

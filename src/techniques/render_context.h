@@ -33,7 +33,7 @@ struct RenderContext {
   uint32_t cullScratchEntries = 0;   // tests (testing.h): fine culling's scratch a list; 0 = automatic
   int32_t cullBlock = -1;            // tests (testing.h): fine culling's block of lists; -1 = the device's pick
   int32_t cullCellTest = -1;         // tests (testing.h): fine culling's test of the cells' rectangle; -1 = the device's pick
-  int32_t cullBitmask = -1;          // tests (testing.h): fine culling's lists from bitmasks (one list a workgroup); -1 = the device's pick
+  int32_t cullBitmask = -1;          // tests (testing.h): fine culling's lists from bitmasks; -1 = the device's pick
   int32_t cullCoarseBitmask = -1;    // tests (testing.h): coarse culling's lists from bitmasks; -1 = the device's pick
 
   // Scene
