@@ -57,10 +57,6 @@ UL_FN float lightRangeOfKinds(GpuPointLight l, uint kinds) {
 UL_FN vec3 lightPosition(GpuPointLight l) { return lightPositionOfKinds(l, UL_LIGHT_KINDS); }
 UL_FN float lightRange(GpuPointLight l) { return lightRangeOfKinds(l, UL_LIGHT_KINDS); }
 
-// Whether a point at squared distance dd from a light of this range is lit by it: 0 < d < range,
-// on the squares (no square root before the test; a range so large that its square is infinite
-// holds every finite distance).
-UL_FN bool withinRange(float dd, float range) { return dd < range * range && dd > 0.0f; }
 // toP: P - lightPosition(l); axis: the light's direction; both in one orthonormal frame (world
 // space, or tangent space for normalmap). Directional lights read only axis. kinds: what l may
 // be (UL_LIGHT_KINDS_*); the branches of the others fold away.
@@ -74,23 +70,19 @@ UL_FN LightSample sampleLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint 
     return s;
   }
   if ((kinds & (UL_LIGHT_KINDS_ATTENUATION | UL_LIGHT_KINDS_WINDOW)) == 0u) return s;  // directional only
-  // One reciprocal square root gives both d and the unit vector (a square root and a division
-  // cost GPUs two of their scarce special-function operations for each).
-  float dd = dot(toP, toP);
+  float d = length(toP);
   float range = lightRangeOfKinds(l, kinds);
-  if (!withinRange(dd, range)) return s;
-  float invD = inversesqrt(dd);
-  float d = dd * invD;
-  s.toLight = -toP * invD;
+  if (!(d < range) || d <= 0.0f) return s;
+  s.toLight = -toP / d;
   float att;
   bool window = (kinds & UL_LIGHT_KINDS_WINDOW) != 0u &&
                 ((kinds & UL_LIGHT_KINDS_ATTENUATION) == 0u || l.kind.y == UL_FALLOFF_WINDOW);
   if (window) {
     float x = d / range;
     float w = clamp(1.0f - x * x * x * x, 0.0f, 1.0f);
-    att = w * w / dd;
+    att = w * w / (d * d);
   } else {
-    att = 1.0f / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * dd);
+    att = 1.0f / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);
   }
   if (mayBeSpot(kinds, l)) {
     float cone = clamp(dot(axis, -s.toLight) * l.cone.x + l.cone.y, 0.0f, 1.0f);
@@ -117,7 +109,10 @@ UL_FN void accumulateLightSample(LightSample s, SurfaceBrdf surface, UL_INOUT(ve
 UL_FN void accumulateLightOfKinds(GpuPointLight l, vec3 toP, vec3 axis, uint kinds, SurfaceBrdf surface,
                                   UL_INOUT(vec3) diffuse, UL_INOUT(vec3) specularSum) {
   bool directional = (kinds & UL_LIGHT_KINDS_DIRECTIONAL) != 0u && l.kind.x == UL_LIGHT_DIRECTIONAL;
-  if (!directional && !withinRange(dot(toP, toP), lightRangeOfKinds(l, kinds))) return;
+  if (!directional) {
+    float d = length(toP);
+    if (!(d < lightRangeOfKinds(l, kinds)) || d <= 0.0f) return;
+  }
   accumulateLightSample(sampleLightOfKinds(l, toP, axis, kinds), surface, diffuse, specularSum);
 }
 UL_FN void accumulateLight(GpuPointLight l, vec3 toP, vec3 axis, SurfaceBrdf surface, UL_INOUT(vec3) diffuse,

@@ -2,7 +2,7 @@
 // The exact light count of a frame, for bench's exact ideal: every pixel with a surface counts
 // the lights that reach its surface point (rebuilt from the reverse-Z depth with the frame's
 // matrices), by brute force over every light, with the shading's own tests (point_light.h's
-// sampleLight): a point light where 0 < d < range (withinRange); a spot light there and inside its outer cone
+// sampleLight): a point light where 0 < d < range; a spot light there and inside its outer cone
 // (its cone factor above 0), not its culling sphere; a directional light everywhere. One dispatch
 // takes a chunk of lights and adds to the per-pixel counts, so no submission runs long. Untimed;
 // never part of a frame.
@@ -25,9 +25,9 @@ shared GpuPointLight batch[UL_EXACT_BATCH];
 bool reaches(GpuPointLight l, vec3 P) {
   if (l.kind.x == UL_LIGHT_DIRECTIONAL) return true;
   vec3 toP = P - lightPosition(l);
-  float dd = dot(toP, toP);
-  if (!withinRange(dd, lightRange(l))) return false;
-  return l.kind.x != UL_LIGHT_SPOT || dot(vec3(l.direction), toP * inversesqrt(dd)) * l.cone.x + l.cone.y > 0.0;
+  float d = length(toP);
+  if (!(d < lightRange(l)) || d <= 0.0) return false;
+  return l.kind.x != UL_LIGHT_SPOT || dot(vec3(l.direction), toP / d) * l.cone.x + l.cone.y > 0.0;
 }
 
 void main() {
