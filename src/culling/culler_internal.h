@@ -67,8 +67,12 @@ struct LightCuller::Impl {
   // fine pass at 1M lights 1.903 -> 1.480 ms, frame 4.791 -> 4.372; at 100k 0.206 -> 0.165, frame
   // 0.847 -> 0.806; clustered at 100k 1.290 -> 1.132; the same images; docs/benchmarks.md).
   static constexpr bool kGpuBitmask = true;
-  // Whether GPUs' coarse pass culls by bitmasks (cull_coarse.comp): off until a GPU measures it.
-  static constexpr bool kGpuCoarseBitmask = false;
+  // Whether GPUs' coarse pass culls by bitmasks (cull_coarse.comp): yes (H200, 2026-12-25 16:51
+  // UTC, 1920x1080 courtyard: visibility-compute's coarse pass 0.457 -> 0.330 ms and frame 4.630 ->
+  // 4.536 at 1M lights, 0.127 -> 0.096 and 0.823 -> 0.793 at 100k; deferred at 1M 7.415 -> 7.303;
+  // the same images; docs/benchmarks.md). 2x2 blocks of tiles from bitmasks lost there (fine pass
+  // at 1M 1.734 -> 2.552 ms): GPUs keep one list a workgroup (kGpuBlock).
+  static constexpr bool kGpuCoarseBitmask = true;
 
   void setDepthImage(VkImageView depth, VkImageLayout layout);
   void setVisibilityBuffer(VkBuffer visibility);

@@ -3,8 +3,8 @@
 // segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in one
 // dispatch that also packs them: each workgroup culls its block of lists (one list on GPUs; four
 // sharing a coarse tile on CPU devices) into a scratch, takes each list's place with an atomic on
-// a frame counter and copies it there (cull_lists.comp; on GPUs from bitmasks of the coarse
-// entries that pass, ordered_append.glsl). The fine lists are
+// a frame counter and copies it there (cull_lists.comp). On GPUs both passes take their lists
+// from bitmasks of the lights that pass (ordered_append.glsl), CPU devices in steps. The fine lists are
 // packed end to end (memory follows the frame's entries, not lists x the longest list); coarse
 // lists have a fixed capacity per (coarse tile, segment). Every list is ordered by light index.
 // More entries than a buffer holds is reported, the buffer grows to fit, and the frame runs
