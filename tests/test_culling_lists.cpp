@@ -572,8 +572,10 @@ TEST_P(CullingListsTest, CoarseEntriesCellRectanglesKeepEveryLight) {
 // last one part-full) and the GPUs' chunk; the fine pass's with blocks of one list and of 2x2 (at
 // 168x104 the last blocks hold tiles past the grid's edge), with the cell test and with lists
 // longer than the scratch (K = 5: the second culling from the bits too); the coarse pass's with
-// either pass's blocks, and from lists of capacity 1 (every coarse list cut, then grown); and both
-// with the wide GPU workgroups over two of their segments.
+// either pass's blocks, and from lists of capacity 1 (every coarse and fine list cut, then grown);
+// and both with the wide GPU workgroups (several subgroups, so the barriers between marking and
+// appending matter) over two of their segments: GPUs' chunks, short chunks with blocks, and the
+// second culling.
 TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
   Scene scene = makeCourtyardScene({.textureSize = 16});
   const LightSet lights = LightSet::procedural({.count = 3000, .seed = 17, .radius = 1.5f}, scene.bounds.min,
@@ -602,14 +604,30 @@ TEST_P(CullingListsTest, ListsFromBitmasksOfChunks) {
     expectListsMatchReference(c);
     if (k.scratch) EXPECT_GT(c.culling.state.longLists, 0u);
   }
+  {  // capacity 1: the first frame's lists are cut, grow and the frame runs again
+    auto r = techniques::createRendererForTesting(
+        engine(), scene, {.technique = tech(GetParam()), .width = 168, .height = 104},
+        {.initialListCapacity = 1, .cullBlock = 1, .cullBitmask = 3, .cullCoarseBitmask = 3});
+    EXPECT_GT(r->renderFrame(*scene.camera, lights, 0.0).listGrowths, 0u);
+  }
   const uint32_t segment = LightCuller::Impl::kGpuSegmentLights;
   const LightSet two = LightSet::procedural({.count = segment + 900, .seed = 21, .radius = 1.5f}, scene.bounds.min,
                                             scene.bounds.max);
-  for (int32_t block : {1, 2}) {
-    SCOPED_TRACE(::testing::Message() << "the wide GPU workgroups, block " << block);
+  struct Wide {
+    int32_t block, words, coarseWords;
+    uint32_t scratch;
+  };
+  for (const Wide w : {Wide{1, kChunk, kChunk, 0}, Wide{2, 5, 7, 0}, Wide{1, 64, kChunk, 5}}) {
+    SCOPED_TRACE(::testing::Message() << "the wide GPU workgroups, block " << w.block << ", chunks of " << w.words
+                                      << " and " << w.coarseWords << " words, scratch " << w.scratch);
     const Capture c = renderAndCapture(scene, *scene.camera, two,
-                                       {.cullGroup = 0, .cullBlock = block, .cullBitmask = 5, .cullCoarseBitmask = 7});
+                                       {.cullGroup = 0,
+                                        .cullScratchEntries = w.scratch,
+                                        .cullBlock = w.block,
+                                        .cullBitmask = w.words,
+                                        .cullCoarseBitmask = w.coarseWords});
     expectListsMatchReference(c);
+    if (w.scratch) EXPECT_GT(c.culling.state.longLists, 0u);
     size_t second = 0;  // lists holding a light of the second segment
     for (const auto& list : c.culling.lists) second += !list.empty() && list.back() >= segment;
     EXPECT_GT(second, 0u);

@@ -1,8 +1,10 @@
-// Ordered compaction for the culling workgroups. Each step hands every invocation some
-// consecutive items in light-index order across the workgroup (coarse culling: UL_CULL_ITEMS,
-// fine culling: UL_SPEC_CULL_LANE_ITEMS, to keep several loads in flight); passing items are
-// appended in that same order, so every list is sorted and the shading sums run in the
-// brute-force loop's order (same image, deterministic).
+// Ordered compaction for the culling workgroups, in two forms giving the same lists. Steps: each
+// step hands every invocation some consecutive items in light-index order across the workgroup
+// (coarse culling: UL_CULL_ITEMS, fine culling: UL_SPEC_CULL_LANE_ITEMS, to keep several loads in
+// flight), and passing items are appended in that same order (orderedAppend: two barriers a step).
+// Bitmasks (below, GPUs' way): a chunk's items tested with no barrier, then appended from their
+// bits. Either way every list is sorted and the shading sums run in the brute-force loop's order
+// (same image, deterministic).
 #ifndef UNILIGHT_ORDERED_APPEND_GLSL
 #define UNILIGHT_ORDERED_APPEND_GLSL
 #extension GL_KHR_shader_subgroup_basic : require
@@ -77,11 +79,13 @@ void clearPassBits(uint words) {  // the first `words` of each list
 }
 void markPassBit(uint q, uint k) { atomicOr(sPassBits[q * kPassBitsListWords + (k >> 5u)], 1u << (k & 31u)); }
 uint passBits(uint q, uint w) { return sPassBits[q * kPassBitsListWords + w]; }
-// This invocation's run of the chunk's words (x: first, y: past the last), the same for every list.
+// This invocation's run of the chunk's words (x: first, y: past the last), the same for every list:
+// runs in stepLane() order, the order workgroupExclusiveAdd sums in (a subgroup's invocations need
+// not be consecutive in gl_LocalInvocationIndex).
 uvec2 passBitsRun(uint words) {
   uint group = gl_NumSubgroups * gl_SubgroupSize;
   uint run = (words + group - 1u) / group;
-  uint w0 = min(gl_LocalInvocationIndex * run, words);
+  uint w0 = min(stepLane() * run, words);
   return uvec2(w0, min(w0 + run, words));
 }
 // The passing items of list q in the run.

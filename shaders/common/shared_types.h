@@ -172,9 +172,9 @@ using uint = uint32_t;
 #define UL_MAX_CULL_LANE_ITEMS 8    // fine culling: the most lights an invocation tests per step (CPU devices' count)
 #define UL_SPEC_CULL_BLOCK 22       // fine culling: a workgroup culls n x n tiles, or n x n depth slices of a cluster tile (1 or 2)
 #define UL_MAX_CULL_BLOCK 2         // fine culling: the largest block side (its lists' pass bits fill a uint with UL_MAX_CULL_LANE_ITEMS)
-#define UL_SPEC_CULL_CELL_TEST 23   // fine culling: 1 a coarse entry's rectangle of cells is tested before its sphere is read, 0 not (the default until a GPU measures it: light_culler.cpp)
-#define UL_SPEC_CULL_BITMASK 24     // fine culling, one list a workgroup: n > 0 chunks of n x 32 coarse entries are tested with no barrier, the passing ones marked in a bitmask, then appended in order; 0 steps of ordered appends (light_culler.cpp picks)
-#define UL_CULL_BITMASK_CHUNK 16384 // fine culling with UL_SPEC_CULL_BITMASK: the most coarse entries a chunk (its bits: 2 KiB of shared memory), GPUs' chunk
+#define UL_SPEC_CULL_CELL_TEST 23   // fine culling: 1 a coarse entry's rectangle of cells is tested before its sphere is read, 0 not (the default: light_culler.cpp says what the GPUs measured)
+#define UL_SPEC_CULL_BITMASK 24     // coarse and fine culling: n > 0 chunks of n x 32 lights or coarse entries are tested with no barrier, the passing ones marked in a bitmask a list, then appended in order (GPUs); 0 steps of ordered appends (CPU devices; light_culler.cpp)
+#define UL_CULL_BITMASK_CHUNK 16384 // UL_SPEC_CULL_BITMASK's largest chunk (GPUs' chunk): its bits take 2 KiB of shared memory a list
 // The resolve's modes are fixed per renderer: as specialization constants the unused curves
 // compile away (as a run-time switch, lavapipe ran every curve for every pixel).
 #define UL_SPEC_TONEMAP 7           // resolve: UL_TONEMAP_*

@@ -57,7 +57,7 @@ void main() {
       clearPassBits(words);
       barrier();
       // UL_CULL_ITEMS lights an iteration, a workgroup apart (each load coalesced), unrolled.
-      for (uint k0 = gl_LocalInvocationIndex; k0 < n; k0 += group * uint(UL_CULL_ITEMS)) {
+      for (uint k0 = stepLane(); k0 < n; k0 += group * uint(UL_CULL_ITEMS)) {
         vec4 spheres[UL_CULL_ITEMS];
         for (uint j = 0u; j < uint(UL_CULL_ITEMS); ++j)
           if (k0 + j * group < n) spheres[j] = viewSpheres[first + k0 + j * group];

@@ -6,8 +6,9 @@
 // a sub-frustum over a deep depth range is much wider than the frustum: the planes took a quarter
 // off the courtyard's tile lists, 2026-12-25), and writes its lists packed, in one dispatch:
 //  1. cull: the passing lights, in light order; the first K = cullSegments.z go to the list's
-//     scratch (K a list), and the workgroup counts them all (GPUs, one list a workgroup: from
-//     bitmasks of chunks of coarse entries, cullBlockByBits; else in steps, cullBlock);
+//     scratch (K a list), and the workgroup counts them all (where UL_SPEC_CULL_BITMASK is on,
+//     GPUs' pick, from bitmasks of chunks of coarse entries, cullBlockByBits; else in steps,
+//     cullBlock);
 //  2. place: one invocation a list takes its first entry from the frame's counter
 //     (atomicAdd on listState.entries) and reports an overflow (the lists want more entries than
 //     the buffer holds, or the counter wrapped): the list is cut at the buffer's end and lists
@@ -28,10 +29,11 @@
 // between its subgroups each, and one subgroup has none to switch to.
 layout(local_size_x = UL_CULL_WORKGROUP, local_size_x_id = UL_SPEC_CULL_GROUP) in;
 layout(constant_id = UL_SPEC_CULL_MODE) const uint kCullMode = 0u;
-// Lights an invocation tests per step, consecutive in the coarse list (at most UL_MAX_CULL_LANE_ITEMS;
-// the culler's pick, culler_internal.h: GPUs 4, for the loads in flight; CPU devices 8, for
-// llvmpipe's loop budget, shared_types.h, which counts steps: at one light a lane the 69k steps of
-// a 550k-light coarse list ran past it, leaving the list's tail unwritten).
+// Lights an invocation tests per step, consecutive in the coarse list (in the bitmask form, per
+// iteration, a workgroup apart; at most UL_MAX_CULL_LANE_ITEMS; the culler's pick,
+// culler_internal.h: GPUs 4, for the loads in flight; CPU devices 8, for llvmpipe's loop budget,
+// shared_types.h, which counts steps: at one light a lane the 69k steps of a 550k-light coarse
+// list ran past it, leaving the list's tail unwritten).
 layout(constant_id = UL_SPEC_CULL_LANE_ITEMS) const uint kLaneItems = 1u;
 // A workgroup culls a block of kBlock x kBlock lists, reading each coarse list entry and its
 // sphere once for all of them and writing each list as a workgroup of its own would: tiles, a
@@ -59,7 +61,7 @@ layout(std430, set = 0, binding = UL_BINDING_LIST_SCRATCH) coherent buffer Scrat
 
 // A step's passing lights of each of the block's lists, counted in 16-bit fields (x: lists 0 and 1,
 // y: lists 2 and 3; a step passes at most the workgroup's invocations x UL_MAX_CULL_LANE_ITEMS a
-// list: light_culler.cpp asserts that this fits for each workgroup the culler picks).
+// list, a bitmask chunk at most UL_CULL_BITMASK_CHUNK: light_culler.cpp asserts that both fit).
 shared uvec2 sSubgroupBlockCounts[UL_COARSE_WORKGROUP];
 UL_DEFINE_WORKGROUP_EXCLUSIVE_ADD(uvec2, workgroupExclusiveAdd2, sSubgroupBlockCounts)
 shared uint sLength[kMaxBlockLists];  // each list's passing lights so far
@@ -119,6 +121,33 @@ bool sphereTouchesRegion(vec4 s, ListRegion region) {
   return sphereTouchesSidePlanes(s, region.planes);
 }
 
+// The block's lists that coarse entry `entry` (its light's view sphere s) passes, a bit each (bit
+// q: list q); 0 where the entry's cells (the cell test) or the block's box miss the block.
+uint listsPassed(uint entry, ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 blockCells) {
+  // Most of a coarse tile's lights reach none of the block's cells: no sphere to read
+  // (where the cell test is on: light_culler.cpp says why it is off by default).
+  if (kCellTest != 0u && !coarseEntryMeetsCells(entry, blockCells.xy, blockCells.zw)) return 0u;
+  vec4 s = viewSpheres[coarseEntryLight(entry)];
+  // The sphere a little larger (by far more than the rounding of the two boxes' corners): this
+  // test only saves work; the regions' own tests decide the lists.
+  if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) return 0u;
+  uint passed = 0u;
+  for (uint q = 0u; q < kMaxBlockLists; ++q)
+    if (q < kBlockLists && (kCellTest == 0u || coarseEntryMeetsCells(entry, regions[q].cell, regions[q].cell)) &&
+        sphereTouchesRegion(s, regions[q])) passed |= 1u << q;
+  return passed;
+}
+
+// Light i at slot `slot` of a list: toScratch, slots below `kept` to the scratch at scratchBase;
+// else slots from `kept` up to `room` to lightLists at firstEntry.
+void writeListLight(bool toScratch, uint i, uint slot, uint kept, uint scratchBase, uint firstEntry, uint room) {
+  if (toScratch) {
+    if (slot < kept) listScratch[scratchBase + slot] = i;
+  } else {
+    if (slot >= kept && slot < room) lightLists[firstEntry + slot] = i;
+  }
+}
+
 // Steps 1 and 4: the coarse tile's segments in order, so each list stays sorted by light index.
 // (Reading a chunk of segments as one list, a binary search a lane finding each entry's segment,
 // cost lavapipe 20% more culling at 10k courtyard lights, 6b44aa2: reverted; a segment holds about
@@ -146,17 +175,10 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
       for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
         if (j >= kLaneItems || k0 + j >= coarseCount) continue;
         uint entry = coarseData[coarseBase + k0 + j];
-        // Most of a coarse tile's lights reach none of the block's cells: no sphere to read
-        // (where the cell test is on: light_culler.cpp says why it is off by default).
-        if (kCellTest != 0u && !coarseEntryMeetsCells(entry, blockCells.xy, blockCells.zw)) continue;
         lights[j] = coarseEntryLight(entry);
-        vec4 s = viewSpheres[lights[j]];
-        // The sphere a little larger (by far more than the rounding of the two boxes' corners):
-        // this test only saves work; the regions' own tests decide the lists.
-        if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) continue;
+        uint passed = listsPassed(entry, regions, blockBox, blockCells);
         for (uint q = 0u; q < kMaxBlockLists; ++q)
-          if (q < kBlockLists && (kCellTest == 0u || coarseEntryMeetsCells(entry, regions[q].cell, regions[q].cell)) &&
-              sphereTouchesRegion(s, regions[q])) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
+          if ((passed & (1u << q)) != 0u) passMask |= 1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j);
       }
       uvec4 n = uvec4(0u);
       for (uint q = 0u; q < kMaxBlockLists; ++q)
@@ -166,12 +188,7 @@ void cullBlock(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4 block
         if (q >= kBlockLists) continue;
         for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
           if (j >= kLaneItems || (passMask & (1u << (q * uint(UL_MAX_CULL_LANE_ITEMS) + j))) == 0u) continue;
-          uint i = lights[j];
-          if (toScratch) {
-            if (slot[q] < kept) listScratch[scratchBase[q] + slot[q]] = i;
-          } else {
-            if (slot[q] >= kept && slot[q] < room[q]) lightLists[firstEntry[q] + slot[q]] = i;
-          }
+          writeListLight(toScratch, lights[j], slot[q], kept, scratchBase[q], firstEntry[q], room[q]);
           ++slot[q];
         }
       }
@@ -193,47 +210,37 @@ void cullBlockByBits(ListRegion regions[kMaxBlockLists], TileBox blockBox, uvec4
     uint coarseCount = coarseData[coarseList];
     uint coarseBase = coarseTiles * segments + coarseList * frame.cullCapacity.x;
     for (uint first = 0u; first < coarseCount; first += kBitmaskChunk) {
-      uint n = min(kBitmaskChunk, coarseCount - first);
-      uint words = (n + 31u) / 32u;
+      uint chunkEntries = min(kBitmaskChunk, coarseCount - first);
+      uint words = (chunkEntries + 31u) / 32u;
       clearPassBits(words);
       barrier();
       // kLaneItems entries an iteration, a workgroup apart (each load coalesced), their loads
       // issued before any test (loops of a constant bound, unrolled).
-      for (uint k0 = gl_LocalInvocationIndex; k0 < n; k0 += group * kLaneItems) {
+      for (uint k0 = stepLane(); k0 < chunkEntries; k0 += group * kLaneItems) {
         uint entries[UL_MAX_CULL_LANE_ITEMS];
         for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j)
-          if (j < kLaneItems && k0 + j * group < n) entries[j] = coarseData[coarseBase + first + k0 + j * group];
+          if (j < kLaneItems && k0 + j * group < chunkEntries) entries[j] = coarseData[coarseBase + first + k0 + j * group];
         for (uint j = 0u; j < uint(UL_MAX_CULL_LANE_ITEMS); ++j) {
           uint k = k0 + j * group;
-          if (j >= kLaneItems || k >= n) continue;
-          if (kCellTest != 0u && !coarseEntryMeetsCells(entries[j], blockCells.xy, blockCells.zw)) continue;
-          vec4 s = viewSpheres[coarseEntryLight(entries[j])];
-          // As cullBlock's: the block's box first, a little larger (it only saves work).
-          if (kBlockLists > 1u && !sphereTouchesBox(vec4(s.xyz, s.w * 1.0001 + 1.0e-5 * (abs(s.z) + 1.0)), blockBox)) continue;
+          if (j >= kLaneItems || k >= chunkEntries) continue;
+          uint passed = listsPassed(entries[j], regions, blockBox, blockCells);
           for (uint q = 0u; q < kMaxBlockLists; ++q)
-            if (q < kBlockLists && (kCellTest == 0u || coarseEntryMeetsCells(entries[j], regions[q].cell, regions[q].cell)) &&
-                sphereTouchesRegion(s, regions[q])) markPassBit(q, k);
+            if ((passed & (1u << q)) != 0u) markPassBit(q, k);
         }
       }
       barrier();
       uvec2 run = passBitsRun(words);
-      uvec4 n4 = uvec4(0u);
+      uvec4 passing = uvec4(0u);
       for (uint q = 0u; q < kMaxBlockLists; ++q)
-        if (q < kBlockLists) n4[q] = passBitsCount(q, run);
-      uvec4 slot = orderedAppendBlock(n4);
+        if (q < kBlockLists) passing[q] = passBitsCount(q, run);
+      uvec4 slot = orderedAppendBlock(passing);
       for (uint q = 0u; q < kMaxBlockLists; ++q) {
         if (q >= kBlockLists) continue;
-        for (uint w = run.x; w < run.y; ++w) {
+        for (uint w = run.x; w < run.y; ++w)
           for (uint bits = passBits(q, w); bits != 0u; bits &= bits - 1u) {
             uint i = coarseEntryLight(coarseData[coarseBase + first + w * 32u + uint(findLSB(bits))]);
-            if (toScratch) {
-              if (slot[q] < kept) listScratch[scratchBase[q] + slot[q]] = i;
-            } else {
-              if (slot[q] >= kept && slot[q] < room[q]) lightLists[firstEntry[q] + slot[q]] = i;
-            }
-            ++slot[q];
+            writeListLight(toScratch, i, slot[q]++, kept, scratchBase[q], firstEntry[q], room[q]);
           }
-        }
       }
       barrier();  // every run read before the next chunk clears the bits
     }

@@ -63,9 +63,10 @@ struct LightCuller::Impl {
   // at 16384 and 256; at 100k 0.929 against 0.913; docs/benchmarks.md). CPU devices keep one
   // subgroup a workgroup and UL_COARSE_SEGMENT.
   static constexpr uint32_t kGpuListsWorkgroup = 128, kGpuSegmentLights = 16384;
-  // Whether GPUs' fine pass culls by bitmasks (cull_lists.comp's cullBlockByBits): yes (H100, 2026-12-25 15:50 UTC, visibility-compute at 1920x1080, courtyard:
-  // fine pass at 1M lights 1.903 -> 1.480 ms, frame 4.791 -> 4.372; at 100k 0.206 -> 0.165, frame
-  // 0.847 -> 0.806; clustered at 100k 1.290 -> 1.132; the same images; docs/benchmarks.md).
+  // Whether GPUs' fine pass culls by bitmasks (cull_lists.comp's cullBlockByBits): yes (H100,
+  // 2026-12-25 15:50 UTC, visibility-compute at 1920x1080, courtyard: fine pass at 1M lights
+  // 1.903 -> 1.480 ms, frame 4.791 -> 4.372; at 100k 0.206 -> 0.165, frame 0.847 -> 0.806;
+  // clustered at 100k 1.290 -> 1.132; the same images; docs/benchmarks.md).
   static constexpr bool kGpuBitmask = true;
   // Whether GPUs' coarse pass culls by bitmasks (cull_coarse.comp): yes (H200, 2026-12-25 16:51
   // UTC, 1920x1080 courtyard: visibility-compute's coarse pass 0.457 -> 0.330 ms and frame 4.630 ->
@@ -125,10 +126,11 @@ struct LightCuller::Impl {
   // block_ tiles, or as many depth slices of a cluster tile): kCpuBlock on CPU devices, kGpuBlock on GPUs.
   uint32_t block_ = 1;
   static constexpr uint32_t kCpuBlock = 2, kGpuBlock = 1;
-  // The fine pass's lights a lane per step (UL_SPEC_CULL_LANE_ITEMS). GPUs: 4, whose loads in
-  // flight shortened each workgroup's chain of steps (H100, 2026-12-25, visibility-compute at 1M
-  // courtyard lights: fine pass 3.46 ms at 1, 2.41 at 4, 3.11 at 8; blocks of 2x2 tiles 4.51 at 1,
-  // 3.95 at 4: fewer, longer workgroups). CPU devices: llvmpipe's loop budget (shared_types.h).
+  // The fine pass's lights a lane per step (UL_SPEC_CULL_LANE_ITEMS; in the bitmask form, per
+  // iteration). GPUs: 4, whose loads in flight shortened each workgroup's chain of steps (H100,
+  // 2026-12-25, visibility-compute at 1M courtyard lights, measured with steps: fine pass 3.46 ms
+  // at 1, 2.41 at 4, 3.11 at 8; blocks of 2x2 tiles 4.51 at 1, 3.95 at 4: fewer, longer
+  // workgroups; not yet measured with bitmasks). CPU devices: llvmpipe's loop budget (shared_types.h).
   static constexpr uint32_t kCpuLaneItems = UL_MAX_CULL_LANE_ITEMS, kGpuLaneItems = 4;
   uint32_t coarseX_ = 0, coarseY_ = 0;
   uint64_t coarseCapacity_ = 0, entryCapacity_ = 0;

@@ -1,7 +1,7 @@
 // GPU light culling: view-space spheres once per light, tile depth bounds (when a depth source
 // exists), coarse 128 px tiles culled against every light (one workgroup per coarse tile and
-// segment of 4096 lights), then tiles or clusters culled against their coarse tile's lists in one
-// dispatch that also packs them: each workgroup culls its block of lists (one list on GPUs; four
+// segment of lights: 4096 on CPU devices, 16384 on GPUs), then tiles or clusters culled against
+// their coarse tile's lists in one dispatch that also packs them: each workgroup culls its block of lists (one list on GPUs; four
 // sharing a coarse tile on CPU devices) into a scratch, takes each list's place with an atomic on
 // a frame counter and copies it there (cull_lists.comp). On GPUs both passes take their lists
 // from bitmasks of the lights that pass (ordered_append.glsl), CPU devices in steps. The fine lists are
@@ -142,22 +142,25 @@ LightCuller::Impl::Impl(gpu::Device& d, const CullerOptions& o, CullDepthSource 
   // skip). On an H200 (2026-12-25 13:25, visibility-compute at 1M lights, docs/benchmarks.md) it
   // shortened the fine pass (segments of 4096: 2.60 against 3.15 ms, the coarse pass 0.57 against
   // 0.38; with kGpuSegmentLights and kGpuListsWorkgroup in a probe whose coarse pass computed cells
-  // either way, frame 4.900 against 5.046), but main's own settings with it were not measured
-  // (bench/h100-2026-12-25h.sh does): so off for now on every device. Test
-  // CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
+  // either way, frame 4.900 against 5.046). With main's own settings it lost on the H100 (2026-12-25
+  // 15:35, frame at 1M 4.807 against 4.791; with the fine pass from bitmasks at 15:50, 4.553
+  // against 4.372: the coarse pass's cells cost more than the fine pass saved), so it is off on
+  // every device. Test CoarseEntriesCellRectanglesKeepEveryLight holds both settings.
   // Both passes take it: where it is off the coarse pass writes bare indices, no rectangle.
   const uint32_t cells = cellTest >= 0 ? uint32_t(cellTest != 0) : 0u;
   listsSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
   coarseSpec.push_back({UL_SPEC_CULL_CELL_TEST, cells});
   // The lists from bitmasks of a chunk's passing entries (ordered_append.glsl's bitmask form; the
-  // fine pass's cullBlockByBits). Not on CPU devices: a lane there tests a chunk's entries
-  // kLaneItems a loop iteration, against llvmpipe's loop budget (shared_types.h), and the steps'
-  // barriers cost a one-subgroup workgroup nothing. bitmask, coarseBitmask n > 0: chunks of n
-  // words (tests: chunks shorter than a segment).
+  // fine pass's cullBlockByBits): GPUs' pick (culler_internal.h). Not on CPU devices: there the
+  // fine pass's steps of 2x2 blocks cost less (lavapipe, 2026-12-25, deferred, 10k courtyard
+  // lights, 1280x720: cull 22.7-23.1 ms against 26.8-27.0 with bitmasks; docs/benchmarks.md).
+  // bitmask, coarseBitmask n > 0: chunks of n words (tests: chunks shorter than a segment).
   constexpr int32_t kMaxWords = UL_CULL_BITMASK_CHUNK / 32;
-  if (bitmask > kMaxWords || coarseBitmask > kMaxWords)
-    throw Error(ErrorKind::InvalidArgument, fmt::format("LightCuller: bitmask chunks of {} and {} words (1..{})",
-                                                        bitmask, coarseBitmask, kMaxWords));
+  for (const auto& [name, value] : {std::pair{"bitmask", bitmask}, std::pair{"coarse bitmask", coarseBitmask}})
+    if (value < -1 || value > kMaxWords)
+      throw Error(ErrorKind::InvalidArgument,
+                  fmt::format("LightCuller: {} chunk of {} words is not -1 (automatic), 0 (off) or 1..{}", name,
+                              value, kMaxWords));
   const int32_t words = bitmask >= 0 ? bitmask : !device.isCpu() && kGpuBitmask ? kMaxWords : 0;
   const int32_t coarseWords = coarseBitmask >= 0 ? coarseBitmask : !device.isCpu() && kGpuCoarseBitmask ? kMaxWords : 0;
   listsSpec.push_back({UL_SPEC_CULL_BITMASK, uint32_t(words)});

@@ -36,8 +36,8 @@ struct RendererTestingOptions {
   // sphere, 0 it reads every sphere (the default), so a test can hold both to the reference;
   // -1 = the default.
   int32_t cullCellTest = -1;
-  // GPU culling: n > 0 the fine pass culls chunks of n x 32 coarse entries into a bitmask a list, then appends the passing lights from it; 0 steps of ordered appends; -1 = the
-  // device's pick.
+  // GPU culling: n > 0 the fine pass culls chunks of n x 32 coarse entries into a bitmask a list,
+  // then appends the passing lights from it; 0 steps of ordered appends; -1 = the device's pick.
   int32_t cullBitmask = -1;
   // GPU culling: n > 0 the coarse pass culls chunks of n x 32 lights into a bitmask; 0 steps of
   // ordered appends; -1 = the device's pick.
